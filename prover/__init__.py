@@ -1,0 +1,46 @@
+"""prover: exact proofs of convergence and smoothness ranges of binary
+subdivision schemes, with independently checkable certificates.
+
+Public API
+----------
+Input:        :func:`load_scheme`, :func:`parse_expression`, :class:`SchemeSpec`
+Schemes:      :class:`Scheme`, :class:`Laurent`
+Derivations:  :func:`derived_scheme`, :func:`step_rows`, :func:`control_matrices`,
+              :func:`charpoly`, :func:`consistency`, :func:`divisibility`
+Exact sets:   :class:`RealAlgebraic`, :func:`real_roots`
+Regions:      :func:`contractivity_region` (DGL Theorem 3.4),
+              :func:`spectral_region` (DGL Corollary 3.3),
+              :func:`analyse_smoothness` (the certified C^l region)
+Certificates: :func:`build_certificate`, :func:`dumps`, :func:`check_certificate`
+Errors:       :class:`ProverError`, :class:`InputError`, :class:`SchemeError`, :class:`CheckFailure`
+"""
+
+__version__ = "0.1.0"
+
+from .errors import CheckFailure, InputError, ProverError, SchemeError  # noqa: E402
+from .scheme import Laurent, Scheme  # noqa: E402
+from .algebraic import RealAlgebraic, real_roots  # noqa: E402
+from .derive import (charpoly, consistency, control_matrices, derived_scheme,  # noqa: E402
+                     divisibility, step_rows)
+from .contract import contractivity_region  # noqa: E402
+from .spectral import spectral_region  # noqa: E402
+from .smoothness import analyse_smoothness  # noqa: E402
+from .spec import SchemeSpec, load_scheme, parse_expression  # noqa: E402
+from .certificate import build_certificate, dumps  # noqa: E402
+
+
+def check_certificate(cert):
+    """Verify a certificate dict with the independent checker (see :mod:`prover.check`)."""
+    from .check import check_certificate as _check
+
+    return _check(cert)
+
+
+__all__ = [
+    "ProverError", "InputError", "SchemeError", "CheckFailure",
+    "Scheme", "Laurent", "RealAlgebraic", "real_roots",
+    "charpoly", "consistency", "control_matrices", "derived_scheme", "divisibility", "step_rows",
+    "contractivity_region", "spectral_region", "analyse_smoothness",
+    "SchemeSpec", "load_scheme", "parse_expression",
+    "build_certificate", "dumps", "check_certificate",
+]

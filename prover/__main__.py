@@ -1,0 +1,7 @@
+"""``python -m prover`` is the ``prover`` command."""
+
+import sys
+
+from .cli import main
+
+sys.exit(main())

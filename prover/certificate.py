@@ -1,0 +1,177 @@
+"""The proof object and its JSON form (see docs/certificate-format.md).
+
+:func:`build_certificate` turns a :class:`~prover.smoothness.SmoothnessAnalysis`
+into a plain dict; :func:`dumps` serialises it deterministically (sorted keys,
+no timestamps).  Library versions live in the separate ``generator`` field.
+"""
+
+from __future__ import annotations
+
+import json
+import platform
+import re
+from importlib import metadata
+
+from flint import fmpq, fmpq_poly
+
+from .algebraic import RealAlgebraic, canonical_interval
+from .contract import RowAnalysis
+from .region import Interval
+from .scheme import poly_str
+from .smoothness import SmoothnessAnalysis
+from .spec import SchemeSpec
+
+FORMAT = "prover-certificate"
+VERSION = 1
+
+
+def q_str(q: fmpq) -> str:
+    return str(q)
+
+
+def poly_json(p: fmpq_poly) -> list[str]:
+    return [q_str(fmpq(c)) for c in p.coeffs()]
+
+
+def algebraic_json(x: RealAlgebraic) -> dict:
+    lo, hi = canonical_interval(x)
+    return {
+        "decimal": x.decimal(17),
+        "minpoly": [int(c) for c in x.minpoly.coeffs()],
+        "isolating": [q_str(lo), q_str(hi)],
+        "latex": x.latex(),
+    }
+
+
+def endpoint_json(x: RealAlgebraic | None):
+    return None if x is None else algebraic_json(x)
+
+
+def region_json(region: list[Interval]) -> list[dict]:
+    return [{"lower": endpoint_json(iv.lower), "upper": endpoint_json(iv.upper)} for iv in region]
+
+
+def _row_json(ra: RowAnalysis) -> dict:
+    return {
+        "residues": list(ra.row.residues),
+        "entries": [poly_json(p) for p in ra.row.entries],
+        "breakpoints": [algebraic_json(b) for b in ra.breakpoints],
+        "cells": [{"sample": q_str(c.sample), "signs": list(c.signs), "norm": c.norm} for c in ra.cells],
+        "at_breakpoints": list(ra.at_breakpoints),
+    }
+
+
+def _binding(x: RealAlgebraic | None, rows: list[RowAnalysis], spectral_points, range_points) -> dict | None:
+    if x is None:
+        return None
+    bound = [i for i, ra in enumerate(rows) if any(b == x for b in ra.binding())]
+    return {"rows": bound,
+            "spectral": any(p == x for p in spectral_points),
+            "range": any(p == x for p in range_points)}
+
+
+def scheme_json(spec: SchemeSpec) -> dict:
+    s = spec.scheme
+    a, b = s.rules()
+    return {
+        "name": s.name,
+        "source": spec.source,
+        "params": [s.param] if s.param else [],
+        "declared_params": list(spec.declared_params),
+        "substitutions": [list(x) for x in spec.substitutions],
+        "even": [poly_str(c, s.param) for c in a],
+        "odd": [poly_str(c, s.param) for c in b],
+    }
+
+
+def build_certificate(spec: SchemeSpec, analysis: SmoothnessAnalysis) -> dict:
+    """The certificate dict for an analysis of ``spec.scheme``."""
+    a = analysis
+    range_points = [] if a.param_range is None else [RealAlgebraic.from_rational(x) for x in a.param_range]
+    spectral_points = a.spectral.breakpoints if a.spectral else []
+    evidence = []
+    for c in a.contributions:
+        evidence.append({
+            "kind": "contractivity", "t": c.t, "steps": c.steps,
+            "region": region_json(c.region),
+            "binding": [{"lower": _binding(iv.lower, c.contractivity.rows, spectral_points if c.t >= 2 else [], range_points),
+                         "upper": _binding(iv.upper, c.contractivity.rows, spectral_points if c.t >= 2 else [], range_points)}
+                        for iv in c.region],
+            "rows": [_row_json(ra) for ra in c.contractivity.rows],
+        })
+    if a.spectral is not None:
+        evidence.append({
+            "kind": "spectral", "smoothness": a.smoothness,
+            "breakpoints": [algebraic_json(b) for b in a.spectral.breakpoints],
+            "cells": [{"sample": q_str(c.sample), "inside": c.inside} for c in a.spectral.cells],
+        })
+    for iv in a.isolated:
+        evidence.append({
+            "kind": "isolated", "value": algebraic_json(iv.value), "t": iv.t, "steps": iv.steps,
+            "norm": q_str(iv.norm), "spectral_inside": iv.spectral_inside, "proved": iv.proved,
+        })
+    claim = {
+        "smoothness": a.smoothness,
+        "steps": max(a.steps_used),
+        "max_steps": a.max_steps,
+        "steps_used": list(a.steps_used),
+        "diff": a.diff,
+        "param_range": None if a.param_range is None else [q_str(x) for x in a.param_range],
+        "region": region_json(a.region),
+        "points": [algebraic_json(p) for p in a.points],
+    }
+    notes = []
+    for v in a.unsupported:
+        notes.append(f"the conditions for C^{a.smoothness} also hold at the irrational value "
+                     f"{v.decimal(10)} (root of {v.minpoly}); isolated irrational values are not analysed yet")
+    reason = a.reason_if_empty()
+    if reason:
+        notes.append(f"nothing proved: {reason}")
+    return {
+        "format": FORMAT,
+        "version": VERSION,
+        "scheme": scheme_json(spec),
+        "claim": claim,
+        "conditions": {
+            "consistency": _condition_json(a.consistency),
+            "sum_rules": _condition_json(a.conditions),
+            "applicable_t": list(a.applicable),
+        },
+        "evidence": evidence,
+        "notes": notes,
+        "generator": generator_info(),
+    }
+
+
+def _condition_json(c) -> dict:
+    return {"status": c.status, "values": [algebraic_json(v) for v in c.values]}
+
+
+def generator_info() -> dict:
+    def version(dist: str) -> str:
+        try:
+            return metadata.version(dist)
+        except metadata.PackageNotFoundError:  # pragma: no cover
+            return "unknown"
+
+    return {
+        "prover": version("subdivision-prover"),
+        "python-flint": version("python-flint"),
+        "sympy": version("sympy"),
+        "python": platform.python_version(),
+    }
+
+
+def dumps(cert: dict) -> str:
+    """Deterministic JSON text (sorted keys, one-space indent, final newline)."""
+    return json.dumps(cert, indent=1, sort_keys=True, ensure_ascii=False) + "\n"
+
+
+def file_stem(cert: dict) -> str:
+    """``NAME-C<l>-L<steps>`` (``Lmax<steps>`` for --max-steps, ``-t<T>`` for --diff)."""
+    name = re.sub(r"[^A-Za-z0-9._-]+", "_", cert["scheme"]["name"]).strip("_") or "scheme"
+    c = cert["claim"]
+    stem = f"{name}-C{c['smoothness']}-L{'max' if c['max_steps'] else ''}{c['steps']}"
+    if c["diff"] is not None:
+        stem += f"-t{c['diff']}"
+    return stem

@@ -1,0 +1,149 @@
+"""Where the L-step operator is contractive: ``max_r Σ|p| < 1`` exactly.
+
+DGL Theorem 3.4: a scheme whose difference scheme has an L-step operator of
+infinity norm < 1 converges.  The norm is ``max_r N_r`` over the rows of the
+L-step operator (:func:`prover.derive.step_rows`), ``N_r = Σ_j |p_j|``.
+
+For one row the parameter line is cut at the real roots of its entries (a
+*cell decomposition*); on each cell the signs of the entries are constant, so
+``N_r`` is the polynomial ``Σ s_j p_j`` there, and the cell is cut again at
+the roots of ``N_r - 1``.  On every resulting piece ``N_r - 1`` has one sign,
+decided at a rational sample point.  The region is the intersection over the
+rows (DESIGN.md: cost linear in the number of distinct rows).
+
+What is proved: every piece's sign claims are exact; the certificate records
+them and :mod:`prover.check` re-verifies them with Sturm sequences.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from flint import fmpq, fmpq_poly
+
+from .algebraic import RealAlgebraic, rational_between, real_roots
+from .derive import Row, step_rows
+from .region import Interval, intersect
+from .scheme import Laurent
+
+
+@dataclass
+class Cell:
+    """An open piece of a row's decomposition with its exact sign data."""
+
+    sample: fmpq
+    signs: tuple[int, ...]
+    norm: str  # "<1", ">1" or "=1" (N - 1 identically zero on the piece)
+
+
+@dataclass
+class RowAnalysis:
+    """The complete decomposition of the (restricted) line for one row."""
+
+    row: Row
+    breakpoints: list[RealAlgebraic]
+    cells: list[Cell]  # len(breakpoints) + 1
+    at_breakpoints: list[str]  # "<1", "=1", ">1"
+
+    def region(self, lower: RealAlgebraic | None, upper: RealAlgebraic | None) -> list[Interval]:
+        """Open set where ``N < 1`` inside ``(lower, upper)``."""
+        pieces = []
+        start = None  # left end of the current run of "<1"
+        ends = [lower] + self.breakpoints + [upper]
+        for k, cell in enumerate(self.cells):
+            if cell.norm == "<1":
+                if start is None:
+                    start = (ends[k],)
+                closes = k == len(self.cells) - 1 or self.at_breakpoints[k] != "<1"
+                if closes:
+                    pieces.append(Interval(start[0], ends[k + 1]))
+                    start = None
+            else:
+                start = None
+        return pieces
+
+    def binding(self) -> list[RealAlgebraic]:
+        """Breakpoints where the row's norm equals 1."""
+        return [b for b, side in zip(self.breakpoints, self.at_breakpoints) if side == "=1"]
+
+
+def _between(points: list[RealAlgebraic], lower, upper) -> list[RealAlgebraic]:
+    return [p for p in points if (lower is None or lower < p) and (upper is None or p < upper)]
+
+
+def _sign(x) -> int:
+    return (x > 0) - (x < 0)
+
+
+def analyse_row(row: Row, lower: RealAlgebraic | None = None, upper: RealAlgebraic | None = None) -> RowAnalysis:
+    """Exact decomposition of ``(lower, upper)`` for one row (see module doc)."""
+    entries = row.entries
+    cuts: list[RealAlgebraic] = []
+    for p in entries:
+        if p.degree() > 0:
+            cuts.extend(real_roots(p))
+    cuts = _dedupe(sorted(_between(cuts, lower, upper)))
+    ends = [lower] + cuts + [upper]
+    breakpoints: list[RealAlgebraic] = []
+    cells: list[Cell] = []
+    at_breakpoints: list[str] = []
+    for k in range(len(ends) - 1):
+        a, b = ends[k], ends[k + 1]
+        s = rational_between(a, b)
+        signs = tuple(_sign(p(s)) for p in entries)
+        q = sum((sg * p for sg, p in zip(signs, entries)), fmpq_poly([])) - 1
+        inner = _between(real_roots(q), a, b) if not q.is_zero() and q.degree() > 0 else []
+        sub_ends = [a] + inner + [b]
+        for i in range(len(sub_ends) - 1):
+            if q.is_zero():
+                cells.append(Cell(s, signs, "=1"))
+            else:
+                ss = rational_between(sub_ends[i], sub_ends[i + 1])
+                cells.append(Cell(ss, signs, "<1" if q(ss) < 0 else ">1"))
+            if i + 1 < len(sub_ends) - 1:
+                breakpoints.append(sub_ends[i + 1])
+                at_breakpoints.append("=1")
+        if k + 1 < len(ends) - 1:
+            # A cut point b: N(b) = q(b) + 1 by continuity.
+            breakpoints.append(b)
+            at_breakpoints.append("=1" if b.sign_of(q) == 0 else None)
+    # Sides at cut points that are not "=1" follow from the neighbours.
+    for k, side in enumerate(at_breakpoints):
+        if side is None:
+            left, right = cells[k].norm, cells[k + 1].norm
+            assert left == right and left != "=1", "continuity violated"  # IVT
+            at_breakpoints[k] = left
+    return RowAnalysis(row, breakpoints, cells, at_breakpoints)
+
+
+def _dedupe(points: list[RealAlgebraic]) -> list[RealAlgebraic]:
+    out: list[RealAlgebraic] = []
+    for p in points:
+        if not out or out[-1] != p:
+            out.append(p)
+    return out
+
+
+@dataclass
+class Contractivity:
+    """``R = {param : ||L-step operator||_inf < 1}`` within a range, with evidence."""
+
+    steps: int
+    rows: list[RowAnalysis]
+    region: list[Interval]
+
+
+def contractivity_region(symbol: Laurent, steps: int,
+                         lower: RealAlgebraic | None = None,
+                         upper: RealAlgebraic | None = None) -> Contractivity:
+    """Exact region where the L-step operator of the scheme with this symbol
+    has infinity norm < 1, inside ``(lower, upper)`` (DGL Theorem 3.4)."""
+    rows = [analyse_row(r, lower, upper) for r in step_rows(symbol, steps)]
+    region = [Interval(lower, upper)]
+    for ra in rows:
+        region = intersect(region, ra.region(lower, upper))
+        if not region:
+            break
+    return Contractivity(steps, rows, region)
+
+

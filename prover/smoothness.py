@@ -1,0 +1,157 @@
+"""The certified Cˡ region: the union of contractivity regions over t and L.
+
+For smoothness ``l`` and difference order ``t >= 1`` (DGL Theorem 4.1,
+Theorem 3.4, Corollary 3.4): if ``alpha(1) = 2``, ``(1+z)^{l+t}`` divides the
+symbol and the L-step operator of ``Δᵗ Dˡ S`` has infinity norm < 1, then
+``Dˡ S`` converges, hence ``S`` is ``Cˡ`` — for ``t >= 2`` provided also
+``ρ(C_0), ρ(C_1) < 1`` for the control-point matrices of ``ΔDˡS``
+(Theorem 3.2).  This module assembles those pieces; every piece is decided
+exactly (:mod:`prover.contract`, :mod:`prover.spectral`).
+
+Where the needed conditions hold only at finitely many parameter values,
+those values are analysed one by one (rational values only, for now).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from flint import fmpq
+
+from .algebraic import RealAlgebraic
+from .contract import Contractivity, contractivity_region
+from .derive import (Condition, consistency, derived_symbol, charpoly, control_matrices,
+                     one_plus_z_multiplicity, row_norm_at, smoothness_conditions, step_rows)
+from .errors import InputError
+from .region import Interval, contains, intersect, union
+from .scheme import Laurent, Scheme
+from .spectral import Spectral, all_roots_in_unit_disk, spectral_region
+from flint import fmpq_poly
+
+
+@dataclass
+class Contribution:
+    """The region proved by one difference order ``t`` and step count ``L``."""
+
+    t: int
+    steps: int
+    contractivity: Contractivity
+    region: list[Interval]
+
+
+@dataclass
+class IsolatedValue:
+    """A rational parameter value where the conditions hold only there."""
+
+    value: RealAlgebraic
+    t: int
+    steps: int
+    norm: fmpq
+    spectral_inside: bool | None
+    proved: bool
+
+
+@dataclass
+class SmoothnessAnalysis:
+    scheme: Scheme
+    smoothness: int
+    steps_used: list[int]
+    max_steps: bool
+    diff: int | None
+    param_range: tuple[fmpq, fmpq] | None
+    consistency: Condition
+    conditions: Condition  # alpha(1) = 2 and (1+z)^{l+1} | alpha
+    applicable: list[int]
+    contributions: list[Contribution]
+    spectral: Spectral | None
+    isolated: list[IsolatedValue]
+    unsupported: list[RealAlgebraic]
+    region: list[Interval]
+    points: list[RealAlgebraic] = field(default_factory=list)
+
+    def reason_if_empty(self) -> str | None:
+        """Why nothing was proved, or None if something was."""
+        if self.region or self.points:
+            return None
+        p = self.scheme.param
+        if self.conditions.status != "identically":
+            return (f"the conditions for C^{self.smoothness} (alpha(1) = 2 and (1+z)^{self.smoothness + 1} | alpha, "
+                    f"DGL (2.21), (4.22)) {self.conditions.describe(p)}")
+        if not self.applicable:
+            return f"no difference order t = {self.diff} is available ((1+z)^{self.smoothness + (self.diff or 1)} does not divide the symbol)"
+        return "no L-step operator tried has infinity norm < 1 anywhere (DGL Theorem 3.4)"
+
+
+def analyse_smoothness(scheme: Scheme, smoothness: int, steps: int, *, max_steps: bool = False,
+                       diff: int | None = None,
+                       param_range: tuple[fmpq, fmpq] | None = None) -> SmoothnessAnalysis:
+    """Exact certified Cˡ region of ``scheme`` (see module docstring)."""
+    if smoothness < 0:
+        raise InputError("--smoothness must be >= 0")
+    if steps < 1:
+        raise InputError("--steps must be >= 1")
+    if diff is not None and diff < 1:
+        raise InputError("--diff must be >= 1")
+    if param_range is not None and not param_range[0] < param_range[1]:
+        raise InputError("--param-range LO,HI needs LO < HI")
+    l = smoothness
+    lower = upper = None
+    if param_range is not None:
+        lower, upper = (RealAlgebraic.from_rational(x) for x in param_range)
+    steps_used = list(range(1, steps + 1)) if max_steps else [steps]
+    cons = consistency(scheme)
+    conds = smoothness_conditions(scheme, l + 1)
+    mult = one_plus_z_multiplicity(scheme)
+    t_ident = mult - l if cons.status == "identically" else 0
+    applicable = [t for t in range(1, max(t_ident, 0) + 1) if diff is None or t == diff]
+
+    spectral = None
+    if any(t >= 2 for t in applicable):
+        spectral = spectral_region(scheme.symbol, l, lower, upper)
+    contributions = []
+    for t in applicable:
+        gamma = derived_symbol(scheme.symbol, l, t)
+        for L in steps_used:
+            c = contractivity_region(gamma, L, lower, upper)
+            region = c.region if t == 1 else intersect(c.region, spectral.region)
+            contributions.append(Contribution(t, L, c, region))
+
+    isolated, unsupported = _isolated_values(scheme, l, max(t_ident, 0), diff, steps_used, lower, upper)
+    region = union([c.region for c in contributions])
+    points = []
+    for iv in isolated:
+        if iv.proved and not contains(region, iv.value) and not any(p == iv.value for p in points):
+            points.append(iv.value)
+    points.sort()
+    return SmoothnessAnalysis(scheme, l, steps_used, max_steps, diff, param_range, cons, conds,
+                              applicable, contributions, spectral, isolated, unsupported, region, points)
+
+
+def _isolated_values(scheme: Scheme, l: int, t_ident: int, diff, steps_used, lower, upper):
+    """Values where ``alpha(1) = 2`` and ``(1+z)^{l+t}`` divide only there."""
+    cond = smoothness_conditions(scheme, l + t_ident + 1)
+    if cond.status != "at":
+        return [], []
+    out, unsupported = [], []
+    for v in cond.values:
+        if (lower is not None and not lower < v) or (upper is not None and not v < upper):
+            continue
+        if not v.is_rational():
+            unsupported.append(v)
+            continue
+        q = v.rational()
+        at_v = Scheme(scheme.name, None, scheme.symbol.map_coeffs(lambda c: fmpq_poly([c(q)])))
+        mult_v = one_plus_z_multiplicity(at_v)
+        for t in range(t_ident + 1, mult_v - l + 1):
+            if diff is not None and t != diff:
+                continue
+            gamma = derived_symbol(at_v.symbol, l, t)
+            inside = None
+            if t >= 2:
+                chis = [charpoly(m) for m in control_matrices(derived_symbol(at_v.symbol, l, 1))]
+                inside = all(all_roots_in_unit_disk(fmpq_poly([c[0] for c in chi])) for chi in chis)
+            for L in steps_used:
+                norm = max(row_norm_at(r, fmpq(0)) for r in step_rows(gamma, L))
+                proved = norm < 1 and (t == 1 or bool(inside))
+                out.append(IsolatedValue(v, t, L, norm, inside, proved))
+    return out, unsupported
