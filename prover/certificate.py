@@ -16,6 +16,7 @@ from flint import fmpq, fmpq_poly
 
 from .algebraic import RealAlgebraic, canonical_interval
 from .contract import RowAnalysis
+from .derive import derived_scheme
 from .region import Interval
 from .scheme import poly_str
 from .smoothness import SmoothnessAnalysis
@@ -110,6 +111,12 @@ def build_certificate(spec: SchemeSpec, analysis: SmoothnessAnalysis) -> dict:
             "kind": "isolated", "value": algebraic_json(iv.value), "t": iv.t, "steps": iv.steps,
             "norm": q_str(iv.norm), "spectral_inside": iv.spectral_inside, "proved": iv.proved,
         })
+    derived = []
+    for t in a.applicable:
+        d = derived_scheme(a.scheme, a.smoothness, t)
+        ev, od = d.rules()
+        derived.append({"t": t, "name": d.name,
+                        "even": [poly_str(c, d.param) for c in ev], "odd": [poly_str(c, d.param) for c in od]})
     claim = {
         "smoothness": a.smoothness,
         "steps": max(a.steps_used),
@@ -136,6 +143,7 @@ def build_certificate(spec: SchemeSpec, analysis: SmoothnessAnalysis) -> dict:
             "consistency": _condition_json(a.consistency),
             "sum_rules": _condition_json(a.conditions),
             "applicable_t": list(a.applicable),
+            "derived": derived,
         },
         "evidence": evidence,
         "notes": notes,

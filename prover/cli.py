@@ -124,9 +124,28 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _join_negative_values(argv: list[str]) -> list[str]:
+    """Let ``--param-range -1/2,1/2`` work (argparse takes ``-1/2,1/2`` for an option)."""
+    out = []
+    it = iter(argv)
+    for a in it:
+        if a in ("--param-range", "--set"):
+            nxt = next(it, None)
+            if nxt is None:
+                out.append(a)
+                break
+            out.append(f"{a}={nxt}")
+        else:
+            out.append(a)
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv)))
+    except SystemExit as e:  # --help (0) or a usage error (2, already printed on one line)
+        return int(e.code or 0)
     try:
         if args.command == "show":
             return cmd_show(args)

@@ -1,0 +1,35 @@
+"""The trusted, independent certificate checker.
+
+Small enough to read in one sitting: ``exact`` (rationals, the coefficient
+grammar, Sturm counts, real algebraic numbers, Schur-Cohn), ``derive``
+(symbols, L-step rows, control matrices, critical polynomials) and ``verify``
+(the walk over a certificate).  Nothing from the rest of ``prover`` is used
+except ``prover.errors``; every decision is made in exact rational arithmetic.
+
+    check_certificate(cert) -> list of lines verified, or raises CheckFailure
+    check_file(path)        -> the same for a JSON file (InputError if unreadable)
+"""
+
+import json
+
+from ..errors import CheckFailure, InputError
+from .verify import check
+
+__all__ = ["check_certificate", "check_file", "CheckFailure"]
+
+
+def check_certificate(cert: dict) -> list[str]:
+    """Verify every claim of the certificate; raise CheckFailure at the first failed step."""
+    return check(cert)
+
+
+def check_file(path) -> list[str]:
+    """Read a certificate JSON file and verify it (InputError if it is not one)."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            cert = json.load(fh)
+    except (OSError, UnicodeDecodeError, ValueError) as exc:
+        raise InputError(f"cannot read certificate {path}: {exc}") from exc
+    if not isinstance(cert, dict) or cert.get("format") != "prover-certificate":
+        raise InputError(f"{path} is not a prover-certificate JSON object")
+    return check_certificate(cert)

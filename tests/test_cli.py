@@ -1,0 +1,121 @@
+"""The command line: outputs, exit codes, and one-line errors for bad input."""
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from prover.cli import main
+
+
+def run(args, capsys):
+    code = main(args)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_certify_json_flagship(tmp_path, capsys):
+    # DGL88 (5.18): the 4-point scheme converges for -3/8 < ω < (-1+√17)/8
+    code, out, err = run(["certify", "four-point", "--smoothness", "0", "--steps", "2",
+                          "--out", str(tmp_path), "--json"], capsys)
+    assert code == 0 and err == ""
+    obj = json.loads(out)
+    (iv,) = obj["region"]
+    assert iv["lower"]["minpoly"] == [3, 8] and iv["lower"]["isolating"] == ["-3/8", "-3/8"]
+    assert iv["upper"]["minpoly"] == [-1, 1, 4] and iv["upper"]["latex"] == r"\frac{-1 + \sqrt{17}}{8}"
+    assert iv["upper"]["decimal"].startswith("0.390388203202207")
+    assert {(c["t"], c["steps"]) for c in obj["contributions"]} == {(1, 2), (2, 2)}
+    assert os.path.exists(obj["certificate"])
+    for ext in (".json", ".md", ".tex"):
+        assert os.path.exists(obj["certificate"][:-5] + ext)
+
+
+def test_certificate_is_deterministic(tmp_path, capsys):
+    for d in ("a", "b"):
+        assert main(["certify", "four-point", "--smoothness", "1", "--max-steps", "3",
+                     "--out", str(tmp_path / d)]) == 0
+    capsys.readouterr()
+    for ext in (".json", ".md", ".tex"):
+        a = (tmp_path / "a" / f"four-point-C1-Lmax3{ext}").read_bytes()
+        b = (tmp_path / "b" / f"four-point-C1-Lmax3{ext}").read_bytes()
+        assert a == b
+
+
+def test_text_output_and_param_range(tmp_path, capsys):
+    code, out, _ = run(["certify", "four-point", "--smoothness", "0", "--steps", "1",
+                        "--param-range", "0,1", "--out", str(tmp_path)], capsys)
+    assert code == 0
+    assert "0 < w < 1/4" in out
+
+
+def test_empty_region_is_an_answer(tmp_path, capsys):
+    code, out, _ = run(["certify", "four-point", "--smoothness", "2", "--steps", "2", "--out", str(tmp_path)],
+                       capsys)
+    assert code == 0 and "proved: empty" in out and "nothing proved" in out
+
+
+def test_show(capsys):
+    code, out, _ = run(["show", "four-point"], capsys)
+    assert code == 0
+    assert "b = [-w, 1/2 + w, 1/2 + w, -w]" in out
+    assert "(2*w - λ)" in out  # DGL88 (5.16): eigenvalue 2ω
+
+
+BAD = [
+    (["certify", "four-point", "--smoothness", "0", "--steps", "0"], "--steps must be >= 1"),
+    (["certify", "four-point", "--smoothness", "-1", "--steps", "1"], "--smoothness"),
+    (["certify", "four-point", "--smoothness", "x", "--steps", "1"], "--smoothness"),
+    (["certify", "no-such-scheme", "--smoothness", "0", "--steps", "1"], "no-such-scheme"),
+    (["certify", "four-point", "--smoothness", "0", "--steps", "1", "--set", "v=1"], "v"),
+    (["certify", "four-point", "--smoothness", "0", "--steps", "1", "--set", "w=__import__('os').system('echo hi')"],
+     "__import__"),
+    (["certify", "four-point", "--smoothness", "0", "--steps", "1", "--set", "w=1/(1+w)"], "polynomial"),
+    (["certify", "corner-cutting", "--smoothness", "0", "--steps", "1"], "2 free parameters"),
+    (["certify", "four-point", "--smoothness", "0", "--steps", "1", "--param-range", "1,0"], "LO < HI"),
+    (["certify", "four-point", "--smoothness", "0", "--steps", "1", "--param-range", "a,b"], "rational"),
+    (["certify", "four-point", "--smoothness", "0", "--steps", "1", "--param-range", "0"], "LO,HI"),
+    (["certify", "chaikin", "--smoothness", "0", "--steps", "1", "--param-range", "0,1"], "no free parameter"),
+    (["certify", "four-point", "--smoothness", "0", "--steps", "1", "--diff", "0"], "--diff"),
+    (["certify", "four-point", "--smoothness", "0"], "required"),
+    (["certify", "four-point", "--smoothness", "0", "--steps", "1", "--max-steps", "2"], "not allowed"),
+    (["check", "/nonexistent/cert.json"], "cert.json"),
+    (["show", "bspline-0"], "bspline"),
+    (["frobnicate"], "invalid choice"),
+]
+
+
+@pytest.mark.parametrize("args,needle", BAD)
+def test_bad_input_is_one_line_exit_2(args, needle, capsys, tmp_path):
+    out_dir = tmp_path / "out"
+    if args[0] == "certify":
+        args = args + ["--out", str(out_dir)]
+    code = main(args)
+    out, err = capsys.readouterr()
+    lines = err.strip().splitlines()
+    assert code == 2
+    assert len(lines) == 1 and needle in lines[0] and "Traceback" not in err, err
+    assert not out_dir.exists()
+
+
+def test_bad_toml_file(tmp_path, capsys):
+    f = tmp_path / "bad.toml"
+    f.write_text('name = "x"\nparams = ["w"]\neven = ["0", "1"]\nodd = ["w", "os.system(1)"]\n')
+    code, out, err = run(["certify", str(f), "--smoothness", "0", "--steps", "1", "--out", str(tmp_path / "o")],
+                         capsys)
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "odd[1]" in err
+    assert not (tmp_path / "o").exists()
+
+
+def test_out_is_a_file(tmp_path, capsys):
+    f = tmp_path / "file"
+    f.write_text("x")
+    code, _, err = run(["certify", "linear", "--smoothness", "0", "--steps", "1", "--out", str(f)], capsys)
+    assert code == 2 and "not a directory" in err
+
+
+def test_python_dash_m(tmp_path):
+    p = subprocess.run([sys.executable, "-m", "prover", "certify", "linear", "--smoothness", "0", "--steps", "1",
+                        "--out", str(tmp_path)], capture_output=True, text=True)
+    assert p.returncode == 0 and "proved: holds" in p.stdout
