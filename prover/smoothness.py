@@ -24,7 +24,7 @@ from .derive import (Condition, consistency, derived_symbol, charpoly, control_m
                      one_plus_z_multiplicity, row_norm_at, smoothness_conditions, step_rows)
 from .errors import InputError
 from .region import Interval, contains, intersect, union
-from .scheme import Laurent, Scheme
+from .scheme import Scheme
 from .spectral import Spectral, all_roots_in_unit_disk, spectral_region
 from flint import fmpq_poly
 

@@ -19,8 +19,16 @@ __all__ = ["check_certificate", "check_file", "CheckFailure"]
 
 
 def check_certificate(cert: dict) -> list[str]:
-    """Verify every claim of the certificate; raise CheckFailure at the first failed step."""
-    return check(cert)
+    """Verify every claim of the certificate; raise CheckFailure at the first failed step.
+
+    Any other exception (a malformed certificate the shape checks missed) rejects too.
+    """
+    try:
+        return check(cert)
+    except CheckFailure:
+        raise
+    except Exception as exc:  # rejection is the safe answer
+        raise CheckFailure(f"certificate could not be checked: {type(exc).__name__}: {exc}") from exc
 
 
 def check_file(path) -> list[str]:

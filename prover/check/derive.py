@@ -1,9 +1,8 @@
-"""Re-derivation of the schemes a certificate talks about (trusted code).
+"""Re-derivation of the schemes a certificate talks about.
 
-A Laurent polynomial in z is ``(low, [c_low, c_low+1, ...])`` with coefficients
-``fmpq_poly`` in the parameter w (constants for a parameter-free scheme or after
-substituting a value), normalised: no zero coefficient at either end, and the
-zero polynomial is ``(0, [])``.
+A Laurent polynomial in z is ``(low, [c_low, c_low+1, ...])`` with ``fmpq_poly``
+coefficients in the parameter w (constants when there is none or after a value
+is substituted); no zero coefficient at either end; zero is ``(0, [])``.
 """
 
 from flint import fmpq, fmpq_mat, fmpq_poly
@@ -13,87 +12,61 @@ ZERO, ONE = fmpq_poly([]), fmpq_poly([1])
 
 # ------------------------------------------------------ Laurent polynomials in z
 def laurent(low, cs):
-    cs = list(cs)
-    while cs and cs[-1].is_zero():
-        cs.pop()
-    i = 0
-    while i < len(cs) and cs[i].is_zero():
+    i, j = 0, len(cs)
+    while j > 0 and cs[j - 1].is_zero():
+        j -= 1
+    while i < j and cs[i].is_zero():
         i += 1
-    return (low + i, cs[i:]) if cs[i:] else (0, [])
+    return (low + i, list(cs[i:j])) if i < j else (0, [])
 
 
 def coeff(a, n):
-    low, cs = a
-    return cs[n - low] if 0 <= n - low < len(cs) else ZERO
-
-
-def high(a):
-    return a[0] + len(a[1]) - 1
+    return a[1][n - a[0]] if 0 <= n - a[0] < len(a[1]) else ZERO
 
 
 def lmul(a, b):
-    if not a[1] or not b[1]:
-        return (0, [])
-    out = [ZERO] * (len(a[1]) + len(b[1]) - 1)
+    out = [ZERO] * max(len(a[1]) + len(b[1]) - 1, 0)
+    ys = [(j, y) for j, y in enumerate(b[1]) if not y.is_zero()]
     for i, x in enumerate(a[1]):
-        for j, y in enumerate(b[1]):
-            out[i + j] += x * y
+        if not x.is_zero():
+            for j, y in ys:
+                out[i + j] += x * y
     return laurent(a[0] + b[0], out)
 
 
 def dilate(a, k):
     """``a(z^k)``."""
-    out = [ZERO] * (k * (len(a[1]) - 1) + 1) if a[1] else []
-    for i, c in enumerate(a[1]):
-        out[k * i] = c
+    out = [ZERO] * (k * (len(a[1]) - 1) + 1)
+    out[::k] = a[1]
     return laurent(k * a[0], out)
 
 
 def div_one_plus_z(a):
     """``(q, r)`` with ``a = (1+z) q + r z^low``; ``r`` is a polynomial in w."""
-    low, cs = a
-    if len(cs) <= 1:
-        return (0, []), (cs[0] if cs else ZERO)
-    q = [ZERO] * (len(cs) - 1)
-    acc = cs[-1]
-    q[-1] = acc
-    for i in range(len(cs) - 2, 0, -1):
-        acc = cs[i] - acc
-        q[i - 1] = acc
-    return laurent(low, q), cs[0] - acc
+    cs, q = a[1], []
+    acc = ZERO
+    for c in reversed(cs[1:]):  # synthetic division by z + 1, highest coefficient first
+        acc = c - acc
+        q.append(acc)
+    return laurent(a[0], q[::-1]), (cs[0] - acc if cs else ZERO)
 
 
 def substitute(a, v):
-    """The Laurent polynomial at ``w = v`` (coefficients become constants)."""
+    """The Laurent polynomial at ``w = v``."""
     return laurent(a[0], [fmpq_poly([c(v)]) for c in a[1]])
 
 
 # --------------------------------------------------------------- the schemes
 def symbol(even, odd):
-    """``alpha(z) = sum_l a_l z^{-2l} + b_l z^{1-2l}`` (DGL (2.1))."""
-    m = len(even) - 1
-    cs = {}
-    for l, a in enumerate(even):
-        cs[-2 * l] = a
-    for l, b in enumerate(odd):
-        cs[1 - 2 * l] = b
-    low = -2 * m
-    return laurent(low, [cs.get(n, ZERO) for n in range(low, 2)])
+    """``alpha(z) = sum_l a_l z^{-2l} + b_l z^{1-2l}`` (DGL (2.1)), lists of equal length."""
+    cs = [ZERO] * (2 * len(even))
+    cs[-1::-2], cs[-2::-2] = odd, even  # exponents 1, -1, -3, ... and 0, -2, -4, ...
+    return laurent(2 - 2 * len(even), cs)
 
 
 def normalise(a):
-    """Shift so that the highest exponent is 1 (a translation of the limit)."""
-    return (a[0] + 1 - high(a), a[1]) if a[1] else a
-
-
-def multiplicity(a):
-    """Largest k with (1+z)^k | a identically (a != 0)."""
-    k = 0
-    while True:
-        q, r = div_one_plus_z(a)
-        if not r.is_zero():
-            return k
-        a, k = q, k + 1
+    """Shift so that the highest exponent is 1 (only translates the limit)."""
+    return (2 - len(a[1]), a[1]) if a[1] else a
 
 
 def taylor_at_minus_one(a, k):
@@ -103,6 +76,14 @@ def taylor_at_minus_one(a, k):
         a, r = div_one_plus_z(a)
         out.append(r)
     return out
+
+
+def multiplicity(a):
+    """Largest k with (1+z)^k | a identically (``a != 0``)."""
+    k = 0
+    while taylor_at_minus_one(a, k + 1)[-1].is_zero():
+        k += 1
+    return k
 
 
 def difference_symbol(alpha, l, t):
@@ -115,7 +96,8 @@ def difference_symbol(alpha, l, t):
 
 
 def lstep_rows(gamma, L):
-    """Rows of the L-step rule: ``rows[r]`` = nonzero Gamma_n, n = r mod 2^L, increasing n."""
+    """``rows[r]`` = the nonzero Gamma_n with n = r (mod 2^L), increasing n, of
+    ``Gamma(z) = gamma(z) gamma(z^2) ... gamma(z^{2^{L-1}})``."""
     G = (0, [ONE])
     for k in range(L):
         G = lmul(G, dilate(gamma, 2 ** k))
@@ -127,49 +109,38 @@ def lstep_rows(gamma, L):
 
 
 def control_matrices(beta):
-    """``C_0, C_1`` of the scheme with symbol ``beta`` (highest exponent <= 1), DGL (2.9), (2.11)."""
+    """``C_0, C_1`` for the symbol ``beta`` (highest exponent <= 1), DGL (2.9), (2.11)."""
     m = (1 - beta[0]) // 2
     a = [coeff(beta, -2 * j) for j in range(m + 1)]
     b = [coeff(beta, 1 - 2 * j) for j in range(m + 1)]
-    M = 2 * m + 2 if not a[m].is_zero() else 2 * m + 1
+    M = 2 * m + 1 if a[m].is_zero() else 2 * m + 2
     A = [[ZERO] * M for _ in range(M)]
     for i in range(M):
         for j in range(m + 1):
-            if 2 * i < M and i + j < M:
-                A[2 * i][i + j] = a[j]
-            if 2 * i + 1 < M and i + j < M:
-                A[2 * i + 1][i + j] = b[j]
-    return [row[:M - 1] for row in A[:M - 1]], [row[:M - 1] for row in A[1:M]]
+            for row, c in ((2 * i, a[j]), (2 * i + 1, b[j])):
+                if row < M and i + j < M:
+                    A[row][i + j] = c
+    return [r[:M - 1] for r in A[:M - 1]], [r[:M - 1] for r in A[1:]]
 
 
 # ------------------------------------------- characteristic polynomials in w
-def at(C, v):
-    n = len(C)
-    return fmpq_mat(n, n, [e(v) for row in C for e in row])
-
-
 def charpoly_at(C, v):
     """``det(lambda I - C(v))`` in Q[lambda]."""
-    return at(C, v).charpoly() if C else ONE
+    n = len(C)
+    return fmpq_mat(n, n, [e(v) for r in C for e in r]).charpoly() if n else ONE
 
 
 def reciprocal_resultant(chi):
-    """``Res_lambda(chi, lambda^n chi(1/lambda))`` by the Sylvester determinant (formal degree n)."""
+    """``Res(chi, lambda^n chi(1/lambda))``: Sylvester determinant, both of formal degree n."""
     c = chi.coeffs()
-    n = len(c) - 1
-    if n == 0:
-        return fmpq(1)
-    top, rev = c[::-1], c  # coefficients from lambda^n down to lambda^0
-    S = []
-    for i in range(n):
-        S.append([fmpq(0)] * i + top + [fmpq(0)] * (n - 1 - i))
-    for i in range(n):
-        S.append([fmpq(0)] * i + rev + [fmpq(0)] * (n - 1 - i))
-    return fmpq_mat(2 * n, 2 * n, [x for row in S for x in row]).det()
+    n, z = len(c) - 1, [fmpq(0)]
+    rows = [z * i + c[::-1] + z * (n - 1 - i) for i in range(n)]
+    rows += [z * i + c + z * (n - 1 - i) for i in range(n)]
+    return fmpq_mat(2 * n, 2 * n, [x for r in rows for x in r]).det() if n else fmpq(1)
 
 
 def interpolate(xs, ys):
-    """The polynomial of degree < len(xs) through the points (Newton form)."""
+    """The polynomial of degree < len(xs) through the points (Newton's divided differences)."""
     c = list(ys)
     for j in range(1, len(xs)):
         for i in range(len(xs) - 1, j - 1, -1):
@@ -183,16 +154,11 @@ def interpolate(xs, ys):
 def critical_polys(C):
     """``chi(1), chi(-1), Res(chi, lambda^n chi(1/lambda))`` as polynomials in w.
 
-    With entries of degree <= d, the coefficient of lambda^{n-k} in chi has degree
-    <= k d, chi(+-1) degree <= n d, and the 2n x 2n Sylvester determinant (every
-    entry of degree <= n d) degree <= 2 n^2 d: so 2 n^2 d + 1 exact evaluations
-    determine all three.
+    Entries of degree <= d give coefficients of chi of degree <= n d, hence chi(+-1)
+    of degree <= n d and the 2n x 2n Sylvester determinant of degree <= 2 n^2 d:
+    2 n^2 d + 1 exact evaluations determine all three.
     """
-    n = len(C)
-    d = max([max(e.degree(), 0) for row in C for e in row] + [0])
+    n, d = len(C), max([e.degree() for r in C for e in r] + [0])
     xs = [fmpq(k) for k in range(2 * n * n * d + 1)]
-    vals = []
-    for x in xs:
-        chi = charpoly_at(C, x)
-        vals.append((chi(1), chi(-1), reciprocal_resultant(chi)))
+    vals = [(chi(1), chi(-1), reciprocal_resultant(chi)) for chi in (charpoly_at(C, x) for x in xs)]
     return [interpolate(xs, [v[i] for v in vals]) for i in range(3)]

@@ -1,0 +1,133 @@
+"""The independent checker on real certificates: accepted as written, rejected
+when corrupted in any way (each corruption names the failed step)."""
+
+import copy
+import json
+
+import pytest
+
+from prover.certificate import build_certificate, dumps
+from prover.check import check_certificate, check_file
+from prover.cli import main
+from prover.errors import CheckFailure, InputError
+from prover.smoothness import analyse_smoothness
+from prover.spec import load_scheme
+
+from flint import fmpq
+
+CASES = [
+    ("four-point", [], 0, 2, {}),                      # DGL88 (5.18)
+    ("four-point", [], 1, 2, {}),                      # DGL88 (5.19)
+    ("four-point", [], 2, 2, {}),                      # DGL88 §5.3: no C^2
+    ("four-point", [], 0, 3, {"max_steps": True}),
+    ("four-point", [], 0, 2, {"diff": 2}),
+    ("four-point", [], 0, 2, {"param_range": (fmpq(-1, 2), fmpq(0))}),
+    ("corner-cutting", ["a=1/2+b"], 1, 1, {}),         # DGL88 (5.9)
+    ("corner-cutting", ["a=3/4"], 1, 1, {}),           # C^1 only at b = 1/4 (Chaikin)
+    ("chaikin", [], 1, 1, {}),
+    ("bspline-3", [], 2, 2, {}),
+    ("integrated-four-point", [], 2, 2, {}),           # DGL88 (5.20)
+    ("dd-4", [], 1, 2, {}),
+]
+
+
+def certificate(name, sets, l, L, kw):
+    spec = load_scheme(name, sets)
+    return build_certificate(spec, analyse_smoothness(spec.scheme, l, L, **kw))
+
+
+@pytest.mark.parametrize("name,sets,l,L,kw", CASES)
+def test_generated_certificates_are_accepted(name, sets, l, L, kw):
+    lines = check_certificate(json.loads(dumps(certificate(name, sets, l, L, kw))))
+    assert lines[-1].startswith(f"claim C^{l}")
+
+
+@pytest.fixture(scope="module")
+def c0():
+    return json.loads(dumps(certificate("four-point", [], 0, 2, {})))
+
+
+def item(cert, kind, t=None):
+    return next(e for e in cert["evidence"] if e["kind"] == kind and (t is None or e.get("t") == t))
+
+
+def E(minpoly, lo, hi, decimal):
+    return {"minpoly": minpoly, "isolating": [lo, hi], "decimal": decimal, "latex": ""}
+
+
+def set_upper(value):
+    def change(c):
+        c["claim"]["region"][0]["upper"] = value
+    return change
+
+
+CORRUPTIONS = {
+    # the claimed region
+    "widened interval": (set_upper(E([-2, 5], "2/5", "2/5", "0.40000000000000000")), "claim region"),
+    "shifted interval": (lambda c: c["claim"]["region"][0].update(
+        lower=E([1, 4], "-1/4", "-1/4", "-0.25000000000000000")), "claim region"),
+    "dropped interval": (lambda c: c["claim"].update(region=[]), "claim region"),
+    "wrong minimal polynomial": (set_upper(E([-1, 1, 5], "0", "1", "0.35825756949558400")), "claim region"),
+    "reducible minimal polynomial": (set_upper(E([-2, 3, 9, 4], "0", "1", "0.39038820320220757")), "irreducible"),
+    "isolating interval with no root": (set_upper(E([-1, 1, 4], "1", "2", "0.39038820320220757")),
+                                        "exactly one root"),
+    "isolating interval with two roots": (set_upper(E([-1, 1, 4], "-1", "1", "0.39038820320220757")),
+                                          "exactly one root"),
+    "wrong decimal": (lambda c: c["claim"]["region"][0]["upper"].update(decimal="0.39038820320220900"),
+                      "within one unit"),
+    # the scheme and the claim
+    "changed scheme coefficient": (lambda c: c["scheme"]["odd"].__setitem__(1, "1/2 + 2*w"), ""),
+    "changed smoothness": (lambda c: c["claim"].update(smoothness=1), ""),
+    "changed steps": (lambda c: c["claim"].update(steps=3, steps_used=[3]), "contractivity items"),
+    "unparseable coefficient": (lambda c: c["scheme"]["odd"].__setitem__(1, "__import__('os')"), "scheme odd"),
+    # the evidence
+    "flipped sign claim": (lambda c: item(c, "contractivity", 1)["rows"][0]["cells"][0].update(
+        signs=[-s for s in item(c, "contractivity", 1)["rows"][0]["cells"][0]["signs"]]), "signs"),
+    "flipped norm side": (lambda c: item(c, "contractivity", 2)["rows"][0]["cells"][1].update(
+        norm=">1" if item(c, "contractivity", 2)["rows"][0]["cells"][1]["norm"] == "<1" else "<1"), "norm"),
+    "dropped row": (lambda c: item(c, "contractivity", 1)["rows"].pop(), "in no row"),
+    "dropped breakpoint": (lambda c: (item(c, "contractivity", 1)["rows"][1]["breakpoints"].pop(0),
+                                      item(c, "contractivity", 1)["rows"][1]["cells"].pop(0),
+                                      item(c, "contractivity", 1)["rows"][1]["at_breakpoints"].pop(0)), ""),
+    "wrong binding side": (lambda c: item(c, "contractivity", 1)["rows"][1].update(
+        at_breakpoints=["<1" for _ in item(c, "contractivity", 1)["rows"][1]["at_breakpoints"]]), "breakpoint"),
+    "sample outside its cell": (lambda c: item(c, "contractivity", 1)["rows"][0]["cells"][0].update(
+        sample="1000"), "sample"),
+    "contribution region changed": (lambda c: item(c, "contractivity", 1).update(region=[]), "region differs"),
+    "dropped contribution": (lambda c: c["evidence"].remove(item(c, "contractivity", 2)), "contractivity items"),
+    "spectral cell flipped": (lambda c: item(c, "spectral")["cells"][7].update(inside=False), "spectral"),
+    "dropped spectral item": (lambda c: c["evidence"].remove(item(c, "spectral")), "spectral items"),
+    "isolated norm changed": (lambda c: item(c, "isolated").update(norm="1/3"), "norm"),
+    "isolated proved flipped": (lambda c: item(c, "isolated").update(proved=False), "proved"),
+    "wrong binding row": (lambda c: item(c, "contractivity", 2)["binding"][0]["upper"].update(rows=[1]), "row 1"),
+    "conditions misstated": (lambda c: c["conditions"]["sum_rules"].update(status="never"), "sum_rules"),
+    "derived rules misstated": (lambda c: c["conditions"]["derived"][0]["even"].__setitem__(0, "2*w"), "derived"),
+    "extra point": (lambda c: c["claim"]["points"].append(E([-1, 16], "1/16", "1/16", "0.062500000000000000")),
+                    "points"),
+    "wrong format": (lambda c: c.update(version=2), "version"),
+}
+
+
+@pytest.mark.parametrize("kind", sorted(CORRUPTIONS))
+def test_corrupted_certificate_is_rejected(c0, kind):
+    change, needle = CORRUPTIONS[kind]
+    bad = copy.deepcopy(c0)
+    change(bad)
+    with pytest.raises(CheckFailure) as e:
+        check_certificate(bad)
+    assert needle in str(e.value)
+
+
+def test_check_cli_exit_codes(tmp_path, capsys, c0):
+    good = tmp_path / "good.json"
+    good.write_text(dumps(c0))
+    assert main(["check", str(good)]) == 0
+    bad = copy.deepcopy(c0)
+    bad["claim"]["region"] = []
+    (tmp_path / "bad.json").write_text(dumps(bad))
+    assert main(["check", str(tmp_path / "bad.json")]) == 1
+    assert "REJECTED: claim region" in capsys.readouterr().out
+    (tmp_path / "junk.json").write_text("{not json")
+    assert main(["check", str(tmp_path / "junk.json")]) == 2
+    with pytest.raises(InputError):
+        check_file(tmp_path / "missing.json")
