@@ -131,3 +131,29 @@ def test_check_cli_exit_codes(tmp_path, capsys, c0):
     assert main(["check", str(tmp_path / "junk.json")]) == 2
     with pytest.raises(InputError):
         check_file(tmp_path / "missing.json")
+
+
+def test_checker_imports_no_search_code():
+    # The trusted checker must not import the search: only the stdlib, flint and prover.errors.
+    import ast
+    import pathlib
+    import sys
+
+    allowed_prover = {"prover.errors", "prover.check", "prover.check.exact", "prover.check.derive",
+                      "prover.check.verify"}
+    for path in (pathlib.Path(__file__).resolve().parent.parent / "prover" / "check").glob("*.py"):
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                if node.level:
+                    base = "prover.check" if node.level == 1 else "prover"
+                    names = [f"{base}.{node.module}" if node.module else base]
+                else:
+                    names = [node.module]
+            else:
+                continue
+            for n in names:
+                top = n.split(".")[0]
+                assert top in sys.stdlib_module_names or top == "flint" or n in allowed_prover, (path, n)

@@ -662,7 +662,8 @@ class _Builder:
             "spectral": spectral,
             "isolated": isolated,
             "theorems": self.theorems(contributions, isolated),
-            "check": self.st.code(f"prover check {file_stem(self.cert)}.json"),
+            "check": self.st.code(f"prover check {'./' if file_stem(self.cert).startswith('-') else ''}"
+                                  f"{file_stem(self.cert)}.json"),
             "stem": file_stem(self.cert),
             "generator": self.st.text(", ".join(f"{k} {gen[k]}" for k in sorted(gen))) if gen else None,
             "format": self.st.text(f"{self.cert.get('format', '?')} version {self.cert.get('version', '?')}"),
