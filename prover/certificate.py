@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import json
 import platform
-import re
 from importlib import metadata
 
 from flint import fmpq, fmpq_poly
@@ -173,13 +172,3 @@ def generator_info() -> dict:
 def dumps(cert: dict) -> str:
     """Deterministic JSON text (sorted keys, one-space indent, final newline)."""
     return json.dumps(cert, indent=1, sort_keys=True, ensure_ascii=False) + "\n"
-
-
-def file_stem(cert: dict) -> str:
-    """``NAME-C<l>-L<steps>`` (``Lmax<steps>`` for --max-steps, ``-t<T>`` for --diff)."""
-    name = re.sub(r"[^A-Za-z0-9._-]+", "_", cert["scheme"]["name"]).strip("_") or "scheme"
-    c = cert["claim"]
-    stem = f"{name}-C{c['smoothness']}-L{'max' if c['max_steps'] else ''}{c['steps']}"
-    if c["diff"] is not None:
-        stem += f"-t{c['diff']}"
-    return stem

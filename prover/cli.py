@@ -186,8 +186,9 @@ def region_text(region, param: str | None) -> str:
 
 
 def cmd_certify(args) -> int:
-    from .certificate import build_certificate, dumps, file_stem
+    from .certificate import build_certificate, dumps
     from .render import render_latex, render_markdown
+    from .render.model import file_stem
     from .smoothness import analyse_smoothness
     from .spec import load_scheme
 

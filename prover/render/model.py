@@ -63,14 +63,10 @@ class Style:
 
     def signs(self, signs) -> str:
         if not signs:
-            return "(none)" if self.kind == "md" else "(none)"
+            return "(none)"
         if self.kind == "md":
             return " ".join("+" if s > 0 else "−" for s in signs)
         return "$" + "\\,".join("+" if s > 0 else "-" for s in signs) + "$"
-
-    @property
-    def dash(self) -> str:
-        return "—" if self.kind == "md" else "---"
 
     @property
     def approx(self) -> str:
@@ -89,7 +85,7 @@ LATEX = Style("tex")
 
 def file_stem(cert: dict) -> str:
     """The certificate's file stem, as ``prover certify`` names it (``NAME-C<l>-L<steps>``)."""
-    name = re.sub(r"[^A-Za-z0-9._-]+", "_", str(cert["scheme"]["name"])).strip("_") or "scheme"
+    name = re.sub(r"[^A-Za-z0-9._-]+", "_", str(cert["scheme"]["name"])).strip("_-.") or "scheme"
     c = cert["claim"]
     stem = f"{name}-C{c['smoothness']}-L{'max' if c.get('max_steps') else ''}{c['steps']}"
     if c.get("diff") is not None:
@@ -244,8 +240,17 @@ class _Builder:
                         "isolating": self.st.m("[" + ", ".join(rational_latex(q) for q in e.get("isolating") or []) + "]")})
         return out
 
+    def e_table(self, e) -> str:
+        """A number for a table: its closed form, or "root of P in [lo, hi]"."""
+        latex = self.e_math(e)
+        if len(e.get("minpoly") or []) <= 3 and "\\text" not in latex:
+            return latex
+        iso = ", ".join(rational_latex(q) for q in e.get("isolating") or [])
+        return ("\\text{root of } " + poly_latex(e.get("minpoly") or [], "x", descending=True)
+                + " \\text{ in } [" + iso + "]")
+
     def e_item(self, e) -> dict:
-        return {"math": self.st.m(self.e_math(e)), "raw": self.e_math(e),
+        return {"math": self.st.m(self.e_table(e)), "raw": self.e_math(e),
                 "decimal": str(e.get("decimal", "?")), "short": short_decimal(e.get("decimal", "?"))}
 
     def interval_raw(self, iv) -> str:
@@ -340,7 +345,6 @@ class _Builder:
             "source": self.st.code(s.get("source", "?")),
             "param": self.st.m(self.var) if self.var else None,
             "declared": [self.st.m(self.name_math(p)) for p in declared],
-            "fixed": [self.st.m(self.name_math(p)) for p in declared if p != self.param],
             "substitutions": [self.st.m(f"{self.name_math(n)} = {self.coef(e)}") for n, e in s.get("substitutions") or []],
             "rules": self.rules(even, odd),
             "sum_m": self.st.m(f"j = 0, \\dots, {max(len(even), len(odd)) - 1}"),
@@ -399,7 +403,7 @@ class _Builder:
                 "index": idx,
                 "t": t, "steps": L,
                 "label": self.st.m(f"t = {t}") + ", " + self.st.m(f"L = {L}"),
-                "anchor": f"t{t}-L{L}",
+                "anchor": f"t{t}-l{L}",
                 "operator": self.st.m(self.operator(t)),
                 "gamma": self.st.m("\\gamma(z) = " + _gamma(self.l, t)),
                 "name": self.st.text(d.get("name")) if d else None,
@@ -662,10 +666,11 @@ class _Builder:
             "spectral": spectral,
             "isolated": isolated,
             "theorems": self.theorems(contributions, isolated),
-            "check": self.st.code(f"prover check {'./' if file_stem(self.cert).startswith('-') else ''}"
-                                  f"{file_stem(self.cert)}.json"),
+            "check": self.st.code(f"prover check {file_stem(self.cert)}.json"),
             "stem": file_stem(self.cert),
-            "generator": self.st.text(", ".join(f"{k} {gen[k]}" for k in sorted(gen))) if gen else None,
+            # Only prover's own version: library versions stay in the JSON's generator field,
+            # so the rendered files do not change when a dependency is upgraded.
+            "generator": self.st.text(f"prover {gen['prover']}") if gen.get("prover") else None,
             "format": self.st.text(f"{self.cert.get('format', '?')} version {self.cert.get('version', '?')}"),
         }
 

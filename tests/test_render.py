@@ -1,0 +1,381 @@
+"""Tests of prover.render: the Markdown and LaTeX renderings of certificates.
+
+Certificates are produced by running the CLI in-process into pytest's
+tmp_path.  The LaTeX documents are compiled with a real pdflatex; without
+one those tests are skipped, unless PROVER_REQUIRE_PDFLATEX=1 makes that a
+failure.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import os
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from prover.cli import main
+from prover.render import render_latex, render_markdown
+from prover.render.expr import ExprError, expr_latex, name_latex, parse_expr, poly_latex, rule_latex
+from prover.render.texts import md_math, md_text, tex_math, tex_text
+
+ESCAPE_NAME = "a_b & c % d # $"
+
+
+# -- helpers -----------------------------------------------------------------
+
+
+def certify(out: Path, *args: str) -> dict:
+    """Run ``prover certify ARGS --out OUT`` in-process; return the certificate."""
+    out.mkdir(parents=True, exist_ok=True)
+    before = set(out.glob("*.json"))
+    assert main(["certify", *args, "--out", str(out)]) == 0
+    new = sorted(set(out.glob("*.json")) - before)
+    assert len(new) == 1, new
+    return json.loads(new[0].read_text(encoding="utf-8"))
+
+
+def pdflatex() -> str:
+    exe = shutil.which("pdflatex")
+    if exe is None:
+        if os.environ.get("PROVER_REQUIRE_PDFLATEX") == "1":
+            pytest.fail("pdflatex is not on PATH but PROVER_REQUIRE_PDFLATEX=1 requires it")
+        pytest.skip("pdflatex is not on PATH (Debian: apt-get install texlive-latex-base); "
+                    "set PROVER_REQUIRE_PDFLATEX=1 to make this a failure")
+    return exe
+
+
+def compile_tex(tex: str, where: Path, stem: str = "doc") -> Path:
+    """Compile ``tex`` with pdflatex (twice, for references); return the PDF."""
+    exe = pdflatex()
+    where.mkdir(parents=True, exist_ok=True)
+    src = where / f"{stem}.tex"
+    src.write_text(tex, encoding="ascii")  # the renderer promises pure ASCII
+    for _ in range(2):
+        proc = subprocess.run(
+            [exe, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", src.name],
+            cwd=where, stdin=subprocess.DEVNULL, capture_output=True, text=True, errors="replace", timeout=300,
+        )
+        if proc.returncode != 0:
+            log = (where / f"{stem}.log").read_text(errors="replace") if (where / f"{stem}.log").exists() else ""
+            pytest.fail(f"pdflatex failed (exit {proc.returncode}):\n{proc.stdout[-3000:]}\n{log[-3000:]}")
+    pdf = where / f"{stem}.pdf"
+    assert pdf.exists() and pdf.stat().st_size > 0
+    log = (where / f"{stem}.log").read_text(errors="replace")
+    assert "undefined references" not in log
+    return pdf
+
+
+def inline_math(md: str) -> list[str]:
+    """The bodies of all $...$ and $$...$$ spans outside code spans."""
+    text = re.sub(r"`+[^`]*`+", "", md)
+    text = text.replace("\\$", "")
+    return [a or b for a, b in re.findall(r"\$\$(.+?)\$\$|\$(.+?)\$", text)]
+
+
+# -- fixtures --------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def certs(tmp_path_factory) -> dict[str, dict]:
+    base = tmp_path_factory.mktemp("certs")
+    scheme = base / "escape.toml"
+    scheme.write_text(
+        'name = "a_b & c % d # $"\n'
+        'params = ["w"]\n'
+        'even = ["0","1","0","0"]\n'
+        'odd = ["-w","1/2+w","1/2+w","-w"]\n', encoding="utf-8")
+    return {
+        "fp": certify(base / "fp", "four-point", "--smoothness", "0", "--steps", "2"),
+        "escape": certify(base / "escape", str(scheme), "--smoothness", "0", "--steps", "2"),
+        "chaikin": certify(base / "chaikin", "chaikin", "--smoothness", "1", "--steps", "1"),
+        "empty": certify(base / "empty", "four-point", "--smoothness", "2", "--steps", "2"),
+        "range": certify(base / "range", "four-point", "--smoothness", "0", "--steps", "2",
+                         "--param-range", "-1/8,1/8"),
+        "max": certify(base / "max", "four-point", "--smoothness", "0", "--max-steps", "3"),
+        "c1": certify(base / "c1", "four-point", "--smoothness", "1", "--steps", "2"),
+    }
+
+
+ALL = ["fp", "escape", "chaikin", "empty", "range", "max", "c1"]
+
+
+# -- the four-point scheme, DGL88 (5.18) -------------------------------------------
+
+
+def test_markdown_four_point_closed_form_and_sections(certs):
+    md = render_markdown(certs["fp"])
+    assert md.startswith("# four-point: $C^{0}$, $L = 2$\n")
+    # the conclusion comes first and states DGL88 (5.18) in closed form
+    conclusion = md.split("## Conclusion", 1)[1].split("## Scheme", 1)[0]
+    assert "$$-\\frac{3}{8} \\lt w \\lt \\frac{-1 + \\sqrt{17}}{8}$$" in conclusion
+    assert "-0.37500000000000000" in conclusion and "0.39038820320220757" in conclusion
+    assert md.index("## Conclusion") < md.index("## Scheme") < md.index("## Conditions") \
+        < md.index("## Theorems used") < md.index("## Contributions") < md.index("## Evidence")
+    # the scheme and its rules
+    assert "$a = \\left(0,\\ 1,\\ 0,\\ 0\\right)$" in md
+    assert "\\left(\\frac{1}{2} + w\\right) f_{i+1}" in md
+    # the theorems
+    for thm in ("Theorem 3.4", "Theorem 3.2 / Corollary 3.4", "Corollary 3.3"):
+        assert thm in md
+    assert "Theorem 4.1" not in md  # l = 0
+    # binding rows: t = 1 is bound by row 1 at -3/8 (where N_1 = 1/4 - 2w)
+    assert "Binding rows of $-\\frac{3}{8} \\lt w \\lt \\frac{-1 + \\sqrt{13}}{8}$" in md
+    assert "$N_{1}(w) = \\frac{1}{4} - 2w$" in md
+    assert "**norm = 1 there**" in md
+    # t = 2's upper end (-1 + sqrt 17)/8 by row 0, N_0 = w + 4w^2 next to it
+    assert "$N_{0}(w) = w + 4w^{2}$" in md
+    # the evidence: a row's entries, its breakpoint table and its cell table
+    evidence = md.split("## Evidence", 1)[1]
+    assert "<details>" in evidence and "</details>" in evidence
+    assert "$\\frac{1}{4} + \\frac{1}{2}w - w^{2}$" in evidence
+    assert "| c0 | (-∞, -0.447822) | $-2$ | + − − + | &gt; 1 |" in evidence
+    assert "| b1 | $\\frac{1 - \\sqrt{21}}{8}$ | -0.44782196186948000 | = 1 |" in evidence
+    # spectral condition and isolated values
+    assert "$P(0)$ consists of: $-\\frac{1}{2} \\lt w \\lt \\frac{1}{2}$." in md
+    assert "| $w = \\frac{1}{16}$ | 0.0625 | 3 | 2 | $\\frac{1}{16}$ | inside | yes |" in md
+    assert "`prover check four-point-C0-L2.json`" in md
+
+
+def test_latex_four_point_content_and_compiles(certs, tmp_path):
+    tex = render_latex(certs["fp"])
+    assert "\\documentclass" in tex and tex.rstrip().endswith("\\end{document}")
+    assert "-\\frac{3}{8} < w < \\frac{-1 + \\sqrt{17}}{8}" in tex
+    assert "$\\Delta^{2}$four-point" in tex
+    assert "\\begin{longtable}" in tex
+    compile_tex(tex, tmp_path)
+
+
+@pytest.mark.parametrize("key", ALL)
+def test_deterministic(certs, key):
+    cert = certs[key]
+    assert render_markdown(cert) == render_markdown(copy.deepcopy(cert))
+    assert render_latex(cert) == render_latex(copy.deepcopy(cert))
+    # the renderer does not modify the certificate
+    snapshot = copy.deepcopy(cert)
+    render_markdown(cert), render_latex(cert)
+    assert cert == snapshot
+
+
+def test_cli_writes_the_renderings(tmp_path):
+    cert = certify(tmp_path, "four-point", "--smoothness", "0", "--steps", "2")
+    assert (tmp_path / "four-point-C0-L2.md").read_text(encoding="utf-8") == render_markdown(cert)
+    assert (tmp_path / "four-point-C0-L2.tex").read_text(encoding="utf-8") == render_latex(cert)
+
+
+@pytest.mark.parametrize("key", ALL)
+def test_latex_is_ascii(certs, key):
+    tex = render_latex(certs[key])
+    assert tex.isascii()
+    assert "[U+" not in tex  # every character of these certificates has an ASCII spelling
+
+
+@pytest.mark.parametrize("key", ALL)
+def test_markdown_math_is_github_safe(certs, key):
+    md = render_markdown(certs[key])
+    spans = inline_math(md)
+    assert spans
+    for body in spans:
+        assert not body.startswith(" ") and not body.endswith(" "), body
+        for bad in ("<", ">", "|", "\\{", "\\}", "\\\\", "\\,", "\\;", "\\!", "*", "&"):
+            assert bad not in body, (bad, body)
+    # every line of a table has the same number of unescaped |
+    for block in re.findall(r"((?:^\|.*\n)+)", md, re.M):
+        counts = {len(re.findall(r"(?<!\\)\|", line)) for line in block.splitlines()}
+        assert len(counts) == 1, block
+
+
+# -- escaping ----------------------------------------------------------------------------
+
+
+def test_escaping_markdown(certs):
+    md = render_markdown(certs["escape"])
+    assert md.startswith("# a\\_b &amp; c % d \\# \\$: $C^{0}$")
+    assert ESCAPE_NAME not in md
+    assert "`prover check a_b_c_d-C0-L2.json`" in md
+
+
+def test_escaping_latex_compiles(certs, tmp_path):
+    tex = render_latex(certs["escape"])
+    assert "a\\_b \\& c \\% d \\# \\$" in tex
+    assert ESCAPE_NAME not in tex
+    assert "$\\Delta$a\\_b \\& c \\% d \\# \\$" in tex  # the derived scheme's name
+    compile_tex(tex, tmp_path)
+
+
+def test_hostile_text_fields_compile(certs, tmp_path):
+    """Every special character and some Unicode in name, source and notes."""
+    cert = copy.deepcopy(certs["fp"])
+    nasty = "Δ²ω\\ {x} ~y^ <|> \"q\" é ß 中 `t` *s* [l](u) 50% #1 $2 &c_d\nnew"
+    cert["scheme"]["name"] = nasty
+    cert["scheme"]["source"] = "/tmp/dir with space/\\x_y%z#.toml"
+    cert["notes"] = [nasty, "(1+z)^3 | alpha"]
+    for d in cert["conditions"]["derived"]:
+        d["name"] = "Δ" + nasty
+    tex = render_latex(cert)
+    assert tex.isascii()
+    assert "$\\Delta^{2}\\omega$" in tex and "\\'{e}" in tex and "\\ss{}" in tex and "[U+4E2D]" in tex
+    compile_tex(tex, tmp_path)
+    md = render_markdown(cert)
+    assert "\\*s\\*" in md and "&lt;\\|&gt;" in md and "\\[l\\](u)" in md
+    assert nasty not in md and "\nnew" not in md
+
+
+# -- special cases ----------------------------------------------------------------------
+
+
+def test_parameter_free_scheme(certs, tmp_path):
+    cert = certs["chaikin"]
+    md = render_markdown(cert)
+    assert "**Proved: chaikin is $C^{1}$** (the scheme has no free parameter: the claim holds)." in md
+    assert "| holds |" in md
+    assert "$N_{0} = \\lvert \\frac{1}{2} \\rvert = \\frac{1}{2} \\lt 1$." in md
+    assert "Theorem 4.1" in md
+    assert "\\infty \\lt" not in md  # no interval is printed for a parameter-free scheme
+    tex = render_latex(cert)
+    assert "holds" in tex
+    compile_tex(tex, tmp_path)
+
+
+def test_parameter_free_not_proved(certs, tmp_path):
+    cert = copy.deepcopy(certs["chaikin"])
+    cert["claim"]["region"] = []
+    for e in cert["evidence"]:
+        if e["kind"] == "contractivity":
+            e["region"], e["binding"] = [], []
+    md = render_markdown(cert)
+    assert "**Not proved:** chaikin is not shown to be $C^{1}$" in md
+    assert "| not proved |" in md
+    compile_tex(render_latex(cert), tmp_path)
+
+
+def test_empty_region(certs, tmp_path):
+    cert = certs["empty"]
+    assert cert["claim"]["region"] == []
+    md = render_markdown(cert)
+    conclusion = md.split("## Conclusion", 1)[1].split("## Scheme", 1)[0]
+    assert "**Nothing proved:** the proved region is empty." in conclusion
+    assert "> **Note:** nothing proved:" in conclusion
+    assert "holds only at $w = \\frac{1}{16}$" in md
+    assert "No contribution: no applicable difference order $t$." in md
+    assert "| $w = \\frac{1}{16}$ | 0.0625 | 2 | 2 | $1$ | outside | no |" in md
+    tex = render_latex(cert)
+    assert "\\textbf{Nothing proved:}" in tex
+    compile_tex(tex, tmp_path)
+
+
+def test_param_range(certs, tmp_path):
+    cert = certs["range"]
+    md = render_markdown(cert)
+    assert "Within the parameter range $-\\frac{1}{8} \\lt w \\lt \\frac{1}{8}$:" in md
+    assert "$$-\\frac{1}{8} \\lt w \\lt \\frac{1}{8}$$" in md
+    assert "end of the parameter range." in md
+    # the outer cells end at the range, not at infinity
+    assert "| c0 | (-0.125, 0) |" in md and "∞" not in md.split("## Evidence", 1)[1]
+    compile_tex(render_latex(cert), tmp_path)
+
+
+def test_max_steps_and_numbers_without_closed_form(certs, tmp_path):
+    cert = certs["max"]
+    md = render_markdown(cert)
+    assert md.startswith("# four-point: $C^{0}$, $L \\le 3$")
+    # the upper end is a root of a cubic: named and defined after the conclusion
+    assert "$$\\frac{3 - \\sqrt{37}}{8} \\lt w \\lt \\rho_{1}$$" in md
+    assert "- $\\rho_{1}$: the real root of $4x^{3} + 4x^{2} - 1$ in $[0, 1]$, ≈ 0.41964337760708057" in md
+    for t in (1, 2):
+        for L in (1, 2, 3):
+            assert f"### Contribution $t = {t}$, $L = {L}$" in md
+    compile_tex(render_latex(cert), tmp_path)
+
+
+def test_smoothness_one(certs, tmp_path):
+    cert = certs["c1"]
+    md = render_markdown(cert)
+    assert "$$0 \\lt w \\lt \\frac{-1 + \\sqrt{5}}{8}$$" in md
+    assert "$\\Delta D S$ (ΔDfour-point)" in md
+    assert "$\\gamma(z) = 2 z^{2} \\alpha(z) / (1+z)^{2}$" in md
+    assert "Theorem 4.1" in md
+    compile_tex(render_latex(cert), tmp_path)
+
+
+def test_missing_optional_parts(certs):
+    """An older certificate without conditions.derived, notes or generator still renders."""
+    cert = copy.deepcopy(certs["fp"])
+    del cert["conditions"]["derived"]
+    del cert["generator"]
+    del cert["notes"]
+    md = render_markdown(cert)
+    assert "Its rules" not in md and "generated by" not in md
+    assert render_latex(cert).isascii()
+
+
+# -- the expression converter -------------------------------------------------------
+
+
+@pytest.mark.parametrize("text, latex", [
+    ("1/2 + w", "\\frac{1}{2} + w"),
+    ("-3/4*w^2", "-\\frac{3}{4}w^{2}"),
+    ("2*w", "2w"),
+    ("1/2 - 2*w", "\\frac{1}{2} - 2w"),
+    ("-w", "-w"),
+    ("0", "0"),
+    ("(1/2+w)^2", "\\left(\\frac{1}{2} + w\\right)^{2}"),
+    ("-2^2", "-2^{2}"),
+    ("(-2)^2", "\\left(-2\\right)^{2}"),
+    ("2^3^2", "2^{3^{2}}"),
+    ("2**3", "2^{3}"),
+    ("3*(w+1)", "3\\left(w + 1\\right)"),
+    ("w/2", "\\frac{w}{2}"),
+    ("w*2", "w \\cdot 2"),
+    ("-(w - 1)", "-\\left(w - 1\\right)"),
+    ("1 + -w", "1 - w"),
+    ("1 - -w", "1 + w"),
+    ("w^-1", "w^{-1}"),
+    ("0.25*w", "0.25w"),
+    ("1e-3", "1 \\times 10^{-3}"),
+    ("1/2 + b - 3*a*b^2", "\\frac{1}{2} + b - 3a b^{2}"),
+    ("omega*w", "\\omega w"),
+    ("2*omega^2", "2\\omega^{2}"),
+])
+def test_expr_latex(text, latex):
+    assert expr_latex(text) == latex
+
+
+@pytest.mark.parametrize("text", ["", "1 +", "(w", "w)", "__import__('os')", "w; 1", "f(w)", "w % 2", "1 2"])
+def test_expr_rejects(text):
+    with pytest.raises(ExprError):
+        parse_expr(text)
+
+
+def test_names():
+    assert name_latex("w") == "w"
+    assert name_latex("omega") == "\\omega"
+    assert name_latex("ω") == "\\omega"
+    assert name_latex("w_1") == "w_{1}"
+    assert name_latex("theta2") == "\\theta_{2}"
+    assert name_latex("foo") == "\\mathrm{foo}"
+
+
+def test_poly_and_rules():
+    assert poly_latex(["1/4", "1/2", "-1"], "w") == "\\frac{1}{4} + \\frac{1}{2}w - w^{2}"
+    assert poly_latex([], "w") == "0"
+    assert poly_latex(["0", "-1"], "w") == "-w"
+    assert poly_latex(["-1", "0", "4", "4"], "x", descending=True) == "4x^{3} + 4x^{2} - 1"
+    assert rule_latex(["0", "1", "0", "0"]) == "f_{i+1}"
+    assert rule_latex(["-w", "1/2 + w"]) == "-w f_{i} + \\left(\\frac{1}{2} + w\\right) f_{i+1}"
+    assert rule_latex(["0", "0"]) == "0"
+    assert rule_latex(["2*w", "bad)"], fallback=lambda s: "?" + s) == "2w f_{i} + ?bad) f_{i+1}"
+
+
+def test_escapers():
+    assert tex_text(ESCAPE_NAME) == "a\\_b \\& c \\% d \\# \\$"
+    assert tex_text("Δ²four-point") == "$\\Delta^{2}$four-point"
+    assert tex_text("ΔD²x") == "$\\Delta$D$^{2}$x"
+    assert tex_text("\\{}~^") == "\\textbackslash{}\\{\\}\\textasciitilde{}\\textasciicircum{}"
+    assert tex_math("x ≈ ω²").isascii()
+    assert md_text(ESCAPE_NAME) == "a\\_b &amp; c % d \\# \\$"
+    assert md_math("a < b | c") == "a \\lt b \\vert c"
