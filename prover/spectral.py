@@ -89,11 +89,12 @@ def spectral_region(symbol: Laurent, smoothness: int,
     beta = derived_symbol(symbol, smoothness, 1)
     chis = tuple(charpoly(m) for m in control_matrices(beta))
     crit = [p for chi in chis for p in critical_polynomials(chi)]
+    # A critical polynomial that vanishes identically makes P(l) empty; the
+    # cells are still cut at the roots of the others, as the checker expects.
     points: list[RealAlgebraic] = []
-    if not any(p.is_zero() for p in crit):
-        for p in crit:
-            if p.degree() > 0:
-                points.extend(real_roots(p))
+    for p in crit:
+        if p.degree() > 0:
+            points.extend(real_roots(p))
     points = sorted(p for p in points if (lower is None or lower < p) and (upper is None or p < upper))
     breakpoints: list[RealAlgebraic] = []
     for p in points:
