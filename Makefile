@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test install clean
+.PHONY: demo test install artifacts clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -22,6 +22,11 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
+
+# Regenerate every committed artifact (certificates/, reports/); CI checks they are current.
+artifacts: $(STAMP)
+	$(BIN)/prover certify four-point --smoothness 0 --steps 2 --out certificates/demo > /dev/null
+	$(BIN)/prover reproduce dgl88 --out .
 
 clean:
 	rm -rf $(VENV) build *.egg-info

@@ -12,6 +12,8 @@ Regions:      :func:`contractivity_region` (DGL Theorem 3.4),
               :func:`spectral_region` (DGL Corollary 3.3),
               :func:`analyse_smoothness` (the certified C^l region)
 Certificates: :func:`build_certificate`, :func:`dumps`, :func:`check_certificate`
+DGL matrices: :func:`paper_matrices` (A, A_0, A_1, E_M, C, C_0, C_1 of DGL (2.9)–(3.24))
+Limits:       :func:`limit_stencil` (exact limit / derivative weights, DGL Theorem 3.3, Remark 4.3)
 Errors:       :class:`ProverError`, :class:`InputError`, :class:`SchemeError`, :class:`CheckFailure`
 """
 
@@ -27,6 +29,8 @@ from .spectral import spectral_region  # noqa: E402
 from .smoothness import analyse_smoothness  # noqa: E402
 from .spec import SchemeSpec, load_scheme, parse_expression  # noqa: E402
 from .certificate import build_certificate, dumps  # noqa: E402
+from .matrices import PaperMatrices, paper_matrices  # noqa: E402
+from .limits import LimitStencil, RatFunc, limit_stencil  # noqa: E402
 
 
 def check_certificate(cert):
@@ -43,4 +47,5 @@ __all__ = [
     "contractivity_region", "spectral_region", "analyse_smoothness",
     "SchemeSpec", "load_scheme", "parse_expression",
     "build_certificate", "dumps", "check_certificate",
+    "PaperMatrices", "paper_matrices", "LimitStencil", "RatFunc", "limit_stencil",
 ]

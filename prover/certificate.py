@@ -18,7 +18,8 @@ from .contract import RowAnalysis
 from .derive import derived_scheme
 from .region import Interval
 from .scheme import poly_str
-from .smoothness import SmoothnessAnalysis
+from .lineset import Piece
+from .smoothness import NECESSARY, Refuted, SmoothnessAnalysis
 from .spec import SchemeSpec
 
 FORMAT = "prover-certificate"
@@ -49,6 +50,19 @@ def endpoint_json(x: RealAlgebraic | None):
 
 def region_json(region: list[Interval]) -> list[dict]:
     return [{"lower": endpoint_json(iv.lower), "upper": endpoint_json(iv.upper)} for iv in region]
+
+
+def piece_json(p: Piece) -> dict:
+    return {"lower": endpoint_json(p.lower), "upper": endpoint_json(p.upper),
+            "lower_closed": p.lower_closed, "upper_closed": p.upper_closed}
+
+
+def refuted_json(r: Refuted, l: int) -> dict:
+    statement, theorem = NECESSARY[r.condition]
+    out = piece_json(r.piece)
+    out.update({"condition": r.condition, "statement": statement.replace("{l+1}", str(l + 1)).replace(
+        "^l", f"^{l}").replace("D^l", f"D^{l}"), "theorem": theorem})
+    return out
 
 
 def _row_json(ra: RowAnalysis) -> dict:
@@ -105,6 +119,8 @@ def build_certificate(spec: SchemeSpec, analysis: SmoothnessAnalysis) -> dict:
             "breakpoints": [algebraic_json(b) for b in a.spectral.breakpoints],
             "cells": [{"sample": q_str(c.sample), "inside": c.inside} for c in a.spectral.cells],
         })
+    for sp in a.spectral_points:
+        evidence.append({"kind": "spectral-point", "value": algebraic_json(sp.value), "inside": sp.inside})
     for iv in a.isolated:
         evidence.append({
             "kind": "isolated", "value": algebraic_json(iv.value), "t": iv.t, "steps": iv.steps,
@@ -124,7 +140,10 @@ def build_certificate(spec: SchemeSpec, analysis: SmoothnessAnalysis) -> dict:
         "diff": a.diff,
         "param_range": None if a.param_range is None else [q_str(x) for x in a.param_range],
         "region": region_json(a.region),
+        "proved": region_json(a.region),
         "points": [algebraic_json(p) for p in a.points],
+        "refuted": [refuted_json(r, a.smoothness) for r in a.refuted],
+        "undecided": [piece_json(p) for p in a.undecided],
     }
     notes = []
     for v in a.unsupported:

@@ -95,6 +95,30 @@ def build_parser() -> argparse.ArgumentParser:
                       help="substitute a parameter (repeatable), e.g. --set a=1/2+b or --set w=1/16")
     show.add_argument("--smoothness", type=_nonneg_int("--smoothness"), default=0, metavar="K",
                       help="also show D^K S and ΔD^K S (default 0)")
+    show.add_argument("--matrices", action="store_true",
+                      help="also print DGL88's matrices A (2.9), A_0, A_1 (2.11), E_M, E_M^-1 (3.13), "
+                           "C (3.12), C_0, C_1 (3.24) with factored characteristic polynomials")
+
+    integ = sub.add_parser("integrate", help="the integrated scheme ∫S with D(∫S) = S (DGL88 (4.25))",
+                           description="Print the integrated scheme of DGL88 Remark 4.5, (4.25): the symbol "
+                                       "(1+z) α(z) / (2z), whose divided-difference scheme is S again.")
+    integ.add_argument("scheme", help=SCHEME_HELP)
+    integ.add_argument("--set", action="append", default=[], metavar="NAME=EXPR",
+                       help="substitute a parameter (repeatable)")
+    integ.add_argument("--json", action="store_true",
+                       help='print one object {"name", "params", "even", "odd"} (a scheme-file table)')
+
+    lim = sub.add_parser("limit", help="exact limit (or derivative) weights at a vertex (DGL88 Theorem 3.3)",
+                         description="The left eigenvector y of A_0 (yᵀA_0 = yᵀ, yᵀe = 1) that gives the limit "
+                                     "f(i/2^k) = yᵀ f_i,k (DGL88 Theorem 3.3), or for --derivative K that of "
+                                     "D^K S (Remark 4.3), and the same value as weights on the control points "
+                                     "around a vertex, exact in the parameter.")
+    lim.add_argument("scheme", help=SCHEME_HELP)
+    lim.add_argument("--set", action="append", default=[], metavar="NAME=EXPR",
+                     help="substitute a parameter (repeatable), e.g. --set w=1/16")
+    lim.add_argument("--derivative", type=_nonneg_int("--derivative"), default=0, metavar="K",
+                     help="the order K of the derivative (default 0: the limit value)")
+    lim.add_argument("--json", action="store_true", help="print one JSON object instead of text")
 
     cert = sub.add_parser("certify", help="prove the C^K region and write a certificate",
                           description="Prove exactly where the scheme is C^K by the L-step norm criterion and "
@@ -121,6 +145,14 @@ def build_parser() -> argparse.ArgumentParser:
                                      "2 unreadable input.")
     chk.add_argument("certificate", nargs="+", help="certificate JSON file(s)")
     chk.add_argument("--quiet", action="store_true", help="print only the verdict")
+
+    rep = sub.add_parser("reproduce", help="reproduce a paper's published claims (certificates + report)",
+                         description="Run every command of the paper's published-claims registry, write the "
+                                     "certificates under OUT/certificates/PAPER/ and the side-by-side report "
+                                     "OUT/reports/PAPER.md (.tex, figures). Exit 1 if a result differs from "
+                                     "the registry.")
+    rep.add_argument("paper", choices=["dgl88"], help="the paper: dgl88 (Dyn, Gregory & Levin 1988)")
+    rep.add_argument("--out", default=".", metavar="DIR", help="root for certificates/ and reports/ (default .)")
     return p
 
 
@@ -149,10 +181,16 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "show":
             return cmd_show(args)
+        if args.command == "integrate":
+            return cmd_integrate(args)
+        if args.command == "limit":
+            return cmd_limit(args)
         if args.command == "certify":
             return cmd_certify(args)
         if args.command == "check":
             return cmd_check(args)
+        if args.command == "reproduce":
+            return cmd_reproduce(args)
     except ProverError as e:
         msg = " ".join(str(e).split("\n"))
         print(f"prover: error: {msg}", file=sys.stderr)
@@ -167,7 +205,45 @@ def cmd_show(args) -> int:
     from .spec import load_scheme
     from .show import show_text
     spec = load_scheme(args.scheme, args.set)
-    sys.stdout.write(show_text(spec, args.smoothness))
+    sys.stdout.write(show_text(spec, args.smoothness, matrices=args.matrices))
+    return 0
+
+
+def cmd_integrate(args) -> int:
+    from .derive import derived_scheme, integrated_symbol
+    from .scheme import Scheme, poly_str
+    from .show import rules_text, symbol_text
+    from .spec import load_scheme
+
+    s = load_scheme(args.scheme, args.set).scheme
+    integ = Scheme(f"integrated-{s.name}", s.param, integrated_symbol(s.symbol))
+    back = derived_scheme(integ, 1, 0)
+    if back.symbol != s.symbol:  # pragma: no cover - (4.25) inverts (4.23) identically
+        raise ProverError(f"internal error: D(∫{s.name}) != {s.name}")
+    even, odd = integ.rules()
+    if args.json:
+        out = {"name": integ.name, "params": [s.param] if s.param else [],
+               "even": [poly_str(c, s.param) for c in even], "odd": [poly_str(c, s.param) for c in odd]}
+        sys.stdout.write(json.dumps(out, ensure_ascii=False) + "\n")
+        return 0
+    lines = [f"{integ.name}: the integrated scheme ∫S of {s.name} (DGL88 Remark 4.5, (4.25))",
+             "  symbol (1+z) α(z) / (2z), normalised (b_0 != 0)"]
+    lines += ["  " + line for line in rules_text(integ)]
+    lines.append(f"  symbol = {symbol_text(integ.symbol, s.param)}")
+    lines.append(f"  D(∫S) = S: the divided-difference scheme 2z β(z)/(1+z) of ∫S is {s.name} again (checked exactly)")
+    sys.stdout.write("\n".join(lines) + "\n")
+    return 0
+
+
+def cmd_limit(args) -> int:
+    from .limits import limit_json, limit_stencil, limit_text
+    from .spec import load_scheme
+
+    stencil = limit_stencil(load_scheme(args.scheme, args.set).scheme, args.derivative)
+    if args.json:
+        sys.stdout.write(json.dumps(limit_json(stencil), indent=1, ensure_ascii=False) + "\n")
+    else:
+        sys.stdout.write(limit_text(stencil))
     return 0
 
 
@@ -185,7 +261,24 @@ def region_text(region, param: str | None) -> str:
     return " ∪ ".join(interval_text(iv, param) for iv in region)
 
 
-def cmd_certify(args) -> int:
+def piece_text(piece, param: str | None) -> str:
+    if param is None:
+        return "the scheme"
+    if piece.lower is None and piece.upper is None:
+        return f"every {param}"
+    if piece.lower is not None and piece.upper is not None and piece.lower == piece.upper:
+        return f"{param} = {algebraic_text(piece.lower)}"
+    lo = "(-inf" if piece.lower is None else ("[" if piece.lower_closed else "(") + algebraic_text(piece.lower)
+    hi = "inf)" if piece.upper is None else algebraic_text(piece.upper) + ("]" if piece.upper_closed else ")")
+    return f"{param} in {lo}, {hi}"
+
+
+def pieces_text(pieces, param: str | None) -> str:
+    return " ∪ ".join(piece_text(p, param) for p in pieces)
+
+
+def run_certify(args):
+    """Analyse, build and write a certificate; returns ``(spec, analysis, cert, json_path)``."""
     from .certificate import build_certificate, dumps
     from .render import render_latex, render_markdown
     from .render.model import file_stem
@@ -212,14 +305,21 @@ def cmd_certify(args) -> int:
                 f.write(text)
     except OSError as e:
         raise InputError(f"cannot write the certificate into {out_dir!r}: {e.strerror}")
-    path = stem + ".json"
+    return spec, analysis, cert, stem + ".json"
+
+
+def cmd_certify(args) -> int:
+    spec, analysis, cert, path = run_certify(args)
     if args.json:
         out = {
             "scheme": cert["scheme"]["name"],
             "param": spec.scheme.param,
             "smoothness": args.smoothness,
             "region": cert["claim"]["region"],
+            "proved": cert["claim"]["proved"],
             "points": cert["claim"]["points"],
+            "refuted": cert["claim"]["refuted"],
+            "undecided": cert["claim"]["undecided"],
             "contributions": [{"t": e["t"], "steps": e["steps"], "region": e["region"]}
                               for e in cert["evidence"] if e["kind"] == "contractivity"],
             "notes": cert["notes"],
@@ -232,20 +332,35 @@ def cmd_certify(args) -> int:
 
 
 def certify_text(spec, analysis, path: str) -> str:
+    from .lineset import LineSet
+    from .smoothness import NECESSARY
+
     a = analysis
     p = spec.scheme.param
     steps = f"L <= {max(a.steps_used)}" if a.max_steps else f"L = {a.steps_used[0]}"
     lines = [f"{spec.scheme.name}: C^{a.smoothness} by the L-step norm criterion (DGL88 Theorem 3.4), {steps}"]
     if a.param_range is not None:
         lines.append(f"  within {a.param_range[0]} < {p} < {a.param_range[1]}")
-    lines.append(f"  proved: {region_text(a.region, p)}")
-    for iv in a.region:
-        if p is not None:
+    if p is None:
+        verdict = ("proved" if a.region else
+                   f"refuted ({a.refuted[0].condition} fails, {NECESSARY[a.refuted[0].condition][1]})" if a.refuted
+                   else "undecided")
+        lines.append(f"  verdict: {verdict}")
+    else:
+        lines.append(f"  proved: {region_text(a.region, p)}")
+        for iv in a.region:
             lo = "-inf" if iv.lower is None else iv.lower.decimal(17)
             hi = "inf" if iv.upper is None else iv.upper.decimal(17)
             lines.append(f"          ≈ ({lo}, {hi})")
-    for v in a.points:
-        lines.append(f"  proved at the isolated value {p} = {algebraic_text(v)}")
+        for v in a.points:
+            lines.append(f"  proved at the isolated value {p} = {algebraic_text(v)}")
+        merged = LineSet.empty()
+        for r in a.refuted:
+            merged = merged.union(LineSet.from_piece(r.piece))
+        lines.append(f"  refuted: {pieces_text(merged.pieces(), p) if a.refuted else 'nowhere'}")
+        for r in a.refuted:
+            lines.append(f"    {piece_text(r.piece, p)}: {r.condition} fails ({NECESSARY[r.condition][1]})")
+        lines.append(f"  undecided: {pieces_text(a.undecided, p) if a.undecided else 'nowhere'}")
     lines.append("  contributions:")
     for c in a.contributions:
         lines.append(f"    t = {c.t}, L = {c.steps}: {region_text(c.region, p)}")
@@ -263,6 +378,18 @@ def certify_text(spec, analysis, path: str) -> str:
                      "which is not analysed yet")
     lines.append(f"  certificate: {path} (+ .md, .tex)")
     return "\n".join(lines) + "\n"
+
+
+def cmd_reproduce(args) -> int:
+    from .reproduce import reproduce
+
+    results = reproduce(args.paper, args.out)
+    bad = 0
+    for r in results:
+        print(f"{r.id:4} {r.status:24} {r.where}")
+        bad += r.status == "REGRESSION"
+    print(f"report: {os.path.join(args.out, 'reports', args.paper + '.md')} (+ .tex)")
+    return 1 if bad else 0
 
 
 def cmd_check(args) -> int:

@@ -183,10 +183,12 @@ def row_norm_at(row: Row, value: fmpq) -> fmpq:
 
 def generator_matrix(symbol: Laurent) -> list[list[fmpq_poly]]:
     """DGL (2.9): ``A[2i][i+j] = a_j``, ``A[2i+1][i+j] = b_j`` of order
-    ``M = 2m+2`` (``a_m`` not identically 0) or ``2m+1``."""
+    ``M = 2m+2`` (``a_m`` not identically 0) or ``2m+1``, and at least 2 (DGL
+    assume m > 0; for m = 0 the window holds one control point)."""
     a, b = rules_of(symbol)
     m = len(a) - 1
     size = 2 * m + 2 if not a[m].is_zero() else 2 * m + 1
+    size = max(size, 2)  # m = 0 (a one-point rule): a window of one control point
     A = [[ZERO] * size for _ in range(size)]
     for i in range(size):
         coeffs = a if i % 2 == 0 else b

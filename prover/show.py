@@ -50,7 +50,54 @@ def matrix_text(m: list[list[fmpq_poly]], param: str | None) -> list[str]:
     return ["[ " + "  ".join(c.rjust(width) for c in row) + " ]" for row in cells]
 
 
-def show_text(spec: SchemeSpec, smoothness: int = 0) -> str:
+def charpoly_text(m: list[list[fmpq_poly]], param: str | None) -> str:
+    """The factored ``det(λI - m)``."""
+    return str(_sympy_poly(charpoly(m), param)).replace('**', '^')
+
+
+def matrices_text(s: Scheme) -> list[str]:
+    """The matrices of DGL88 §2–§3 (``show --matrices``), see :mod:`prover.matrices`."""
+    from .matrices import (corollary_3_1_holds, last_mask_coefficient, paper_matrices,
+                           proposition_2_2_holds)
+
+    p = s.param
+    pm = paper_matrices(s)
+    a, _ = s.rules()
+    n1 = pm.M - 3
+    why = (f"a_{s.m} = 0, n_1 = 2m - 2 = {n1}" if a[-1].is_zero() else f"a_{s.m} != 0, n_1 = 2m - 1 = {n1}")
+    out = [f"  DGL88 matrices: m = {s.m}, {why}, M = n_1 + 3 = {pm.M}; "
+           f"window f_{{i,k}} = [f_i .. f_{{i+{pm.M - 2}}}] (2.8)"]
+
+    def block(title, m, chi=None):
+        out.append(f"  {title}:")
+        out.extend("    " + line for line in matrix_text(m, p))
+        if chi:
+            out.append(f"    det(λI - {chi}) = {charpoly_text(m, p)}")
+
+    block("generator matrix A (2.9)", pm.A)
+    block("A_0 = A[1..M-1; 1..M-1] (2.11)", pm.A0, "A_0")
+    block("A_1 = A[2..M; 1..M-1] (2.11)", pm.A1, "A_1")
+    lam = poly_str(last_mask_coefficient(s.symbol), p)
+    ok = "holds" if proposition_2_2_holds(pm, s.symbol) else "FAILS"
+    b0 = poly_str(s.rules()[1][0], p)
+    out.append(f"    (2.19): det(λI - A_1)·(λ - ({lam})) = det(λI - A_0)·(λ - ({b0})) {ok}: "
+               f"A_1 has A_0's eigenvalues with λ_M-1 = {lam} (the last mask coefficient) replaced by b_0")
+    block(f"E_{pm.M} (3.13)", pm.E)
+    block(f"E_{pm.M}^-1 (3.13)", pm.E_inv)
+    block(f"E_{pm.M} A E_{pm.M}^-1", pm.EAE)
+    if pm.C is None:
+        out.append(f"    {pm.reason}")
+        return out
+    out.append(f"    last column = e^({pm.M}) (3.18): the scheme is consistent")
+    block("C = (E_M A E_M^-1)[1..M-1; 1..M-1] (3.12), the generator matrix of ΔS (Proposition 3.2)", pm.C)
+    block("C_0 = C[1..M-2; 1..M-2] (3.24)", pm.C0, "C_0")
+    block("C_1 = C[2..M-1; 1..M-2] (3.24)", pm.C1, "C_1")
+    ok = "holds" if corollary_3_1_holds(pm) else "FAILS"
+    out.append(f"    (3.28): det(λI - A_i) = (λ - 1)·det(λI - C_i), i = 0, 1, {ok}: λ(C_i) = λ(A_i) \\ {{1}}")
+    return out
+
+
+def show_text(spec: SchemeSpec, smoothness: int = 0, matrices: bool = False) -> str:
     s = spec.scheme
     p = s.param
     out = [f"scheme {s.name} ({spec.source})"]
@@ -81,4 +128,6 @@ def show_text(spec: SchemeSpec, smoothness: int = 0) -> str:
             out.append(f"    det(λI - C_{e}) = {str(_sympy_poly(charpoly(m), p)).replace('**', '^')}")
     else:
         out.append(f"  ΔD^{l}S does not exist identically ((1+z)^{l + 1} does not divide α)")
+    if matrices:
+        out += matrices_text(s)
     return "\n".join(out) + "\n"

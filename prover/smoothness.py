@@ -23,6 +23,7 @@ from .contract import Contractivity, contractivity_region
 from .derive import (Condition, consistency, derived_symbol, charpoly, control_matrices,
                      one_plus_z_multiplicity, row_norm_at, smoothness_conditions, step_rows)
 from .errors import InputError
+from .lineset import LineSet, Piece
 from .region import Interval, contains, intersect, union
 from .scheme import Scheme
 from .spectral import Spectral, all_roots_in_unit_disk, spectral_region
@@ -52,6 +53,32 @@ class IsolatedValue:
 
 
 @dataclass
+class SpectralPoint:
+    """At a rational value where ``ΔDˡS`` exists only there: is ρ(C_0), ρ(C_1) < 1?"""
+
+    value: RealAlgebraic
+    inside: bool
+
+
+@dataclass
+class Refuted:
+    """A piece of the line where a necessary condition for ``Cˡ`` fails."""
+
+    piece: Piece
+    condition: str  # "consistency", "sum-rules" or "spectral"
+
+
+NECESSARY = {
+    "consistency": ("alpha(1) = 2", "DGL88 Proposition 2.3, (2.21)"),
+    "sum-rules": ("(1+z)^{l+1} divides alpha(z), i.e. D^l S is consistent",
+                  "DGL88 (2.21), Proposition 4.1, (4.18), Remark 4.4, (4.22)"),
+    "spectral": ("rho(C_0) < 1 and rho(C_1) < 1 for the control-point matrices of ΔD^l S, i.e. "
+                 "A_0, A_1 have eigenvalues 1, 1/2, ..., 1/2^l and all others of modulus < 1/2^l",
+                 "DGL88 Corollary 3.3, Remarks 3.2, 4.2, 4.4"),
+}
+
+
+@dataclass
 class SmoothnessAnalysis:
     scheme: Scheme
     smoothness: int
@@ -68,6 +95,9 @@ class SmoothnessAnalysis:
     unsupported: list[RealAlgebraic]
     region: list[Interval]
     points: list[RealAlgebraic] = field(default_factory=list)
+    spectral_points: list[SpectralPoint] = field(default_factory=list)
+    refuted: list[Refuted] = field(default_factory=list)
+    undecided: list[Piece] = field(default_factory=list)
 
     def reason_if_empty(self) -> str | None:
         """Why nothing was proved, or None if something was."""
@@ -105,8 +135,9 @@ def analyse_smoothness(scheme: Scheme, smoothness: int, steps: int, *, max_steps
     t_ident = mult - l if cons.status == "identically" else 0
     applicable = [t for t in range(1, max(t_ident, 0) + 1) if diff is None or t == diff]
 
+    # P(l) is needed for t >= 2 and, as a necessary condition, wherever ΔDˡS exists.
     spectral = None
-    if any(t >= 2 for t in applicable):
+    if conds.status == "identically":
         spectral = spectral_region(scheme.symbol, l, lower, upper)
     contributions = []
     for t in applicable:
@@ -123,8 +154,78 @@ def analyse_smoothness(scheme: Scheme, smoothness: int, steps: int, *, max_steps
         if iv.proved and not contains(region, iv.value) and not any(p == iv.value for p in points):
             points.append(iv.value)
     points.sort()
+    spectral_points = _spectral_points(scheme, l, conds, lower, upper)
+    refuted, undecided = _two_sided(cons, conds, spectral, spectral_points, region, points, lower, upper)
     return SmoothnessAnalysis(scheme, l, steps_used, max_steps, diff, param_range, cons, conds,
-                              applicable, contributions, spectral, isolated, unsupported, region, points)
+                              applicable, contributions, spectral, isolated, unsupported, region, points,
+                              spectral_points, refuted, undecided)
+
+
+def _zero_set(c: Condition) -> LineSet:
+    if c.status == "identically":
+        return LineSet.line()
+    return LineSet.finite(c.values) if c.status == "at" else LineSet.empty()
+
+
+def _inside(v: RealAlgebraic, lower, upper) -> bool:
+    return (lower is None or lower < v) and (upper is None or v < upper)
+
+
+def _spectral_points(scheme: Scheme, l: int, conds: Condition, lower, upper) -> list[SpectralPoint]:
+    """Where ΔDˡS exists only at rational values: decide ρ < 1 there exactly."""
+    if conds.status != "at":
+        return []
+    out = []
+    for v in conds.values:
+        if v.is_rational() and _inside(v, lower, upper):
+            q = v.rational()
+            at_v = Scheme(scheme.name, None, scheme.symbol.map_coeffs(lambda c: fmpq_poly([c(q)])))
+            chis = [charpoly(m) for m in control_matrices(derived_symbol(at_v.symbol, l, 1))]
+            out.append(SpectralPoint(v, all(all_roots_in_unit_disk(fmpq_poly([c[0] for c in chi]))
+                                            for chi in chis)))
+    return out
+
+
+def _two_sided(cons, conds, spectral, spectral_points, region, points, lower, upper):
+    """Refuted pieces (with the failing necessary condition) and undecided pieces.
+
+    Necessary for ``Dˡ S`` to converge (hence for Cˡ in DGL's analysis): α(1) = 2,
+    ``(1+z)^{l+1} | α`` and ρ(C_i) < 1 for ``ΔDˡS``.  Each point is charged to
+    the first condition that fails there, in that order.
+    """
+    universe = LineSet.open_interval(lower, upper)
+    cons_ok = _zero_set(cons)
+    sums_ok = _zero_set(conds)
+    failing = {
+        "consistency": universe.minus(cons_ok),
+        "sum-rules": universe.intersect(cons_ok).minus(sums_ok),
+    }
+    if spectral is not None:
+        failing["spectral"] = universe.minus(LineSet.from_region(spectral.region))
+    else:
+        failing["spectral"] = LineSet.finite([sp.value for sp in spectral_points if not sp.inside])
+    refuted = []
+    taken = LineSet.empty()
+    for name in ("consistency", "sum-rules", "spectral"):
+        own = failing[name].minus(taken)
+        taken = taken.union(own)
+        refuted += [Refuted(p, name) for p in own.pieces()]
+    refuted.sort(key=lambda r: _PieceKey(r.piece))
+    proved = LineSet.from_region(region).union(LineSet.finite(points))
+    undecided = universe.minus(proved).minus(taken).pieces()
+    return refuted, undecided
+
+
+class _PieceKey:
+    def __init__(self, p: Piece):
+        self.p = p
+
+    def __lt__(self, other: "_PieceKey") -> bool:
+        a, b = self.p, other.p
+        if a.lower is None or b.lower is None:
+            return a.lower is None and b.lower is not None
+        c = a.lower.compare(b.lower)
+        return c < 0 or (c == 0 and a.lower_closed and not b.lower_closed)
 
 
 def _isolated_values(scheme: Scheme, l: int, t_ident: int, diff, steps_used, lower, upper):

@@ -28,4 +28,46 @@ def test_demo_certificate_is_current(tmp_path, capsys):
 
 @pytest.mark.parametrize("path", COMMITTED, ids=[str(p.relative_to(ROOT)) for p in COMMITTED])
 def test_committed_certificates_check(path):
-    assert check_file(path)[-1].startswith("claim C^")
+    assert any(line.startswith("claim C^") for line in check_file(path))
+
+
+def _same_tree(new_root: pathlib.Path, old_root: pathlib.Path, rel: str):
+    """Every file under new_root/rel equals the committed one (JSON up to `generator`)."""
+    new_files = sorted(p.relative_to(new_root) for p in (new_root / rel).rglob("*") if p.is_file())
+    old_files = sorted(p.relative_to(old_root) for p in (old_root / rel).rglob("*") if p.is_file())
+    assert new_files == old_files, "run `make artifacts` and commit: the set of files differs"
+    for f in new_files:
+        a, b = (new_root / f).read_bytes(), (old_root / f).read_bytes()
+        if f.suffix == ".json":
+            ja, jb = json.loads(a), json.loads(b)
+            ja.pop("generator", None), jb.pop("generator", None)
+            assert ja == jb, f"{f} is stale: run `make artifacts`"
+        else:
+            assert a == b, f"{f} is stale: run `make artifacts`"
+
+
+def test_dgl88_reproduction_is_current(tmp_path):
+    # `prover reproduce dgl88` regenerates certificates/dgl88/ and reports/dgl88.* exactly
+    from prover.reproduce import reproduce
+
+    results = reproduce("dgl88", str(tmp_path))
+    assert all(r.status != "REGRESSION" for r in results)
+    _same_tree(tmp_path, ROOT, "certificates/dgl88")
+    for name in ("dgl88.md", "dgl88.tex", "dgl88-four-point-norms.png"):
+        assert (tmp_path / "reports" / name).read_bytes() == (ROOT / "reports" / name).read_bytes(), name
+
+
+def test_dgl88_report_compiles(tmp_path):
+    import os
+    import shutil
+    import subprocess
+
+    if shutil.which("pdflatex") is None:
+        if os.environ.get("PROVER_REQUIRE_PDFLATEX") == "1":
+            pytest.fail("pdflatex is required (PROVER_REQUIRE_PDFLATEX=1) but not installed")
+        pytest.skip("pdflatex is not installed (Debian: texlive-latex-base)")
+    for name in ("dgl88.tex", "dgl88-four-point-norms.png"):
+        shutil.copy(ROOT / "reports" / name, tmp_path / name)
+    p = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "dgl88.tex"],
+                       cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stdout[-2000:]

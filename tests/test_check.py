@@ -39,7 +39,7 @@ def certificate(name, sets, l, L, kw):
 @pytest.mark.parametrize("name,sets,l,L,kw", CASES)
 def test_generated_certificates_are_accepted(name, sets, l, L, kw):
     lines = check_certificate(json.loads(dumps(certificate(name, sets, l, L, kw))))
-    assert lines[-1].startswith(f"claim C^{l}")
+    assert any(line.startswith(f"claim C^{l}") for line in lines)
 
 
 @pytest.fixture(scope="module")
@@ -105,6 +105,17 @@ CORRUPTIONS = {
     "extra point": (lambda c: c["claim"]["points"].append(E([-1, 16], "1/16", "1/16", "0.062500000000000000")),
                     "points"),
     "wrong format": (lambda c: c.update(version=2), "version"),
+    # the two-sided answer
+    "refuted piece dropped": (lambda c: c["claim"]["refuted"].pop(), "tile"),
+    "refuted piece widened": (lambda c: c["claim"]["refuted"][0].update(
+        upper=E([1, 4], "-1/4", "-1/4", "-0.25000000000000000")), ""),
+    "refuted reason wrong": (lambda c: c["claim"]["refuted"][0].update(condition="consistency"), "consistency"),
+    "refuted end opened": (lambda c: c["claim"]["refuted"][0].update(upper_closed=False), "tile"),
+    "undecided piece dropped": (lambda c: c["claim"]["undecided"].pop(0), "tile"),
+    "undecided covers a refuted point": (lambda c: (c["claim"]["undecided"][0].update(lower_closed=True),
+                                                    c["claim"]["refuted"][0].update(upper_closed=False)),
+                                         "necessary condition fails"),
+    "proved differs from region": (lambda c: c["claim"].update(proved=[]), "claim proved"),
 }
 
 
@@ -116,6 +127,21 @@ def test_corrupted_certificate_is_rejected(c0, kind):
     with pytest.raises(CheckFailure) as e:
         check_certificate(bad)
     assert needle in str(e.value)
+
+
+def test_d8_negative_certificate_spectral_point_is_verified():
+    # DGL88 §5.3 (D8): C^2 is refuted everywhere; at w = 1/16 because ΔD²S has eigenvalue 1
+    cert = json.loads(dumps(certificate("four-point", [], 2, 2, {})))
+    check_certificate(cert)
+    assert [r["condition"] for r in cert["claim"]["refuted"]] == ["sum-rules", "spectral", "sum-rules"]
+    bad = copy.deepcopy(cert)
+    item(bad, "spectral-point").update(inside=True)
+    with pytest.raises(CheckFailure, match="spectral-point"):
+        check_certificate(bad)
+    bad = copy.deepcopy(cert)
+    bad["claim"]["refuted"][1]["condition"] = "sum-rules"
+    with pytest.raises(CheckFailure, match="does not fail"):
+        check_certificate(bad)
 
 
 def test_check_cli_exit_codes(tmp_path, capsys, c0):

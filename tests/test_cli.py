@@ -118,4 +118,4 @@ def test_out_is_a_file(tmp_path, capsys):
 def test_python_dash_m(tmp_path):
     p = subprocess.run([sys.executable, "-m", "prover", "certify", "linear", "--smoothness", "0", "--steps", "1",
                         "--out", str(tmp_path)], capture_output=True, text=True)
-    assert p.returncode == 0 and "proved: holds" in p.stdout
+    assert p.returncode == 0 and "verdict: proved" in p.stdout

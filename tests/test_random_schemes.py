@@ -5,7 +5,6 @@ schemes nobody chose (coincident roots, rows with N = 1 on a cell, empty
 regions, isolated values).
 """
 
-from fractions import Fraction
 
 from flint import fmpq, fmpq_poly
 from hypothesis import HealthCheck, given, settings, strategies as st

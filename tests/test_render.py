@@ -89,6 +89,13 @@ def certs(tmp_path_factory) -> dict[str, dict]:
         'params = ["w"]\n'
         'even = ["0","1","0","0"]\n'
         'odd = ["-w","1/2+w","1/2+w","-w"]\n', encoding="utf-8")
+    # alpha(1) = 2 only at w = 3/4: consistency fails everywhere else
+    lopsided = base / "lopsided.toml"
+    lopsided.write_text(
+        'name = "lopsided"\n'
+        'params = ["w"]\n'
+        'even = ["3/4","1/4"]\n'
+        'odd = ["w","1/4"]\n', encoding="utf-8")
     return {
         "fp": certify(base / "fp", "four-point", "--smoothness", "0", "--steps", "2"),
         "escape": certify(base / "escape", str(scheme), "--smoothness", "0", "--steps", "2"),
@@ -98,10 +105,16 @@ def certs(tmp_path_factory) -> dict[str, dict]:
                          "--param-range", "-1/8,1/8"),
         "max": certify(base / "max", "four-point", "--smoothness", "0", "--max-steps", "3"),
         "c1": certify(base / "c1", "four-point", "--smoothness", "1", "--steps", "2"),
+        "chaikin2": certify(base / "chaikin2", "chaikin", "--smoothness", "2", "--steps", "1"),
+        "corner": certify(base / "corner", "corner-cutting", "--set", "a=3/4", "--smoothness", "1",
+                          "--steps", "1"),
+        "half": certify(base / "half", "four-point", "--smoothness", "0", "--steps", "2",
+                        "--param-range", "-1/2,0"),
+        "lopsided": certify(base / "lopsided", str(lopsided), "--smoothness", "0", "--steps", "1"),
     }
 
 
-ALL = ["fp", "escape", "chaikin", "empty", "range", "max", "c1"]
+ALL = ["fp", "escape", "chaikin", "empty", "range", "max", "c1", "chaikin2", "corner", "half", "lopsided"]
 
 
 # -- the four-point scheme, DGL88 (5.18) -------------------------------------------
@@ -379,3 +392,149 @@ def test_escapers():
     assert tex_math("x ≈ ω²").isascii()
     assert md_text(ESCAPE_NAME) == "a\\_b &amp; c % d \\# \\$"
     assert md_math("a < b | c") == "a \\lt b \\vert c"
+
+
+# -- the two-sided answer: proved, refuted, undecided ---------------------------------------
+
+
+def conclusion_of(md: str) -> str:
+    return md.split("## Conclusion", 1)[1].split("## Scheme", 1)[0]
+
+
+def test_two_sided_four_point_c0(certs, tmp_path):
+    """DGL88 (5.16), (5.18): proved on (-3/8, (-1+sqrt 17)/8), refuted outside (-1/2, 1/2)
+    by the spectral condition (Corollary 3.3), undecided in between."""
+    md = render_markdown(certs["fp"])
+    conclusion = conclusion_of(md)
+    proved = conclusion.index("**Proved: four-point is $C^{0}$ for**")
+    refuted = conclusion.index("**Refuted** (a necessary condition for $S$ to converge")
+    undecided = conclusion.index("**Undecided** (no necessary condition fails there")
+    short = conclusion.index("**In short:**")
+    assert proved < refuted < undecided < short
+    refuted_part = conclusion[refuted:undecided]
+    for piece in ("$w \\in (-\\infty, -\\frac{1}{2}]$", "$w \\in [\\frac{1}{2}, \\infty)$"):
+        line = next(x for x in refuted_part.splitlines() if x.startswith("- " + piece))
+        assert "the spectral condition fails: $\\rho(C_0) \\ge 1$ or $\\rho(C_1) \\ge 1$" in line
+        assert "$\\Delta S$ (DGL88 Corollary 3.3, Remarks 3.2, 4.2, 4.4)" in line
+    undecided_part = conclusion[undecided:short]
+    assert "- $w \\in (-\\frac{1}{2}, -\\frac{3}{8}]$\n" in undecided_part
+    assert "- $w \\in [\\frac{-1 + \\sqrt{17}}{8}, \\frac{1}{2})$, ≈ \\[0.390388, 0.5)\n" in undecided_part
+    assert ("**In short:** proved on $(-\\frac{3}{8}, \\frac{-1 + \\sqrt{17}}{8})$, "
+            "refuted on $(-\\infty, -\\frac{1}{2}] \\cup [\\frac{1}{2}, \\infty)$, "
+            "undecided on $(-\\frac{1}{2}, -\\frac{3}{8}] \\cup [\\frac{-1 + \\sqrt{17}}{8}, \\frac{1}{2})$.\n") in conclusion
+    # the necessary conditions are explained under "Theorems used", in the order charged
+    theorems = md.split("## Theorems used", 1)[1].split("## Contributions", 1)[0]
+    assert '<a name="necessary-conditions"></a>\n**Necessary conditions.**' in theorems
+    assert "charged to the first that fails" in theorems
+    assert theorems.index("1. **consistency**") < theorems.index("2. **sum rules**") \
+        < theorems.index("3. **spectral condition**")
+    assert "(DGL88 Proposition 2.3, (2.21))" in theorems
+    # the spectral section says what failing P(0) means
+    assert "those values are refuted ([Necessary conditions](#necessary-conditions))" in md
+    tex = render_latex(certs["fp"])
+    assert "\\textbf{Refuted}" in tex and "\\textbf{Undecided}" in tex and "\\textbf{In short:}" in tex
+    assert "$w \\in (-\\infty, -\\frac{1}{2}]$ --- the spectral condition fails" in tex
+    assert "$w \\in [\\frac{-1 + \\sqrt{17}}{8}, \\frac{1}{2})$, $\\approx$ $[0.390388, 0.5)$" in tex
+    assert "\\paragraph{Necessary conditions.}" in tex and "\\label{sec:theorems}" in tex
+    compile_tex(tex, tmp_path)
+
+
+def test_two_sided_refuted_everywhere(certs, tmp_path):
+    """DGL88 section 5.3, D8: the four-point scheme is C^2 for no w; the sum rules for C^2 hold
+    only at w = 1/16, where the spectral condition fails."""
+    md = render_markdown(certs["empty"])
+    conclusion = conclusion_of(md)
+    assert "**Refuted for every $w$** (a necessary condition for $D^{2} S$ to converge" in conclusion
+    lines = conclusion.splitlines()
+    for piece in ("$w \\in (-\\infty, \\frac{1}{16})$", "$w \\in (\\frac{1}{16}, \\infty)$"):
+        line = next(x for x in lines if x.startswith("- " + piece))
+        assert "the sum rules fail: $\\alpha(1) = 2$ but $(1+z)^{3}$ does not divide $\\alpha(z)$" in line
+        assert "Proposition 4.1" in line
+    point = next(x for x in lines if x.startswith("- $w = \\frac{1}{16}$"))
+    assert "the spectral condition fails" in point and "of $\\Delta D^{2} S$" in point
+    assert "Corollary 3.3" in point
+    assert "**Undecided:** nowhere." in conclusion
+    assert "**In short:** proved nowhere, refuted for every $w$, undecided nowhere." in conclusion
+    # the spectral-point evidence at w = 1/16
+    spectral = md.split("## Spectral condition", 1)[1].split("## Isolated values", 1)[0]
+    assert "$\\Delta D^{2} S$ exists only there" in spectral
+    row = next(x for x in spectral.splitlines() if x.startswith("| $w = \\frac{1}{16}$ | 0.0625 | no |"))
+    assert "$\\rho(C_0) \\ge 1$ or $\\rho(C_1) \\ge 1$ for $\\Delta D^{2} S$ at $w = \\frac{1}{16}$" in row
+    assert "is refuted" in row
+    # no spectral item, so no cell table and no P(2) region sentence
+    assert "### Evidence for the spectral condition" not in md
+    tex = render_latex(certs["empty"])
+    assert "\\textbf{Refuted for every $w$}" in tex
+    compile_tex(tex, tmp_path)
+
+
+def test_two_sided_parameter_free_refuted(certs, tmp_path):
+    md = render_markdown(certs["chaikin2"])
+    conclusion = conclusion_of(md)
+    assert ("**Refuted:** for chaikin, the spectral condition fails: $\\rho(C_0) \\ge 1$ or "
+            "$\\rho(C_1) \\ge 1$ for the control-point matrices of $\\Delta D^{2} S$ "
+            "(DGL88 Corollary 3.3, Remarks 3.2, 4.2, 4.4).") in conclusion
+    assert "In short" not in conclusion and "\\infty" not in conclusion  # a single verdict
+    assert "The condition $P(2)$ fails." in md and "the scheme is refuted" in md
+    assert "**Necessary conditions.**" in md
+    tex = render_latex(certs["chaikin2"])
+    assert "\\textbf{Refuted:} for chaikin, the spectral condition fails" in tex
+    compile_tex(tex, tmp_path)
+
+
+def test_two_sided_parameter_free_undecided(certs, tmp_path):
+    cert = copy.deepcopy(certs["chaikin2"])
+    keep = ("lower", "upper", "lower_closed", "upper_closed")
+    cert["claim"]["undecided"] = [{k: p[k] for k in keep} for p in cert["claim"]["refuted"]]
+    cert["claim"]["refuted"] = []
+    md = render_markdown(cert)
+    assert "**Undecided:** chaikin is not shown to be $C^{2}$ by this certificate, and no necessary condition fails" in md
+    compile_tex(render_latex(cert), tmp_path)
+
+
+def test_two_sided_proved_point(certs, tmp_path):
+    """corner-cutting with a = 3/4 is C^1 only at b = 1/4 (the sum rules hold only there)."""
+    md = render_markdown(certs["corner"])
+    conclusion = conclusion_of(md)
+    assert ("**In short:** proved at $b = \\frac{1}{4}$, refuted on "
+            "$(-\\infty, \\frac{1}{4}) \\cup (\\frac{1}{4}, \\infty)$, undecided nowhere.") in conclusion
+    assert "**Refuted** (a necessary condition for $D S$ to converge" in conclusion
+    assert "Refuted for every" not in conclusion
+    assert "$\\Delta D S$ does not exist" in conclusion
+    assert "| $b = \\frac{1}{4}$ | 0.25 | yes | all eigenvalues of $C_0$, $C_1$ of $\\Delta D S$ at $b = \\frac{1}{4}$" in md
+    compile_tex(render_latex(certs["corner"]), tmp_path)
+
+
+def test_two_sided_param_range(certs, tmp_path):
+    md = render_markdown(certs["half"])
+    conclusion = conclusion_of(md)
+    assert "**Refuted:** nowhere" in conclusion
+    assert "- $w \\in (-\\frac{1}{2}, -\\frac{3}{8}]$\n" in conclusion
+    assert ("**In short:** proved on $(-\\frac{3}{8}, 0)$, refuted nowhere, "
+            "undecided on $(-\\frac{1}{2}, -\\frac{3}{8}]$.") in conclusion
+    # P(0) is the whole range: nothing to say about failing there
+    assert "those values are refuted" not in md
+    compile_tex(render_latex(certs["half"]), tmp_path)
+
+
+def test_two_sided_consistency(certs, tmp_path):
+    md = render_markdown(certs["lopsided"])
+    conclusion = conclusion_of(md)
+    assert "- $w \\in (-\\infty, \\frac{3}{4})$ — consistency fails: $\\alpha(1) \\ne 2$ (DGL88 Proposition 2.3, (2.21))" \
+        in conclusion
+    assert "undecided at $w = \\frac{3}{4}$." in conclusion
+    assert "- $w = \\frac{3}{4}$\n" in conclusion
+    assert "the certificate states it as `alpha(1) = 2`" in md
+    tex = render_latex(certs["lopsided"])
+    assert "consistency fails: $\\alpha(1) \\ne 2$" in tex
+    compile_tex(tex, tmp_path)
+
+
+def test_older_certificate_without_two_sided_answer(certs):
+    cert = copy.deepcopy(certs["fp"])
+    del cert["claim"]["refuted"], cert["claim"]["undecided"]
+    md = render_markdown(cert)
+    for absent in ("**Refuted", "**Undecided", "In short", "Necessary conditions"):
+        assert absent not in md
+    assert "**Proved: four-point is $C^{0}$ for**" in md
+    assert render_latex(cert).isascii()

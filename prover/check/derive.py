@@ -113,7 +113,7 @@ def control_matrices(beta):
     m = (1 - beta[0]) // 2
     a = [coeff(beta, -2 * j) for j in range(m + 1)]
     b = [coeff(beta, 1 - 2 * j) for j in range(m + 1)]
-    M = 2 * m + 1 if a[m].is_zero() else 2 * m + 2
+    M = max(2 * m + 1 if a[m].is_zero() else 2 * m + 2, 2)  # m = 0: one control point
     A = [[ZERO] * M for _ in range(M)]
     for i in range(M):
         for j in range(m + 1):

@@ -370,12 +370,12 @@ def check(cert):
     lines.append(f"alpha(1) = 2 {'identically' if consistent else 'not identically'}, (1+z)^{k} | alpha "
                  f"identically: applicable t = {ts}")
 
-    kinds = {"spectral": [], "contractivity": [], "isolated": []}
+    kinds = {"spectral": [], "contractivity": [], "isolated": [], "spectral-point": []}
     for i, item in enumerate(field(cert, "evidence", "top level", list)):
         kind = field(item, "kind", f"evidence[{i}]", str)
         if kind not in kinds:
             fail(f"evidence[{i}]", f"unknown kind {kind!r}")
-        if kind != "spectral" and (field(item, "t", f"evidence[{i}]", int) < 1
+        if kind in ("contractivity", "isolated") and (field(item, "t", f"evidence[{i}]", int) < 1
                                    or field(item, "steps", f"evidence[{i}]", int) < 1):
             fail(f"evidence[{i}]", "t and steps must be >= 1")
         kinds[kind].append((i, item))
@@ -384,8 +384,9 @@ def check(cert):
     lines.append("conditions: consistency, sum rules and derived rules restated correctly")
 
     P, spectral_bps = None, []
-    if len(kinds["spectral"]) != any(t >= 2 for t in ts):
-        fail("evidence", f"{len(kinds['spectral'])} spectral items, expected {int(any(t >= 2 for t in ts))}")
+    exists = consistent and k >= l + 1  # ΔD^l S exists identically: P(l) is needed (t >= 2, refutation)
+    if len(kinds["spectral"]) != exists:
+        fail("evidence", f"{len(kinds['spectral'])} spectral items, expected {int(exists)}")
     for i, item in kinds["spectral"]:
         where = f"evidence[{i}] (spectral l={l})"
         if field(item, "smoothness", where, int) != l:
@@ -435,4 +436,142 @@ def check(cert):
     if len(given) != len(pts) or any(cmp_q(a, v) != 0 for a, v in zip(given, pts)):
         fail("claim points", f"must be the proved isolated values outside the region: {[str(v) for v in pts]}")
     lines.append(f"claim C^{l}: region {fmt(region)}" + (f", points {[str(v) for v in pts]}" if pts else ""))
+
+    if not region_eq(region_from_json(field(cl, "proved", "claim", list), "claim proved"), region):
+        fail("claim proved", "must equal claim region")
+    spoints = check_spectral_points(kinds["spectral-point"], alpha, l, rng, exists)
+    check_two_sided(cl, alpha, l, rng, region, pts, P, spoints)
+    lines.append(f"two-sided answer: {len(cl['refuted'])} refuted and {len(cl['undecided'])} undecided pieces "
+                 "verified; with the proved part they tile the line")
     return lines
+
+
+# ---------------------------------------------------------- the two-sided answer
+def sum_rule_polys(alpha, l):
+    """alpha(1) - 2 and the conditions for (1+z)^{l+1} | alpha, as polynomials in w."""
+    return [sum(alpha[1], fmpq_poly([])) - 2] + D.taylor_at_minus_one(alpha, l + 1)
+
+
+def gcd_all(polys):
+    g = fmpq_poly([])
+    for p in polys:
+        g = p if g.is_zero() else g.gcd(p) if not p.is_zero() else g
+    return g
+
+
+def check_spectral_points(items, alpha, l, rng, exists):
+    """Where ΔD^l S exists only at rational values: one item per value, inside decided exactly."""
+    G = gcd_all(sum_rule_polys(alpha, l))
+    want = [] if exists or G.is_zero() or G.degree() < 1 else sorted(
+        -f.coeffs()[0] / f.coeffs()[1] for f, _ in G.factor()[1] if f.degree() == 1)
+    want = [v for v in want if cmp_ext(rng[0], Alg.of(v)) < 0 < cmp_ext(rng[1], Alg.of(v))]
+    got = {}
+    for i, item in items:
+        where = f"evidence[{i}] (spectral-point)"
+        v = alg_from_json(field(item, "value", where, dict), where + " value").q
+        if v is None or v in got:
+            fail(where, "value must be a rational, listed once")
+        av = D.normalise(D.substitute(alpha, v))
+        C0, C1 = D.control_matrices(D.difference_symbol(av, l, 1))
+        inside = schur_cohn(D.charpoly_at(C0, 0)) and schur_cohn(D.charpoly_at(C1, 0))
+        if field(item, "inside", where, bool) != inside:
+            fail(where, f"inside is {inside} at {v}")
+        got[v] = inside
+    if sorted(got) != want:
+        fail("evidence", f"spectral-point items for {sorted(map(str, got))}, expected {list(map(str, want))}")
+    return got
+
+
+def piece_from_json(e, where):
+    lo, hi = field(e, "lower", where, dict, NONE), field(e, "upper", where, dict, NONE)
+    lo = NEG if lo is None else alg_from_json(lo, where + " lower")
+    hi = POS if hi is None else alg_from_json(hi, where + " upper")
+    lc, hc = field(e, "lower_closed", where, bool), field(e, "upper_closed", where, bool)
+    c = cmp_ext(lo, hi)
+    if (lc and lo == NEG) or (hc and hi == POS) or c > 0 or (c == 0 and not (lc and hc)):
+        fail(where, "not a valid interval (infinite ends are open; a point needs both ends closed)")
+    return lo, hi, lc, hc
+
+
+def no_root_in_piece(q, piece):
+    """q has no root in the piece (and is not identically zero)."""
+    lo, hi, lc, hc = piece
+    if q.is_zero():
+        return False
+    for end, closed in ((lo, lc), (hi, hc)):
+        if closed and divides(end.poly, q):
+            return False
+    return cmp_ext(lo, hi) == 0 or no_root_between(q, lo, hi)
+
+
+def is_point_in(piece, values):
+    lo, hi, _, _ = piece
+    return cmp_ext(lo, hi) == 0 and lo.q is not None and lo.q in values
+
+
+def within(piece, region):
+    """The piece lies inside the open region."""
+    lo, hi, lc, hc = piece
+    return any(cmp_ext(a, lo) < (0 if lc else 1) and cmp_ext(hi, b) < (0 if hc else 1) for a, b in region)
+
+
+def disjoint(piece, region):
+    lo, hi, _, _ = piece
+    return all(cmp_ext(hi, a) <= 0 or cmp_ext(lo, b) >= 0 for a, b in region)
+
+
+def check_two_sided(cl, alpha, l, rng, region, points, P, spoints):
+    """Refuted pieces fail the named necessary condition everywhere; undecided pieces
+    fail none; proved, refuted and undecided tile the range."""
+    at_one = sum(alpha[1], fmpq_poly([])) - 2
+    G = gcd_all(sum_rule_polys(alpha, l))
+    tiles = [(lo, hi, False, False, "proved") for lo, hi in region]
+    tiles += [(Alg.of(v), Alg.of(v), True, True, "proved") for v in points]
+    for i, e in enumerate(field(cl, "refuted", "claim", list)):
+        where = f"claim refuted[{i}]"
+        piece = piece_from_json(e, where)
+        cond = field(e, "condition", where, str)
+        field(e, "statement", where, str), field(e, "theorem", where, str)
+        if cond == "consistency":
+            ok = no_root_in_piece(at_one, piece)
+        elif cond == "sum-rules":
+            ok = (at_one.is_zero() or is_point_in(piece, [-c.coeffs()[0] / c.coeffs()[1] for c, _ in
+                                                          at_one.factor()[1] if c.degree() == 1])) \
+                and no_root_in_piece(G, piece)
+        elif cond == "spectral":
+            ok = (P is not None and disjoint(piece, P)) or (is_point_in(piece, spoints) and not spoints[piece[0].q])
+        else:
+            fail(where, f"unknown condition {cond!r}")
+        if not ok:
+            fail(where, f"the condition {cond!r} does not fail on the whole piece")
+        tiles.append(piece + ("refuted",))
+    for i, e in enumerate(field(cl, "undecided", "claim", list)):
+        where = f"claim undecided[{i}]"
+        piece = piece_from_json(e, where)
+        # no necessary condition fails: D^l S exists and rho < 1 throughout (irrational isolated values
+        # where D^l S exists are not decided yet and may stay undecided)
+        if P is not None:
+            ok = within(piece, P)
+        else:
+            lo, hi = piece[0], piece[1]
+            ok = cmp_ext(lo, hi) == 0 and divides(lo.poly, G) and (lo.q is None or spoints.get(lo.q) is True)
+        if not ok:
+            fail(where, "a necessary condition fails somewhere on this undecided piece")
+        tiles.append(piece + ("undecided",))
+    tiles.sort(key=_ByTile)
+    end, end_closed = rng[0], True  # the range is open: its lower end is not in it
+    for lo, hi, lc, hc, what in tiles:
+        if cmp_ext(lo, end) != 0 or lc == end_closed:
+            fail(f"claim {what}", f"the pieces do not tile the range near {show(lo)}")
+        end, end_closed = hi, hc
+    if cmp_ext(end, rng[1]) != 0 or end_closed:
+        fail("claim", f"the pieces do not tile the range near {show(end)}")
+
+
+class _ByTile:
+    def __init__(self, t):
+        self.t = t
+
+    def __lt__(self, other):
+        c = cmp_ext(self.t[0], other.t[0])
+        return c < 0 or (c == 0 and self.t[2] and not other.t[2])

@@ -84,12 +84,22 @@ LATEX = Style("tex")
 # -- small helpers ---------------------------------------------------------
 
 def file_stem(cert: dict) -> str:
-    """The certificate's file stem, as ``prover certify`` names it (``NAME-C<l>-L<steps>``)."""
-    name = re.sub(r"[^A-Za-z0-9._-]+", "_", str(cert["scheme"]["name"])).strip("_-.") or "scheme"
+    """The certificate's file stem, as ``prover certify`` names it:
+    ``NAME[-SUBST]-C<l>-L<steps>[-t<T>][-range-LO,HI]``, so that different
+    ``--set`` values or ranges written into one directory do not overwrite
+    each other (``corner-cutting-a=1_2+b-C1-L1``)."""
+    def safe(text: str) -> str:
+        return re.sub(r"[^A-Za-z0-9._=+,-]+", "_", text).strip("_-.")
+
+    name = safe(str(cert["scheme"]["name"])) or "scheme"
+    for target, expr in cert["scheme"].get("substitutions") or []:
+        name += "-" + safe(f"{target}={expr.replace(' ', '')}")
     c = cert["claim"]
     stem = f"{name}-C{c['smoothness']}-L{'max' if c.get('max_steps') else ''}{c['steps']}"
     if c.get("diff") is not None:
         stem += f"-t{c['diff']}"
+    if c.get("param_range"):
+        stem += "-range=" + re.sub(r"[^A-Za-z0-9.=+,-]+", "_", ",".join(c["param_range"]))
     return stem
 
 
@@ -157,6 +167,61 @@ def _gamma(l: int, t: int) -> str:
     """The symbol of Delta^t D^l S, simplified for small exponents."""
     two = "" if l == 0 else "2 " if l == 1 else f"2^{{{l}}} "
     return f"{two}{_pow('z', l + t)} \\alpha(z) / {_pow('(1+z)', l + t)}"
+
+
+# The necessary conditions of the two-sided answer, in the order a value is
+# charged to them (docs/certificate-format.md, "The two-sided answer"); the
+# theorems are the defaults when the certificate names none.
+NECESSARY_ORDER = ("consistency", "sum-rules", "spectral")
+NECESSARY_THEOREMS = {
+    "consistency": "DGL88 Proposition 2.3, (2.21)",
+    "sum-rules": "DGL88 (2.21), Proposition 4.1, (4.18), (4.22)",
+    "spectral": "DGL88 Corollary 3.3, Remarks 3.2, 4.2, 4.4",
+}
+
+_NEG_INF = Decimal("-Infinity")
+
+
+def _piece(p: dict) -> dict:
+    """A claim interval, a proved point or a PIECE as one shape (open ends unless marked closed)."""
+    lo, hi = p.get("lower"), p.get("upper")
+    return {"lower": lo, "upper": hi,
+            "lower_closed": bool(p.get("lower_closed")) and lo is not None,
+            "upper_closed": bool(p.get("upper_closed")) and hi is not None}
+
+
+def _is_point(p: dict) -> bool:
+    lo, hi = p.get("lower"), p.get("upper")
+    return (lo is not None and hi is not None and bool(p.get("lower_closed")) and bool(p.get("upper_closed"))
+            and _same_number(lo, hi))
+
+
+def _merge(pieces: list[dict]) -> list[dict]:
+    """Pieces sorted and joined where they touch at a covered end (presentation only)."""
+    def key(p):
+        lo = p.get("lower")
+        d = _NEG_INF if lo is None else (_dec(lo) if _dec(lo) is not None else _NEG_INF)
+        return (d, 0 if p.get("lower_closed") else 1)
+    out: list[dict] = []
+    for p in sorted((_piece(p) for p in pieces), key=key):
+        if out:
+            cur = out[-1]
+            a, b = cur["upper"], p["lower"]
+            if a is not None and b is not None and _same_number(a, b) and (cur["upper_closed"] or p["lower_closed"]):
+                cur["upper"], cur["upper_closed"] = p["upper"], p["upper_closed"]
+                continue
+        out.append(dict(p))
+    return out
+
+
+def _is_rational_end(e: dict, q) -> bool:
+    """Whether the number ``e`` is the rational ``q`` (a parameter-range end)."""
+    try:
+        iso = e.get("isolating") or []
+        return len(e.get("minpoly") or []) == 2 and len(iso) == 2 and Fraction(str(iso[0])) == Fraction(str(q)) \
+            and Fraction(str(iso[1])) == Fraction(str(q))
+    except (ValueError, ZeroDivisionError, TypeError):
+        return False
 
 
 # -- the builder -----------------------------------------------------------
@@ -372,6 +437,7 @@ class _Builder:
             "consistency": self.condition(c.get("consistency")),
             "sum_rules": self.condition(c.get("sum_rules")),
             "sum_rules_math": self.st.m("\\alpha(1) = 2 \\text{ and } " + _pow("(1+z)", self.l + 1) + " \\mid \\alpha(z)"),
+            "sum_rules_power": self.st.m(_pow("(1+z)", self.l + 1) + " \\mid \\alpha(z)"),
             "applicable": self.st.m("t = " + ", ".join(str(t) for t in app)) if app else None,
             "applicable_list": app,
         }
@@ -538,10 +604,12 @@ class _Builder:
         return " \\ \\text{or}\\ ".join(pieces)
 
     def spectral(self) -> dict | None:
+        """The ``spectral`` item (cells of P(l)) and the ``spectral-point`` items (single values)."""
         items = [e for e in self.cert.get("evidence", []) if e.get("kind") == "spectral"]
-        if not items:
+        point_items = [e for e in self.cert.get("evidence", []) if e.get("kind") == "spectral-point"]
+        if not items and not point_items:
             return None
-        e = items[0]
+        e = items[0] if items else {}
         bps = e.get("breakpoints") or []
         cells = e.get("cells") or []
         inside = []
@@ -555,14 +623,34 @@ class _Builder:
                          "sample": self.st.m(rational_latex(c.get("sample", "0"))),
                          "inside": bool(c.get("inside"))})
         sl = e.get("smoothness", self.l)
+        op = "\\Delta S" if sl == 0 else "\\Delta D S" if sl == 1 else f"\\Delta D^{{{sl}}} S"
+        points = []
+        for pe in point_items:
+            v = pe.get("value") or {}
+            at = f"{self.var or 'x'} = {self.num(v)}"
+            ok = bool(pe.get("inside"))
+            if ok:
+                meaning = ("all eigenvalues of " + self.st.m("C_0") + ", " + self.st.m("C_1") + " of "
+                           + self.st.m(op) + " at " + self.st.m(at) + " have modulus "
+                           + self.st.m("< 1") + ": the spectral condition holds there")
+            else:
+                meaning = (self.st.m("\\rho(C_0) \\ge 1") + " or " + self.st.m("\\rho(C_1) \\ge 1") + " for "
+                           + self.st.m(op) + " at " + self.st.m(at) + ": the spectral condition fails, "
+                           + self.st.m(at) + " is refuted")
+            points.append({"value": self.st.m(at), "decimal": short_decimal(v.get("decimal", "?")),
+                           "inside": ok, "meaning": meaning})
         return {
             "l": sl,
             "P": self.st.m(f"P({sl})"),
-            "op": self.st.m("\\Delta S" if sl == 0 else "\\Delta D S" if sl == 1 else f"\\Delta D^{{{sl}}} S"),
+            "op": self.st.m(op),
+            "item": bool(items),
             "inside": inside,
             "breakpoints": [dict(self.e_item(b), label=f"b{j + 1}") for j, b in enumerate(bps)],
             "cells": rows,
             "holds": bool(cells) and all(c.get("inside") for c in cells),
+            "fails": any(not c.get("inside") for c in cells),
+            "points": points,
+            "rho": self.st.m("\\rho(C_0) < 1") + ", " + self.st.m("\\rho(C_1) < 1"),
         }
 
     def isolated(self) -> list[dict]:
@@ -616,6 +704,93 @@ class _Builder:
                         break
         return out
 
+    # the two-sided answer ---------------------------------------------------
+    def dls(self, delta: bool = False) -> str:
+        """``D^l S`` (``S`` when l = 0), or ``\\Delta D^l S`` with ``delta``."""
+        d = "" if self.l == 0 else "D " if self.l == 1 else f"D^{{{self.l}}} "
+        return ("\\Delta " if delta else "") + d + "S"
+
+    def piece_raw(self, p: dict, with_var: bool = True) -> str:
+        """A piece in interval notation, brackets showing closedness: ``w \\in (-\\infty, \\frac{1}{2}]``;
+        a single point as ``w = x`` (as a set, ``\\lbrace x \\rbrace``)."""
+        v = self.var or "x"
+        p = _piece(p)
+        lo, hi = p["lower"], p["upper"]
+        if _is_point(p):
+            return f"{v} = {self.num(lo)}" if with_var else f"\\lbrace {self.num(lo)} \\rbrace"
+        body = (("[" if p["lower_closed"] else "(") + ("-\\infty" if lo is None else self.num(lo)) + ", "
+                + ("\\infty" if hi is None else self.num(hi)) + ("]" if p["upper_closed"] else ")"))
+        return f"{v} \\in {body}" if with_var else body
+
+    def piece_decimals(self, p: dict) -> str | None:
+        """The piece by short decimals, when one of its ends has no rational value."""
+        p = _piece(p)
+        ends = [e for e in (p["lower"], p["upper"]) if e is not None]
+        if _is_point(p) or all(len(e.get("minpoly") or []) <= 2 for e in ends):
+            return None
+        lo = "-" + self.st.infinity if p["lower"] is None else short_decimal(p["lower"].get("decimal"))
+        hi = self.st.infinity if p["upper"] is None else short_decimal(p["upper"].get("decimal"))
+        text = ("[" if p["lower_closed"] else "(") + f"{lo}, {hi}" + ("]" if p["upper_closed"] else ")")
+        return self.st.text(text) if self.st.kind == "md" else "$" + text + "$"
+
+    def covers_range(self, merged: list[dict]) -> bool:
+        """Whether merged pieces are the whole range (the line, or the open ``param_range``)."""
+        if len(merged) != 1:
+            return False
+        p = merged[0]
+        lo_r, hi_r = self.range_bounds()
+        if lo_r is None:
+            lo_ok = p["lower"] is None
+        else:
+            lo_ok = p["lower"] is not None and not p["lower_closed"] and _is_rational_end(p["lower"], lo_r)
+        if hi_r is None:
+            hi_ok = p["upper"] is None
+        else:
+            hi_ok = p["upper"] is not None and not p["upper_closed"] and _is_rational_end(p["upper"], hi_r)
+        return lo_ok and hi_ok
+
+    def set_summary(self, pieces: list[dict]) -> str:
+        """``on (a, b] \\cup [c, \\infty)``, ``for every w`` or ``nowhere``."""
+        merged = _merge(pieces)
+        if not merged:
+            return "nowhere"
+        if self.covers_range(merged):
+            return "for every " + self.st.m(self.var or "x") + (" in the range" if self.prange else "")
+        intervals = [p for p in merged if not _is_point(p)]
+        points = [p for p in merged if _is_point(p)]
+        parts = []
+        if intervals:
+            parts.append("on " + self.st.m(" \\cup ".join(self.piece_raw(p, with_var=False) for p in intervals)))
+        if points:
+            parts.append("at " + self.st.m(f"{self.var or 'x'} = " + ", ".join(self.num(p["lower"]) for p in points)))
+        return " and ".join(parts)
+
+    def condition_words(self, cond: str) -> str:
+        """What fails, in words, for a refuted piece."""
+        m = self.st.m
+        if cond == "consistency":
+            return "consistency fails: " + m("\\alpha(1) \\ne 2")
+        if cond == "sum-rules":
+            return ("the sum rules fail: " + m("\\alpha(1) = 2") + " but " + m(_pow("(1+z)", self.l + 1))
+                    + " does not divide " + m("\\alpha(z)") + ", so " + m(self.dls(delta=True)) + " does not exist")
+        if cond == "spectral":
+            return ("the spectral condition fails: " + m("\\rho(C_0) \\ge 1") + " or " + m("\\rho(C_1) \\ge 1")
+                    + " for the control-point matrices of " + m(self.dls(delta=True)))
+        return "the condition " + self.st.code(cond) + " fails"
+
+    def refuted_item(self, p: dict) -> dict:
+        cond = str(p.get("condition", "?"))
+        return {
+            "math": self.st.m(self.piece_raw(p)),
+            "decimals": self.piece_decimals(p),
+            "condition": cond,
+            "words": self.condition_words(cond),
+            "theorem": self.st.text(p.get("theorem") or NECESSARY_THEOREMS.get(cond, "")),
+        }
+
+    def undecided_item(self, p: dict) -> dict:
+        return {"math": self.st.m(self.piece_raw(p)), "decimals": self.piece_decimals(p)}
+
     def conclusion(self) -> dict:
         region = self.claim.get("region") or []
         items = self.region_items(region)
@@ -625,6 +800,27 @@ class _Builder:
         for p in self.claim.get("points") or []:
             points.append(dict(self.e_item(p), eq=self.st.m(f"{self.var or 'x'} = {self.num(p)}")))
         pr = self.prange
+        # the two-sided answer (absent from older certificates)
+        two_sided = "refuted" in self.claim or "undecided" in self.claim
+        refuted = list(self.claim.get("refuted") or [])
+        undecided = list(self.claim.get("undecided") or [])
+        refuted_items = [self.refuted_item(p) for p in refuted]
+        undecided_items = [self.undecided_item(p) for p in undecided]
+        proved_pieces = [dict(iv) for iv in region] + [
+            {"lower": p, "upper": p, "lower_closed": True, "upper_closed": True}
+            for p in self.claim.get("points") or []]
+        summary = None
+        if two_sided and self.param is not None:
+            summary = ("proved " + self.set_summary(proved_pieces) + ", refuted " + self.set_summary(refuted)
+                       + ", undecided " + self.set_summary(undecided) + ".")
+        if region:
+            verdict = "proved"
+        elif refuted:
+            verdict = "refuted"
+        elif undecided:
+            verdict = "undecided"
+        else:
+            verdict = None  # an older certificate, or nothing at all
         return {
             "parametric": self.param is not None,
             "holds": bool(region),
@@ -633,7 +829,50 @@ class _Builder:
             "nothing": not region and not points,
             "notes": [self.st.text(n) for n in self.cert.get("notes") or []],
             "range": self.st.m(f"{rational_latex(pr[0])} < {self.var or 'x'} < {rational_latex(pr[1])}") if pr else None,
+            "two_sided": two_sided,
+            "refuted": refuted_items,
+            "refuted_all": bool(refuted) and self.covers_range(_merge(refuted)),
+            "undecided": undecided_items,
+            "summary": summary,
+            "verdict": verdict,
+            "verdict_refuted": refuted_items[0] if refuted_items and not region else None,
+            "DlS": self.st.m(self.dls()),
+            "every": "for every " + self.st.m(self.var or "x") + (" in the range" if pr else ""),
         }
+
+    def quoted(self, s) -> str:
+        """A plain-ASCII statement of the certificate: code in Markdown; quoted roman text in
+        LaTeX (\\texttt would need OML/cmtt for the < of \\textless, which pdflatex lacks)."""
+        if self.st.kind == "md":
+            return self.st.code(s)
+        return "``" + tex_text(s) + "''"
+
+    def necessary(self) -> dict:
+        """The "Necessary conditions" paragraph: the three conditions, in the order charged."""
+        refuted = self.claim.get("refuted") or []
+        first: dict = {}
+        for p in refuted:
+            first.setdefault(str(p.get("condition")), p)
+        m = self.st.m
+        what = {
+            "consistency": ("consistency", m("\\alpha(1) = 2")),
+            "sum-rules": ("sum rules", m("\\alpha(1) = 2") + " and " + m(_pow("(1+z)", self.l + 1) + " \\mid \\alpha(z)")
+                          + ", so that " + m(self.dls(delta=True)) + " exists"),
+            "spectral": ("spectral condition", m("\\rho(C_0) < 1") + " and " + m("\\rho(C_1) < 1")
+                         + " for the control-point matrices " + m("C_0") + ", " + m("C_1")
+                         + " of " + m(self.dls(delta=True))),
+        }
+        items = []
+        for cond in NECESSARY_ORDER:
+            p = first.get(cond)
+            name, text = what[cond]
+            items.append({
+                "name": name,
+                "text": text,
+                "theorem": self.st.text((p or {}).get("theorem") or NECESSARY_THEOREMS[cond]),
+                "statement": self.quoted(p["statement"]) if p and p.get("statement") else None,
+            })
+        return {"conds": items, "DlS": m(self.dls()), "shown": "refuted" in self.claim or "undecided" in self.claim}
 
     def theorems(self, contributions, isolated) -> dict:
         ts = set(self.cert.get("conditions", {}).get("applicable_t") or [])
@@ -666,6 +905,7 @@ class _Builder:
             "spectral": spectral,
             "isolated": isolated,
             "theorems": self.theorems(contributions, isolated),
+            "necessary": self.necessary(),
             "check": self.st.code(f"prover check {file_stem(self.cert)}.json"),
             "stem": file_stem(self.cert),
             # Only prover's own version: library versions stay in the JSON's generator field,

@@ -1,0 +1,71 @@
+"""The reproduction report of a paper (``reports/<paper>.md`` and ``.tex``).
+
+Side by side for every published claim: what the paper prints, what the
+prover certifies exactly, the status, and links to the certificates.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+
+import jinja2
+
+from .texts import md_code, md_text, tex_code, tex_text
+
+_ENV = jinja2.Environment(
+    loader=jinja2.PackageLoader("prover.render", "templates"),
+    block_start_string="<%", block_end_string="%>",
+    variable_start_string="<<", variable_end_string=">>",
+    comment_start_string="<#", comment_end_string="#>",
+    trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
+    autoescape=False, undefined=jinja2.StrictUndefined,
+)
+
+_EXPECT_KEYS = ("verdict", "proved", "points", "refuted", "undecided", "contains")
+
+
+def _result_text(check) -> str:
+    """The exact result of a check, as the registry compares it."""
+    if "output" in check.got:
+        return "; ".join(check.expect.get("contains", [])) if check.ok else "output differs"
+    parts = []
+    for key in _EXPECT_KEYS:
+        if key in check.expect or (key == "proved" and "verdict" not in check.expect):
+            value = check.got.get(key)
+            if key == "points":
+                value = ", ".join(value) if value else "none"
+            parts.append(f"{key}: {value}")
+    return "; ".join(parts)
+
+
+def render_report(paper: str, title: str, results, figures: list[str], report_dir: str, out: str,
+                  ext: str) -> str:
+    md = ext == "md"
+    text, code = (md_text, md_code) if md else (tex_text, tex_code)
+    claims = []
+    for r in results:
+        checks = []
+        for c in r.checks:
+            certs = [os.path.relpath(p, report_dir).replace(os.sep, "/") for p in c.certificates]
+            checks.append({
+                "label": text(c.label),
+                "command": code(c.command),
+                "printed": text(c.printed) if c.printed else "",
+                "result": text(_result_text(c)),
+                "agrees": c.agrees,
+                "ok": c.ok,
+                "certificates": [{"json": p, "md": p[:-5] + ".md", "name": text(os.path.basename(p)[:-5])}
+                                 for p in certs],
+            })
+        claims.append({"id": r.id, "where": text(r.where), "printed": text(r.printed),
+                       "note": text(r.note) if r.note else "", "status": r.status,
+                       "anchor": r.id.lower(), "checks": checks})
+    counts = {}
+    for c in claims:
+        counts[c["status"]] = counts.get(c["status"], 0) + 1
+    template = _ENV.get_template(f"report.{ext}.j2")
+    doc = template.render(paper=paper, title=text(title), claims=claims, figures=figures,
+                          counts=sorted(counts.items()), command=code(f"prover reproduce {paper}"))
+    doc = re.sub(r"[ \t]+\n", "\n", doc)
+    return re.sub(r"\n{3,}", "\n\n", doc).rstrip("\n") + "\n"
