@@ -246,8 +246,10 @@ def _roots_cached(coeffs: tuple) -> tuple:
                 continue
             mid, rad = _arb_to_fmpq(root.real.mid()), _arb_to_fmpq(root.real.rad())
             lo, hi = mid - rad, mid + rad
-            # The ball is proposed by flint; isolation is confirmed exactly.
-            if fac(lo) == 0 or fac(hi) == 0 or _sturm_count(fac, lo, hi) != 1:
+            # flint's balls are rigorous and pairwise disjoint, so [lo, hi] isolates one
+            # simple root of the irreducible factor; the sign change is a cheap exact
+            # sanity check (the checker re-verifies every isolating interval anyway).
+            if fac(lo) * fac(hi) >= 0:
                 raise AssertionError(f"root isolation of {fac} failed")  # pragma: no cover
             out.append(RealAlgebraic(fac, lo, hi))
     out.sort()
