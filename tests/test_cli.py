@@ -119,3 +119,17 @@ def test_python_dash_m(tmp_path):
     p = subprocess.run([sys.executable, "-m", "prover", "certify", "linear", "--smoothness", "0", "--steps", "1",
                         "--out", str(tmp_path)], capture_output=True, text=True)
     assert p.returncode == 0 and "verdict: proved" in p.stdout
+
+
+@pytest.mark.parametrize("name,sets", [("four-point", []), ("integrated-four-point", []), ("linear", []),
+                                       ("chaikin", []), ("bspline-3", []), ("dd-4", []), ("dd-6", []),
+                                       ("corner-cutting", ["--set", "a=1/2+b"])])
+@pytest.mark.parametrize("l", [0, 1, 2])
+def test_two_sided_answer_for_every_catalog_scheme(name, sets, l, tmp_path, capsys):
+    code, out, _ = run(["certify", name, *sets, "--smoothness", str(l), "--steps", "2", "--out", str(tmp_path)],
+                       capsys)
+    assert code == 0
+    if name in ("four-point", "integrated-four-point", "corner-cutting"):
+        assert all(f"  {part}:" in out for part in ("proved", "refuted", "undecided"))
+    else:
+        assert "  verdict: " in out
