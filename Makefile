@@ -27,6 +27,7 @@ test: $(STAMP)
 artifacts: $(STAMP)
 	$(BIN)/prover certify four-point --smoothness 0 --steps 2 --out certificates/demo > /dev/null
 	$(BIN)/prover reproduce dgl88 --out .
+	$(BIN)/prover reproduce k98 --out .
 
 clean:
 	rm -rf $(VENV) build *.egg-info

@@ -19,6 +19,7 @@ from .derive import derived_scheme
 from .region import Interval
 from .scheme import poly_str
 from .lineset import Piece
+from .matrices import paper_matrices
 from .smoothness import NECESSARY, Refuted, SmoothnessAnalysis
 from .spec import SchemeSpec
 
@@ -98,6 +99,31 @@ def scheme_json(spec: SchemeSpec) -> dict:
     }
 
 
+def matrices_json(spec: SchemeSpec) -> dict:
+    """DGL88's matrices of the scheme (docs/certificate-format.md, "matrices"): A (2.9),
+    A_0, A_1 (2.11), C (3.12), C_0, C_1 (3.24) as coefficient strings, and the
+    characteristic polynomials det(λI - X), ascending in λ, of A_0, A_1, C_0, C_1.
+    C, C_0, C_1 (and their polynomials) are null unless the scheme is consistent
+    identically (DGL (2.21), (3.18))."""
+    s = spec.scheme
+    pm = paper_matrices(s)
+
+    def mat(m):
+        return None if m is None else [[poly_str(c, s.param) for c in row] for row in m]
+
+    chi = pm.charpolys()
+
+    def polys(key):
+        return [poly_json(c) for c in chi[key]] if key in chi else None
+
+    return {
+        "M": pm.M,
+        "A": mat(pm.A), "A0": mat(pm.A0), "A1": mat(pm.A1),
+        "C": mat(pm.C), "C0": mat(pm.C0), "C1": mat(pm.C1),
+        "charpolys": {"A0": polys("A_0"), "A1": polys("A_1"), "C0": polys("C_0"), "C1": polys("C_1")},
+    }
+
+
 def build_certificate(spec: SchemeSpec, analysis: SmoothnessAnalysis) -> dict:
     """The certificate dict for an analysis of ``spec.scheme``."""
     a = analysis
@@ -156,6 +182,7 @@ def build_certificate(spec: SchemeSpec, analysis: SmoothnessAnalysis) -> dict:
         "format": FORMAT,
         "version": VERSION,
         "scheme": scheme_json(spec),
+        "matrices": matrices_json(spec),
         "claim": claim,
         "conditions": {
             "consistency": _condition_json(a.consistency),

@@ -139,6 +139,28 @@ def build_parser() -> argparse.ArgumentParser:
                       help="directory for the .json, .md and .tex certificate (default: certificates)")
     cert.add_argument("--json", action="store_true", help="print one JSON object instead of text")
 
+    fou = sub.add_parser("fourier", help="Kobbelt's Fourier criteria (K98 Theorem 7 and (18)), certified",
+                         description="Certified values of Kobbelt's discrete-Fourier criterion (K98 Theorem 7) "
+                                     "and the continuous criterion (18) (Daubechies, Lemma 7.1.2) for r steps: "
+                                     "C^k is proved for every k below the value.  Each value is a proven lower "
+                                     "bound (interval enclosures on a covering of [0, 1]), with a certified upper "
+                                     "bound and a float estimate beside it; the certificate is re-verified by "
+                                     "`prover check`.")
+    fou.add_argument("scheme", help=SCHEME_HELP + " (parameter-free, or fixed with --set)")
+    fou.add_argument("--steps", type=_positive_int("--steps"), required=True, metavar="R",
+                     help="the number r of refinement steps combined")
+    fou.add_argument("--order", type=_positive_int("--order"), metavar="N",
+                     help="the difference order N <= root order of λ at 1/2 (default: the root order)")
+    fou.add_argument("--set", action="append", default=[], metavar="NAME=EXPR",
+                     help="substitute a parameter (repeatable), e.g. --set w=1/16")
+    fou.add_argument("--cells", type=_positive_int("--cells"), metavar="M",
+                     help="use M uniform cells (default: refine from 1024 until --tolerance is met)")
+    fou.add_argument("--tolerance", default="1/1000", metavar="T",
+                     help="target width of the certified enclosures (default 1/1000)")
+    fou.add_argument("--out", default="certificates", metavar="DIR",
+                     help="directory for the .json and .md certificate (default: certificates)")
+    fou.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+
     chk = sub.add_parser("check", help="independently re-verify a certificate",
                          description="Re-derive every claim of a certificate from its scheme with exact "
                                      "rationals. Exit 0 accepted, 1 rejected (naming the failed step), "
@@ -151,7 +173,8 @@ def build_parser() -> argparse.ArgumentParser:
                                      "certificates under OUT/certificates/PAPER/ and the side-by-side report "
                                      "OUT/reports/PAPER.md (.tex, figures). Exit 1 if a result differs from "
                                      "the registry.")
-    rep.add_argument("paper", choices=["dgl88"], help="the paper: dgl88 (Dyn, Gregory & Levin 1988)")
+    rep.add_argument("paper", choices=["dgl88", "k98"],
+                     help="the paper: dgl88 (Dyn, Gregory & Levin 1988) or k98 (Kobbelt 1998)")
     rep.add_argument("--out", default=".", metavar="DIR", help="root for certificates/ and reports/ (default .)")
     return p
 
@@ -189,6 +212,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_certify(args)
         if args.command == "check":
             return cmd_check(args)
+        if args.command == "fourier":
+            return cmd_fourier(args)
         if args.command == "reproduce":
             return cmd_reproduce(args)
     except ProverError as e:
@@ -390,6 +415,48 @@ def cmd_reproduce(args) -> int:
         bad += r.status == "REGRESSION"
     print(f"report: {os.path.join(args.out, 'reports', args.paper + '.md')} (+ .tex)")
     return 1 if bad else 0
+
+
+def run_fourier(args):
+    """Analyse and write a Fourier certificate; returns ``(spec, analysis, cert, json_path)``."""
+    from .certificate import dumps
+    from .fourier import analyse_fourier, file_stem, fourier_certificate
+    from .render.fourier import render_fourier_markdown
+    from .spec import load_scheme
+
+    try:
+        tol = Fraction(args.tolerance.strip())
+    except (ValueError, ZeroDivisionError):
+        raise InputError(f"--tolerance: {args.tolerance!r} is not a rational number")
+    if tol <= 0:
+        raise InputError(f"--tolerance must be positive, got {args.tolerance!r}")
+    spec = load_scheme(args.scheme, args.set)
+    analysis = analyse_fourier(spec.scheme, args.steps, order=args.order, cells=args.cells, tolerance=tol)
+    cert = fourier_certificate(spec, analysis)
+    out_dir = args.out
+    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
+        raise InputError(f"--out {out_dir!r} exists and is not a directory")
+    stem = os.path.join(out_dir, file_stem(analysis))
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+        for ext, text in ((".json", dumps(cert)), (".md", render_fourier_markdown(cert))):
+            with open(stem + ext, "w", encoding="utf-8") as f:
+                f.write(text)
+    except OSError as e:
+        raise InputError(f"cannot write the certificate into {out_dir!r}: {e.strerror}")
+    return spec, analysis, cert, stem + ".json"
+
+
+def cmd_fourier(args) -> int:
+    from .fourier import analysis_json, analysis_text
+
+    _spec, analysis, _cert, path = run_fourier(args)
+    if args.json:
+        sys.stdout.write(json.dumps(analysis_json(analysis, path), indent=1, sort_keys=True,
+                                    ensure_ascii=False) + "\n")
+    else:
+        sys.stdout.write(analysis_text(analysis, path))
+    return 0
 
 
 def cmd_check(args) -> int:

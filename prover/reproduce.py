@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import contextlib
 import io
+import json
 import os
 import tomllib
 from dataclasses import dataclass, field
@@ -20,7 +21,9 @@ from importlib import resources
 from .errors import InputError
 
 PAPERS = {"dgl88": "DGL88: N. Dyn, J. A. Gregory, D. Levin, Analysis of uniform binary subdivision schemes "
-                   "for curve design (1988)"}
+                   "for curve design (1988)",
+          "k98": "K98: L. Kobbelt, Using the discrete Fourier transform to analyze the convergence of "
+                 "subdivision schemes (1998)"}
 
 
 @dataclass
@@ -35,8 +38,14 @@ class CheckResult:
 
     @property
     def ok(self) -> bool:
-        """The exact result is the one the registry records."""
-        return all(self.got.get(k) == v for k, v in self.expect.items() if k != "contains") and \
+        """The exact result is the one the registry records: certify summaries and the
+        fields of ``json`` (a subset of a ``--json`` object) compare exactly; ``contains``
+        are substrings of the text output."""
+        if "json" in self.expect:
+            got = self.got.get("json")
+            if not isinstance(got, dict) or not all(k in got and got[k] == v for k, v in self.expect["json"].items()):
+                return False
+        return all(self.got.get(k) == v for k, v in self.expect.items() if k not in ("contains", "json")) and \
             all(s in self.got.get("output", "") for s in self.expect.get("contains", []))
 
     @property
@@ -95,8 +104,13 @@ def summary(spec, analysis) -> dict:
     return out
 
 
+# Commands a registry check may run besides `certify`; those with --json give a JSON object.
+TEXT_COMMANDS = ("show",)
+JSON_COMMANDS = ("limit", "integrate")
+
+
 def run_check(check: dict, cert_dir: str) -> CheckResult:
-    from .cli import build_parser, cmd_show, run_certify
+    from .cli import build_parser, cmd_integrate, cmd_limit, cmd_show, run_certify
 
     args = list(check["args"])
     ns = build_parser().parse_args(args)
@@ -107,11 +121,24 @@ def run_check(check: dict, cert_dir: str) -> CheckResult:
         spec, analysis, _cert, path = run_certify(ns)
         got = summary(spec, analysis)
         certs.append(path)
-    else:
+    elif ns.command == "fourier":  # K98 Theorem 7 and (18): prover/fourier.py, prover/published/k98.toml
+        from .cli import run_fourier
+        from .fourier import registry_summary
+        ns.out = cert_dir
+        _spec, analysis, _cert, path = run_fourier(ns)
+        got = registry_summary(analysis, check, path)
+        certs.append(path)
+    elif ns.command in TEXT_COMMANDS + JSON_COMMANDS:
+        if "json" in check.get("expect", {}) and not getattr(ns, "json", False):
+            raise InputError(f"registry check {check.get('label', args)!r}: a json expectation needs --json")
         buf = io.StringIO()
         with contextlib.redirect_stdout(buf):
-            {"show": cmd_show}[ns.command](ns)
+            {"show": cmd_show, "limit": cmd_limit, "integrate": cmd_integrate}[ns.command](ns)
         got = {"output": buf.getvalue()}
+        if getattr(ns, "json", False):
+            got["json"] = json.loads(got["output"])
+    else:
+        raise InputError(f"registry check {check.get('label', args)!r}: unsupported command {ns.command!r}")
     return CheckResult(check.get("label", ""), args, dict(check.get("expect", {})), got,
                        check.get("printed"), bool(check.get("agrees", True)), certs)
 
@@ -130,7 +157,10 @@ def reproduce(paper: str, out: str = ".") -> list[ClaimResult]:
     if paper == "dgl88":
         from .figures import four_point_norms_figure
         figures.append(four_point_norms_figure(os.path.join(report_dir, "dgl88-four-point-norms.png")))
-    from .render.report import render_report
+    if paper == "k98":  # Table 1 side by side: prover/render/k98.py
+        from .render.k98 import render_k98_report as render_report
+    else:
+        from .render.report import render_report
     for ext in ("md", "tex"):
         text = render_report(paper, PAPERS[paper], results, figures, report_dir, out, ext)
         with open(os.path.join(report_dir, f"{paper}.{ext}"), "w", encoding="utf-8") as f:

@@ -71,3 +71,20 @@ def test_dgl88_report_compiles(tmp_path):
     p = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "dgl88.tex"],
                        cwd=tmp_path, capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stdout[-2000:]
+
+
+def test_k98_reproduction_is_current(tmp_path):
+    # `prover reproduce k98` regenerates certificates/k98/ and reports/k98.* exactly
+    import shutil
+
+    from prover.reproduce import reproduce
+
+    (tmp_path / "reports").mkdir()
+    bench = ROOT / "reports" / "k98-bench.json"  # measured by bench/bench_table1.py, read by the report
+    if bench.exists():
+        shutil.copy(bench, tmp_path / "reports" / bench.name)
+    results = reproduce("k98", str(tmp_path))
+    assert all(r.status != "REGRESSION" for r in results)
+    _same_tree(tmp_path, ROOT, "certificates/k98")
+    for name in ("k98.md", "k98.tex"):
+        assert (tmp_path / "reports" / name).read_bytes() == (ROOT / "reports" / name).read_bytes(), name

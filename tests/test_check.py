@@ -105,6 +105,15 @@ CORRUPTIONS = {
     "extra point": (lambda c: c["claim"]["points"].append(E([-1, 16], "1/16", "1/16", "0.062500000000000000")),
                     "points"),
     "wrong format": (lambda c: c.update(version=2), "version"),
+    # DGL88's matrices: A (2.9), C_1 (3.24), a characteristic polynomial
+    "changed entry of A": (lambda c: c["matrices"]["A"][1].__setitem__(0, "-2*w"), "matrices A"),
+    "changed entry of C1": (lambda c: c["matrices"]["C1"][0].__setitem__(0, "w"), "matrices C1"),
+    "changed charpoly coefficient": (lambda c: c["matrices"]["charpolys"]["C0"][2].__setitem__(2, "2"),
+                                     "matrices charpolys C0"),
+    "changed order M": (lambda c: c["matrices"].update(M=6), "matrices M"),
+    "dropped row of A0": (lambda c: c["matrices"]["A0"].pop(), "matrices A0"),
+    "C dropped": (lambda c: c["matrices"].update(C=None), "matrices C"),
+    "dropped matrices": (lambda c: c.pop("matrices"), "matrices"),
     # the two-sided answer
     "refuted piece dropped": (lambda c: c["claim"]["refuted"].pop(), "tile"),
     "refuted piece widened": (lambda c: c["claim"]["refuted"][0].update(
@@ -144,6 +153,38 @@ def test_d8_negative_certificate_spectral_point_is_verified():
         check_certificate(bad)
 
 
+def test_matrices_section_four_point(c0):
+    # DGL88 (2.9), (2.11), (3.12), (3.24) for the 4-point scheme (M = 7), and (5.16):
+    # det(λI - C_0) = (λ - 1/2)(λ - 2w)(λ + w)(λ² - λ/2 + w)
+    m = c0["matrices"]
+    assert m["M"] == 7
+    assert m["A"][1] == ["-w", "1/2 + w", "1/2 + w", "-w", "0", "0", "0"]
+    assert m["A0"] == [row[:6] for row in m["A"][:6]] and m["A1"] == [row[:6] for row in m["A"][1:]]
+    assert m["C"][0] == ["w", "1/2", "-w", "0", "0", "0"]
+    assert m["C0"] == [row[:5] for row in m["C"][:5]] and m["C1"] == [row[:5] for row in m["C"][1:]]
+    assert m["charpolys"]["C0"] == [["0", "0", "0", "1"], ["0", "0", "0", "-2"], ["0", "-3/4", "1"],
+                                    ["1/4", "2", "-2"], ["-1", "-1"], ["1"]]
+    assert any(line.startswith("matrices: A (2.9) of order 7") for line in check_certificate(c0))
+
+
+def test_matrices_section_without_c():
+    # alpha(1) = 2 but alpha(-1) != 0: a = [3/2], b = [1/2] is not consistent (2.21), so C (3.12) is undefined
+    from prover.scheme import Scheme
+    from prover.spec import SchemeSpec
+
+    s = Scheme.from_rules("lopsided", None, [fmpq(3, 2)], [fmpq(1, 2)])
+    spec = SchemeSpec(scheme=s, source="test", declared_params=(), substitutions=())
+    cert = json.loads(dumps(build_certificate(spec, analyse_smoothness(s, 0, 1))))
+    m = cert["matrices"]
+    assert (m["M"], m["A"], m["C"], m["C0"], m["C1"]) == (2, [["3/2", "0"], ["1/2", "0"]], None, None, None)
+    assert m["charpolys"] == {"A0": [["-3/2"], ["1"]], "A1": [["-1/2"], ["1"]], "C0": None, "C1": None}
+    check_certificate(cert)
+    bad = copy.deepcopy(cert)
+    bad["matrices"]["C"] = [["0"]]
+    with pytest.raises(CheckFailure, match="matrices C: must be null"):
+        check_certificate(bad)
+
+
 def test_check_cli_exit_codes(tmp_path, capsys, c0):
     good = tmp_path / "good.json"
     good.write_text(dumps(c0))
@@ -166,7 +207,7 @@ def test_checker_imports_no_search_code():
     import sys
 
     allowed_prover = {"prover.errors", "prover.check", "prover.check.exact", "prover.check.derive",
-                      "prover.check.verify"}
+                      "prover.check.verify", "prover.check.fourier"}
     for path in (pathlib.Path(__file__).resolve().parent.parent / "prover" / "check").glob("*.py"):
         tree = ast.parse(path.read_text())
         for node in ast.walk(tree):

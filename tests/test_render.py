@@ -111,10 +111,11 @@ def certs(tmp_path_factory) -> dict[str, dict]:
         "half": certify(base / "half", "four-point", "--smoothness", "0", "--steps", "2",
                         "--param-range", "-1/2,0"),
         "lopsided": certify(base / "lopsided", str(lopsided), "--smoothness", "0", "--steps", "1"),
+        "dd8": certify(base / "dd8", "dd-8", "--smoothness", "1", "--steps", "1"),  # M = 15: sizes only
     }
 
 
-ALL = ["fp", "escape", "chaikin", "empty", "range", "max", "c1", "chaikin2", "corner", "half", "lopsided"]
+ALL = ["fp", "escape", "chaikin", "empty", "range", "max", "c1", "chaikin2", "corner", "half", "lopsided", "dd8"]
 
 
 # -- the four-point scheme, DGL88 (5.18) -------------------------------------------
@@ -196,10 +197,97 @@ def test_markdown_math_is_github_safe(certs, key):
         assert not body.startswith(" ") and not body.endswith(" "), body
         for bad in ("<", ">", "|", "\\{", "\\}", "\\\\", "\\,", "\\;", "\\!", "*", "&"):
             assert bad not in body, (bad, body)
+    # multi-line $$ blocks (the matrices): each row ends with \\ at the end of its line, where
+    # GitHub's Markdown leaves it alone; & only between cells; nothing Markdown would reinterpret
+    blocks = re.findall(r"^\$\$\n(.*?)\n\$\$$", md, re.M | re.S)
+    assert blocks or key == "dd8"  # dd-8 (M = 15) lists its matrices by size only
+    for block in blocks:
+        lines = block.splitlines()
+        assert lines[0].endswith("\\begin{pmatrix}") and lines[-1] == "\\end{pmatrix}", block
+        for k, line in enumerate(lines[1:-1]):
+            body = line.strip()
+            assert body.endswith(" \\\\") == (k < len(lines) - 3), line
+            body = body.removesuffix(" \\\\")
+            assert not body.startswith(("- ", "+ ", "* ")), line
+            for bad in ("<", ">", "|", "\\{", "\\}", "\\\\", "\\,", "\\;", "\\!", "*", "$"):
+                assert bad not in body, (bad, line)
+            assert all(cell.strip() and "&" not in cell for cell in body.split(" & ")), line
     # every line of a table has the same number of unescaped |
     for block in re.findall(r"((?:^\|.*\n)+)", md, re.M):
         counts = {len(re.findall(r"(?<!\\)\|", line)) for line in block.splitlines()}
         assert len(counts) == 1, block
+
+
+# -- DGL88's matrices -------------------------------------------------------------------
+
+
+def test_matrices_four_point_markdown(certs):
+    # DGL88 (2.9), (2.11), (3.12), (3.24) and the factored characteristic polynomials; for C_0 the
+    # eigenvalues of (5.16): 1/2, 2w, -w and the roots of λ² - λ/2 + w, i.e. (1 ± sqrt(1 - 16w))/4
+    md = render_markdown(certs["fp"])
+    assert md.index("## Isolated values") < md.index("## Matrices (DGL88 §2–3)") < md.index("## Evidence")
+    section = md.split("## Matrices (DGL88 §2–3)", 1)[1].split("## Evidence", 1)[0]
+    assert "of order $M = 7$" in section
+    assert ("$$\nA = \\begin{pmatrix}\n  0 & 1 & 0 & 0 & 0 & 0 & 0 \\\\\n"
+            "  -w & \\frac{1}{2} + w & \\frac{1}{2} + w & -w & 0 & 0 & 0 \\\\\n") in section
+    for name, size in (("A", 7), ("A_0", 6), ("A_1", 6), ("C", 6), ("C_0", 5), ("C_1", 5)):
+        assert f"${name}$ (" in section and f"${size} \\times {size}$" in section
+        assert f"$$\n{name} = \\begin{{pmatrix}}\n" in section
+    assert "  w & \\frac{1}{2} & -w & 0 & 0 \\\\\n  -w & \\frac{1}{2} & w & 0 & 0 \\\\\n" in section
+    chi_c0 = ("$$\\chi_{C_0}(\\lambda) = \\det(\\lambda I - C_0) = (\\lambda - \\frac{1}{2})(\\lambda - 2w)"
+              "(\\lambda + w)(\\lambda^{2} - \\frac{1}{2}\\lambda + w)$$")
+    assert chi_c0 in section
+    # (3.28): chi_{A_0} = (λ - 1) chi_{C_0}
+    assert ("$$\\chi_{A_0}(\\lambda) = \\det(\\lambda I - A_0) = (\\lambda - 1)(\\lambda - \\frac{1}{2})"
+            "(\\lambda - 2w)(\\lambda + w)(\\lambda^{2} - \\frac{1}{2}\\lambda + w)$$") in section
+    assert "decide $P(0)$ ([Spectral condition](#spectral-condition))" in section
+
+
+def test_matrices_four_point_latex(certs, tmp_path):
+    tex = render_latex(certs["fp"])
+    assert "\\setcounter{MaxMatrixCols}{20}" in tex
+    assert "\\section{Matrices (DGL88 \\S2--3)}" in tex
+    assert "\\[\nC_0 = \\begin{pmatrix}\n  w & \\frac{1}{2} & -w & 0 & 0 \\\\\n" in tex
+    assert "(\\lambda - \\frac{1}{2})(\\lambda - 2w)(\\lambda + w)(\\lambda^{2} - \\frac{1}{2}\\lambda + w)\\]" in tex
+    compile_tex(tex, tmp_path)
+
+
+def test_matrices_parameter_free_and_large(certs, tmp_path):
+    md = render_markdown(certs["chaikin"])
+    assert "$$\nA = \\begin{pmatrix}\n  \\frac{3}{4} & \\frac{1}{4} & 0 & 0 \\\\\n" in md
+    assert "\\det(\\lambda I - C_0) = (\\lambda - \\frac{1}{2})(\\lambda - \\frac{1}{4})$$" in md
+    # dd-8: M = 15 > 12, the matrices by size only, the polynomials factored (a long one on several
+    # lines of a multline* in LaTeX)
+    md = render_markdown(certs["dd8"])
+    section = md.split("## Matrices (DGL88 §2–3)", 1)[1].split("## Evidence", 1)[0]
+    assert "With $M = 15 \\gt 12$ the matrices are listed by size only" in section
+    assert "- $C_0$ (3.24), $13 \\times 13$:" in section and "pmatrix" not in section
+    assert "\\det(\\lambda I - C_0) = (\\lambda - \\frac{1}{2})(\\lambda - \\frac{1}{4})" in section
+    tex = render_latex(certs["dd8"])
+    assert "\\begin{multline*}" in tex
+    compile_tex(tex, tmp_path)
+
+
+def test_matrices_inconsistent_scheme(certs, tmp_path):
+    # lopsided: alpha(1) = 2 only at w = 3/4, so C (3.12) is not defined; A_0, A_1 still are
+    md = render_markdown(certs["lopsided"])
+    section = md.split("## Matrices (DGL88 §2–3)", 1)[1].split("## Evidence", 1)[0]
+    assert "is not $e^{(M)}$ (3.18), so $C$ (3.12), $C_0$ and $C_1$ (3.24) are not defined" in section
+    assert "$$\nC = " not in section and "\\chi_{C_0}" not in section
+    assert ("\\det(\\lambda I - A_1) = (\\lambda - w)(\\lambda^{2} - \\lambda + \\frac{3}{16} - \\frac{1}{4}w)$$"
+            in section)
+    compile_tex(render_latex(certs["lopsided"]), tmp_path)
+
+
+def test_matrices_missing_or_malformed(certs):
+    cert = copy.deepcopy(certs["fp"])
+    del cert["matrices"]  # an older certificate
+    assert "## Matrices" not in render_markdown(cert) and "Matrices (DGL88" not in render_latex(cert)
+    cert = copy.deepcopy(certs["fp"])
+    cert["matrices"]["C1"] = "junk"
+    cert["matrices"]["charpolys"]["C1"] = [["x"]]
+    md = render_markdown(cert)
+    assert "$$\nC_1 = " not in md and "\\chi_{C_1}" not in md and "$$\nC_0 = " in md
 
 
 # -- escaping ----------------------------------------------------------------------------

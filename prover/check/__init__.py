@@ -7,6 +7,7 @@ grammar, Sturm counts, real algebraic numbers, Schur-Cohn), ``derive``
 except ``prover.errors``; every decision is made in exact rational arithmetic.
 
     check_certificate(cert) -> list of lines verified, or raises CheckFailure
+                               (``fourier`` checks ``prover-fourier-certificate``)
     check_file(path)        -> the same for a JSON file (InputError if unreadable)
 """
 
@@ -24,6 +25,9 @@ def check_certificate(cert: dict) -> list[str]:
     Any other exception (a malformed certificate the shape checks missed) rejects too.
     """
     try:
+        if isinstance(cert, dict) and cert.get("format") == "prover-fourier-certificate":
+            from . import fourier  # K98 Theorem 7 and (18): prover/check/fourier.py
+            return fourier.check_fourier(cert)
         return check(cert)
     except CheckFailure:
         raise
@@ -38,6 +42,7 @@ def check_file(path) -> list[str]:
             cert = json.load(fh)
     except (OSError, UnicodeDecodeError, ValueError) as exc:
         raise InputError(f"cannot read certificate {path}: {exc}") from exc
-    if not isinstance(cert, dict) or cert.get("format") != "prover-certificate":
-        raise InputError(f"{path} is not a prover-certificate JSON object")
+    if not isinstance(cert, dict) or cert.get("format") not in ("prover-certificate",
+                                                                 "prover-fourier-certificate"):
+        raise InputError(f"{path} is not a prover-certificate (or prover-fourier-certificate) JSON object")
     return check_certificate(cert)

@@ -108,6 +108,40 @@ def lstep_rows(gamma, L):
     return rows
 
 
+def generator_matrix(alpha):
+    """DGL (2.9) for a symbol with highest exponent 1: ``a_j = alpha_{-2j}``, ``b_j = alpha_{1-2j}``
+    (``j = 0..m``, ``m = (1 - lowest exponent) // 2``), order ``M = 2m+2`` if ``a_m`` is not
+    identically 0, else ``2m+1``, and at least 2 (as :func:`control_matrices` pads m = 0);
+    ``A[2i][i+j] = a_j``, ``A[2i+1][i+j] = b_j`` (0-based), entries outside ``M x M`` dropped."""
+    m = (1 - alpha[0]) // 2
+    a = [coeff(alpha, -2 * j) for j in range(m + 1)]
+    b = [coeff(alpha, 1 - 2 * j) for j in range(m + 1)]
+    M = max(2 * m + 2 if not a[m].is_zero() else 2 * m + 1, 2)
+    A = [[ZERO] * M for _ in range(M)]
+    for r in range(M):
+        rule = a if r % 2 == 0 else b
+        for j in range(m + 1):
+            if r // 2 + j < M:
+                A[r][r // 2 + j] = rule[j]
+    return A
+
+
+def e_matrix(M):
+    """``E_M`` of DGL (3.13): -1 on the diagonal, 1 just above it."""
+    return [[-ONE if j == i else ONE if j == i + 1 else ZERO for j in range(M)] for i in range(M)]
+
+
+def e_matrix_inverse(M):
+    """``E_M^{-1}`` of DGL (3.13): -1 on and above the diagonal."""
+    return [[-ONE if j >= i else ZERO for j in range(M)] for i in range(M)]
+
+
+def matmul(x, y):
+    """Product of square matrices of polynomials (lists of rows)."""
+    n = len(x)
+    return [[sum((x[i][k] * y[k][j] for k in range(n)), ZERO) for j in range(n)] for i in range(n)]
+
+
 def control_matrices(beta):
     """``C_0, C_1`` for the symbol ``beta`` (highest exponent <= 1), DGL (2.9), (2.11)."""
     m = (1 - beta[0]) // 2
@@ -128,6 +162,18 @@ def charpoly_at(C, v):
     """``det(lambda I - C(v))`` in Q[lambda]."""
     n = len(C)
     return fmpq_mat(n, n, [e(v) for r in C for e in r]).charpoly() if n else ONE
+
+
+def charpoly(C):
+    """``det(lambda I - C)`` ascending in lambda, each coefficient a polynomial in w.
+
+    The coefficient of lambda^k is a sum of products of n - k entries, of degree <= n d for
+    entries of degree <= d: interpolated from n d + 1 exact evaluations.
+    """
+    n, d = len(C), max([e.degree() for r in C for e in r] + [0])
+    xs = [fmpq(k) for k in range(n * d + 1)]
+    chis = [charpoly_at(C, x) for x in xs]
+    return [interpolate(xs, [chi.coeffs()[k] for chi in chis]) for k in range(n + 1)]
 
 
 def reciprocal_resultant(chi):

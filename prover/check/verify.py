@@ -1,5 +1,5 @@
 """The walk over a certificate (docs/certificate-format.md), re-deriving every claim:
-top level, scheme, claim, applicable t, spectral item P(l), contractivity items,
+top level, scheme, DGL's matrices, claim, applicable t, spectral item P(l), contractivity items,
 isolated items, claim.region and claim.points.  The first failed step raises
 CheckFailure naming it."""
 
@@ -287,6 +287,75 @@ def check_conditions(cert, alpha, l, ts):
             fail(w, "even/odd are not the rules of the derived scheme")
 
 
+# -------------------------------------------------------------------- matrices
+def _sub(X, rows, cols):
+    return [r[cols[0]:cols[1]] for r in X[rows[0]:rows[1]]]
+
+
+def paper_matrices(alpha):
+    """DGL's matrices from the scheme's symbol: A (2.9), A_0, A_1 (2.11), and when the last
+    column of E_M A E_M^{-1} is e^(M) (3.18), i.e. the scheme is consistent identically
+    (sum a_j = sum b_j = 1, DGL (2.21)), C (3.12), C_0, C_1 (3.24); else those are None."""
+    A = D.generator_matrix(alpha)
+    M = len(A)
+    A0, A1 = _sub(A, (0, M - 1), (0, M - 1)), _sub(A, (1, M), (0, M - 1))
+    if (A0, A1) != D.control_matrices(alpha):
+        fail("matrices", "A_0, A_1 of (2.11) differ from the control matrices (internal inconsistency)")
+    E, Einv = D.e_matrix(M), D.e_matrix_inverse(M)
+    if D.matmul(E, Einv) != [[D.ONE if i == j else D.ZERO for j in range(M)] for i in range(M)]:
+        fail("matrices", "E_M E_M^-1 is not the identity (internal inconsistency)")
+    S = D.matmul(D.matmul(E, A), Einv)
+    out = {"M": M, "A": A, "A0": A0, "A1": A1, "C": None, "C0": None, "C1": None}
+    if all(S[i][M - 1] == (D.ONE if i == M - 1 else D.ZERO) for i in range(M)):
+        C = _sub(S, (0, M - 1), (0, M - 1))
+        C0, C1 = _sub(C, (0, M - 2), (0, M - 2)), _sub(C, (1, M - 1), (0, M - 2))
+        if M >= 3:  # Proposition 3.2: C is the generator matrix of Delta S, C_0, C_1 its control matrices
+            beta = D.difference_symbol(alpha, 0, 1)
+            if C != D.generator_matrix(beta) or (C0, C1) != D.control_matrices(beta):
+                fail("matrices", "C, C_0, C_1 of (3.12), (3.24) are not those of Delta S (internal inconsistency)")
+        out.update(C=C, C0=C0, C1=C1)
+    return out
+
+
+def check_matrices(cert, alpha, param):
+    """The ``matrices`` section: every entry and every characteristic polynomial, exactly."""
+    mx = field(cert, "matrices", "top level", dict)
+    want = paper_matrices(alpha)
+    M = want["M"]
+    if field(mx, "M", "matrices", int) != M:
+        fail("matrices M", f"the order of A (2.9) is {M}, not {mx['M']}")
+    for key in ("A", "A0", "A1", "C", "C0", "C1"):
+        w, X = f"matrices {key}", want[key]
+        given = field(mx, key, "matrices", list, NONE)
+        if X is None:
+            if given is not None:
+                fail(w, "must be null: the scheme is not consistent identically (DGL (2.21), (3.18))")
+            continue
+        if given is None or len(given) != len(X) or any(not isinstance(r, list) or len(r) != len(X) for r in given):
+            fail(w, f"must be a {len(X)}x{len(X)} matrix (a list of rows of coefficient strings)")
+        for i, row in enumerate(given):
+            for j, text in enumerate(row):
+                if parse_expr(text, param, f"{w}[{i}][{j}]") != X[i][j]:
+                    fail(w, f"entry [{i}][{j}] is {text!r}, not {X[i][j]}")
+    chis = field(mx, "charpolys", "matrices", dict)
+    for key in ("A0", "A1", "C0", "C1"):
+        w = f"matrices charpolys {key}"
+        given = field(chis, key, "matrices charpolys", list, NONE)
+        if want[key] is None:
+            if given is not None:
+                fail(w, "must be null: the scheme is not consistent identically")
+            continue
+        chi = D.charpoly(want[key])
+        if given is None or len(given) != len(chi):
+            fail(w, f"must list the {len(chi)} coefficients of det(lambda I - {key}), ascending in lambda")
+        for k, (p, c) in enumerate(zip(given, chi)):
+            if poly(p, f"{w} coefficient {k}") != c:
+                fail(w, f"the coefficient of lambda^{k} is {c}, not {p}")
+    return (f"matrices: A (2.9) of order {M}, A_0, A_1 (2.11)" +
+            (", C (3.12), C_0, C_1 (3.24)" if want["C"] is not None else ", no C (not consistent identically)") +
+            " and the characteristic polynomials verified")
+
+
 # -------------------------------------------------------------------- isolated
 def isolated_expected(alpha, param, l, T, diff, steps, rng):
     """The set of (v, t, L): rational v strictly inside the range where t, not
@@ -347,6 +416,7 @@ def check(cert):
         fail("scheme odd[0]", "b_0 is identically zero (the scheme is not normalised)")
     alpha = D.symbol(ev, od)
     lines.append(f"scheme {name!r}: {len(even)}+{len(odd)} coefficients parsed, parameter {param}")
+    lines.append(check_matrices(cert, alpha, param))
 
     cl = field(cert, "claim", "top level", dict)
     l, L = field(cl, "smoothness", "claim", int), field(cl, "steps", "claim", int)

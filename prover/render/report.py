@@ -25,8 +25,39 @@ _ENV = jinja2.Environment(
 _EXPECT_KEYS = ("verdict", "proved", "points", "refuted", "undecided", "contains")
 
 
+def _list_text(v) -> str:
+    if isinstance(v, list):
+        return ", ".join(_list_text(x) for x in v) if v else "none"
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return "none" if v is None else str(v)
+
+
+def _json_text(check) -> str:
+    """A ``json`` expectation's fields as computed: a `limit` stencil as its weights at their
+    points, an `integrate` result as its rules, other fields as ``key: value``."""
+    want, got = check.expect.get("json") or {}, check.got.get("json") or {}
+    command = check.args[0] if check.args else ""
+    keys = list(want)
+    parts = []
+    if command == "limit" and "weights" in want:
+        k = got.get("derivative") or 0
+        lead = "weights" if not k else f"derivative {k} weights"
+        parts.append(f"{lead}: {_list_text(got.get('weights'))} at points {_list_text(got.get('points'))}")
+        if got.get("singular"):
+            parts.append("1 is not a simple eigenvalue")
+        keys = [key for key in keys if key not in ("weights", "points", "derivative", "singular")]
+    elif command == "integrate" and ("even" in want or "odd" in want):
+        parts.append(f"{got.get('name', '?')}: a = [{_list_text(got.get('even'))}], b = [{_list_text(got.get('odd'))}]")
+        keys = [key for key in keys if key not in ("even", "odd", "name", "params")]
+    parts += [f"{key}: {_list_text(got.get(key))}" for key in keys]
+    return "; ".join(parts)
+
+
 def _result_text(check) -> str:
     """The exact result of a check, as the registry compares it."""
+    if "json" in check.expect:
+        return _json_text(check)
     if "output" in check.got:
         return "; ".join(check.expect.get("contains", [])) if check.ok else "output differs"
     parts = []

@@ -1,0 +1,45 @@
+"""Markdown view of a Fourier certificate (``prover fourier`` writes it beside the JSON).
+
+Presentation only: everything shown is read from the certificate dict.
+"""
+
+from __future__ import annotations
+
+from .texts import md_text
+
+
+def render_fourier_markdown(cert: dict) -> str:
+    s, t, cl = cert["scheme"], cert["transfer"], cert["claim"]
+    d, c = cl["discrete"], cl["continuous"]
+    n, r = cl["order"], cl["steps"]
+    runs = cert["covering"]["runs"]
+    cover = ", ".join(f"{x['cells']} cells on [{x['lower']}, {x['upper']}]" for x in runs)
+    subs = ", ".join(f"{k} = {v}" for k, v in s["substitutions"])
+    lines = [
+        f"# Fourier certificate: {md_text(s['name'])}, N = {n}, r = {r}",
+        "",
+        f"Scheme `{s['name']}` ({md_text(s['source'])}{', ' + md_text(subs) if subs else ''}): "
+        f"even rule `[{', '.join(s['even'])}]`, odd rule `[{', '.join(s['odd'])}]`.",
+        "",
+        f"* Transfer function (K98 §6, λ(0) = 2): λ(x) = {md_text(t['lambda'])}"
+        + (f" (mask centred at {t['lambda_centre']})" if t.get("lambda_centre") else ""),
+        f"* Root order of λ at x = ½: {t['root_order']}; difference order N = {n}",
+        f"* λ\\_({n})(x) = λ(x)/(e^(j2πx)+1)^{n} is the symbol of Δ^{n}S; "
+        f"\\|λ\\_({n})(x)\\|² = Σ g\\_k cos 2πkx with g = [{', '.join(t['modulus_squared_cosine'])}]",
+        f"* Covering of [0, 1]: {cover}; enclosures: Taylor form with Lagrange remainder, arb balls",
+        "",
+        "| criterion | proves C^k for k < | exact value in | bound | numerical estimate |",
+        "|---|---|---|---|---|",
+        f"| Theorem 7 (discrete) | {d['value']} | [{d['value']}, {d['value_upper']}] | "
+        f"max 2^(-r) T\\_r ≤ {d['max_bound']} | {cert['numerical']['discrete']} |",
+        f"| (18) (continuous) | {c['value']} | [{c['value']}, {c['value_upper']}] | "
+        f"sup \\|Π L(2^(-s) y)\\| ≤ {c['sup_bound']} | {cert['numerical']['continuous']} |",
+        "",
+        f"Lower ends: max 2^(-r) T\\_r ≥ {d['max_lower']} (cell recursion with infima); "
+        f"sup \\|Π L\\| ≥ {c['sup_lower']} at the witness u = {c['witness']}.",
+        "",
+        "Check with `prover check` on the JSON file: it re-derives λ\\_(N) from the scheme, re-evaluates "
+        "every enclosure on the covering and recomputes both recursions with outward rounding.",
+        "",
+    ]
+    return "\n".join(lines)
