@@ -38,6 +38,7 @@ def all_roots_in_unit_disk(p: fmpq_poly) -> bool:
             return False
         rev = fmpq_poly(list(reversed(cs)))
         p = (an * p - a0 * rev).right_shift(1)
+        p = p / p.leading_coefficient()  # monic: keeps the coefficients from squaring in size
     return True
 
 
