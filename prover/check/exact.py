@@ -113,7 +113,7 @@ _STURM = {}
 
 def sturm(p):
     """Sturm sequence of the squarefree part of ``p != 0`` (cached)."""
-    key = tuple(p.coeffs())
+    key = str(p)  # exact and canonical, and far cheaper to hash than the coefficients
     if key not in _STURM:
         q, r = divmod(p, p.gcd(p.derivative()))
         assert r.is_zero()

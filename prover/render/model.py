@@ -85,6 +85,9 @@ LATEX = Style("tex")
 
 # -- small helpers ---------------------------------------------------------
 
+MAX_DETAILED_ROWS = 16  # beyond this, only binding rows get cell tables in .md/.tex
+
+
 def file_stem(cert: dict) -> str:
     """The certificate's file stem, as ``prover certify`` names it:
     ``NAME[-SUBST]-C<l>-L<steps>[-t<T>][-range-LO,HI]``, so that different
@@ -546,7 +549,14 @@ class _Builder:
         for idx, e in enumerate(items):
             t, L = e.get("t"), e.get("steps")
             d = derived.get(t)
-            rows = [self.row(r, k) for k, r in enumerate(e.get("rows") or [])]
+            raw_rows = e.get("rows") or []
+            # Large certificates: render the rows that bind at an endpoint, list the rest by count
+            # (all of them are in the JSON, and `prover check` verifies every one).
+            shown = set(range(len(raw_rows)))
+            if len(raw_rows) > MAX_DETAILED_ROWS:
+                shown = {k for why in e.get("binding") or [] for end in ("lower", "upper")
+                         for k in ((why or {}).get(end) or {}).get("rows") or []}
+            rows = [self.row(r, k) for k, r in enumerate(raw_rows) if k in shown]
             region = e.get("region") or []
             bindings = []
             for i, iv in enumerate(region):
@@ -570,7 +580,8 @@ class _Builder:
                 "holds": bool(region),
                 "bindings": bindings,
                 "rows": rows,
-                "nrows": len(rows),
+                "nrows": len(raw_rows),
+                "omitted": len(raw_rows) - len(rows),
                 "nresidues": nres,
                 "spectral": t is not None and t >= 2,
             })
