@@ -14,6 +14,7 @@ Regions:      :func:`contractivity_region` (DGL Theorem 3.4),
 Certificates: :func:`build_certificate`, :func:`dumps`, :func:`check_certificate`
 DGL matrices: :func:`paper_matrices` (A, A_0, A_1, E_M, C, C_0, C_1 of DGL (2.9)–(3.24))
 Limits:       :func:`limit_stencil` (exact limit / derivative weights, DGL Theorem 3.3, Remark 4.3)
+Jupyter:      :func:`certify` (one call: scheme -> :class:`Certificate`, a dict that displays itself)
 Fourier:      :func:`transfer_function`, :func:`analyse_fourier` (certified K98 Theorem 7 and (18)),
               :func:`fourier_certificate` (loaded on first use: numpy)
 Errors:       :class:`ProverError`, :class:`InputError`, :class:`SchemeError`, :class:`CheckFailure`
@@ -33,6 +34,7 @@ from .spec import SchemeSpec, load_scheme, parse_expression  # noqa: E402
 from .certificate import build_certificate, dumps  # noqa: E402
 from .matrices import PaperMatrices, paper_matrices  # noqa: E402
 from .limits import LimitStencil, RatFunc, limit_stencil  # noqa: E402
+from .display import Certificate, certify  # noqa: E402
 
 
 _FOURIER = ("transfer_function", "analyse_fourier", "fourier_certificate", "TransferFunction",
@@ -62,5 +64,6 @@ __all__ = [
     "SchemeSpec", "load_scheme", "parse_expression",
     "build_certificate", "dumps", "check_certificate",
     "PaperMatrices", "paper_matrices", "LimitStencil", "RatFunc", "limit_stencil",
+    "Certificate", "certify",
     *_FOURIER,
 ]

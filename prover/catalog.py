@@ -36,11 +36,16 @@ class CatalogEntry:
     odd: tuple[str, ...] | None = None
     mask: tuple[str, ...] | None = None
     offset: int | None = None
+    implicit: tuple[str, ...] | None = None
+    """K98 (2): ``sum_k beta_k p_{2i+1+k} = 0`` (prover.implicit), beta from ``implicit_offset``."""
+    implicit_offset: int | None = None
 
     def table(self) -> dict:
         """The entry as the table of an equivalent TOML scheme file."""
         out: dict = {"name": self.name, "params": list(self.params)}
-        if self.mask is not None:
+        if self.implicit is not None:
+            out["implicit"], out["implicit_offset"] = list(self.implicit), self.implicit_offset
+        elif self.mask is not None:
             out["mask"], out["offset"] = list(self.mask), self.offset
         else:
             out["even"], out["odd"] = list(self.even), list(self.odd)
@@ -88,6 +93,14 @@ _FIXED = {
             even=("a", "1-a"),
             odd=("b", "1-b"),
         ),
+        CatalogEntry(
+            "k98-implicit",
+            "implicit interpolatory family (19) with parameter a = α, β = (5α-2)/3 (prover fourier only)",
+            "K98 §7.1, (19)",
+            ("a",),
+            implicit=("a", "-(16*a - 1)/6", "(5*a - 2)/3", "1", "(5*a - 2)/3", "-(16*a - 1)/6", "a"),
+            implicit_offset=-3,
+        ),
     )
 }
 
@@ -134,6 +147,12 @@ class _Family:
         )
 
 
+def _variational_rules(n: int) -> dict:
+    """K98 (12): ``Δ^{2R} p_{2i+1-R} = 0``, i.e. ``beta_k = (-1)^k binom(2R, R+k)``, ``k = -R..R``."""
+    return {"implicit": tuple(str((-1) ** k * comb(2 * n, n + k)) for k in range(-n, n + 1)),
+            "implicit_offset": -n}
+
+
 _FAMILIES = (
     _Family(
         "bspline-N", "an integer", 1, 1,
@@ -146,6 +165,12 @@ _FAMILIES = (
         "Deslauriers-Dubuc {n}-point interpolatory scheme",
         "Deslauriers & Dubuc (1989); K98 Table 1 (order k = N/2)",
         _dd_rules,
+    ),
+    _Family(
+        "k98-variational-R", "an integer", 1, 1,
+        "variational implicit scheme minimising ||Δ^{n} P|| (Euler-Lagrange (12); prover fourier only)",
+        "K98 §7.2, (12), (13)",
+        _variational_rules,
     ),
 )
 

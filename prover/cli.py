@@ -36,28 +36,25 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def _positive_int(name):
+def _int_at_least(name: str, least: int):
+    """argparse type: an integer >= ``least``, with a one-line error naming the option."""
     def parse(text):
         try:
             v = int(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{name} must be an integer, not {text!r}")
-        if v < 1:
-            raise argparse.ArgumentTypeError(f"{name} must be >= 1, got {v}")
+        if v < least:
+            raise argparse.ArgumentTypeError(f"{name} must be >= {least}, got {v}")
         return v
     return parse
+
+
+def _positive_int(name):
+    return _int_at_least(name, 1)
 
 
 def _nonneg_int(name):
-    def parse(text):
-        try:
-            v = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer, not {text!r}")
-        if v < 0:
-            raise argparse.ArgumentTypeError(f"{name} must be >= 0, got {v}")
-        return v
-    return parse
+    return _int_at_least(name, 0)
 
 
 def _rational(text: str) -> fmpq:
@@ -147,7 +144,7 @@ def build_parser() -> argparse.ArgumentParser:
                                      "bound and a float estimate beside it; the certificate is re-verified by "
                                      "`prover check`.")
     fou.add_argument("scheme", help=SCHEME_HELP + " (parameter-free, or fixed with --set)")
-    fou.add_argument("--steps", type=_positive_int("--steps"), required=True, metavar="R",
+    fou.add_argument("--steps", type=_positive_int("--steps"), metavar="R",
                      help="the number r of refinement steps combined")
     fou.add_argument("--order", type=_positive_int("--order"), metavar="N",
                      help="the difference order N <= root order of λ at 1/2 (default: the root order)")
@@ -160,6 +157,26 @@ def build_parser() -> argparse.ArgumentParser:
     fou.add_argument("--out", default="certificates", metavar="DIR",
                      help="directory for the .json and .md certificate (default: certificates)")
     fou.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    fou.add_argument("--param-range", metavar="LO,HI",
+                     help="prove Theorem 7 with q < 2^-K for every parameter value in [LO, HI] at once "
+                          "(interval boxes, adaptive subdivision; needs --smoothness K)")
+    fou.add_argument("--smoothness", type=int, metavar="K", help="with --param-range: the C^K to prove")
+    fou.add_argument("--max-steps", type=_positive_int("--max-steps"), metavar="R",
+                     help="with --param-range: try r = 1..R on each piece (instead of --steps)")
+
+    cor = sub.add_parser("corridor", help="K98 Corollary 8: is μ = λ - 1 inside the C^k corridor? (exact)",
+                         description="Decide exactly whether μ(x) = λ(x) - 1 of a geometrically meaningful "
+                                     "interpolatory scheme lies in Kobbelt's C^k corridor on (0, 1/4) "
+                                     "(K98 §5, Corollary 8, Fig. 3): PROVED (the scheme is C^k) or REFUTED "
+                                     "with a witness x where μ leaves the corridor.")
+    cor.add_argument("scheme", help=SCHEME_HELP + " (parameter-free, or fixed with --set)")
+    cor.add_argument("-k", type=_nonneg_int("-k"), required=True, metavar="K", help="the smoothness order k")
+    cor.add_argument("-l", type=_positive_int("-l"), metavar="L",
+                     help="l >= k + 1 (default k + 1, as in K98 Fig. 3); N = k + l")
+    cor.add_argument("--set", action="append", default=[], metavar="NAME=EXPR",
+                     help="substitute a parameter (repeatable), e.g. --set w=1/16")
+    cor.add_argument("--plot", metavar="FILE.png", help="draw the corridor and μ (Fig. 3 style) into FILE.png")
+    cor.add_argument("--json", action="store_true", help="print one JSON object instead of text")
 
     chk = sub.add_parser("check", help="independently re-verify a certificate",
                          description="Re-derive every claim of a certificate from its scheme with exact "
@@ -176,6 +193,7 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("paper", choices=["dgl88", "k98"],
                      help="the paper: dgl88 (Dyn, Gregory & Levin 1988) or k98 (Kobbelt 1998)")
     rep.add_argument("--out", default=".", metavar="DIR", help="root for certificates/ and reports/ (default .)")
+    _add_sweep_parsers(sub)
     return p
 
 
@@ -216,6 +234,10 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_fourier(args)
         if args.command == "reproduce":
             return cmd_reproduce(args)
+        if args.command == "corridor":
+            return cmd_corridor(args)
+        if args.command in ("sweep", "bracket", "refine"):
+            return {"sweep": cmd_sweep, "bracket": cmd_bracket, "refine": cmd_refine}[args.command](args)
     except ProverError as e:
         msg = " ".join(str(e).split("\n"))
         print(f"prover: error: {msg}", file=sys.stderr)
@@ -424,13 +446,19 @@ def run_fourier(args):
     from .render.fourier import render_fourier_markdown
     from .spec import load_scheme
 
+    if getattr(args, "param_range", None) is not None or getattr(args, "smoothness", None) is not None \
+            or getattr(args, "max_steps", None) is not None:  # K98 Theorem 7 on parameter intervals
+        from .fourier_range import run_range
+        return run_range(args)
+    if args.steps is None:
+        raise InputError("fourier: --steps is required (or --param-range with --steps/--max-steps)")
     try:
         tol = Fraction(args.tolerance.strip())
     except (ValueError, ZeroDivisionError):
         raise InputError(f"--tolerance: {args.tolerance!r} is not a rational number")
     if tol <= 0:
         raise InputError(f"--tolerance must be positive, got {args.tolerance!r}")
-    spec = load_scheme(args.scheme, args.set)
+    spec = load_scheme(args.scheme, args.set, implicit=True)  # K98 (2) implicit schemes too
     analysis = analyse_fourier(spec.scheme, args.steps, order=args.order, cells=args.cells, tolerance=tol)
     cert = fourier_certificate(spec, analysis)
     out_dir = args.out
@@ -448,14 +476,44 @@ def run_fourier(args):
 
 
 def cmd_fourier(args) -> int:
-    from .fourier import analysis_json, analysis_text
-
     _spec, analysis, _cert, path = run_fourier(args)
-    if args.json:
-        sys.stdout.write(json.dumps(analysis_json(analysis, path), indent=1, sort_keys=True,
-                                    ensure_ascii=False) + "\n")
+    if getattr(args, "param_range", None) is not None:
+        from .fourier_range import range_json as to_json, range_text as to_text
     else:
-        sys.stdout.write(analysis_text(analysis, path))
+        from .fourier import analysis_json as to_json, analysis_text as to_text
+    if args.json:
+        sys.stdout.write(json.dumps(to_json(analysis, path), indent=1, sort_keys=True, ensure_ascii=False) + "\n")
+    else:
+        sys.stdout.write(to_text(analysis, path))
+    return 0
+
+
+def run_corridor(args):
+    """K98 Corollary 8 (prover/corridor.py); returns ``(result, plot path or None)``."""
+    from .corridor import corridor, corridor_figure
+    from .spec import load_scheme
+
+    spec = load_scheme(args.scheme, args.set)
+    res = corridor(spec.scheme, args.k, args.l)
+    plot = None
+    if args.plot:
+        label = spec.scheme.name + "".join(f" {s}" for s in args.set)
+        try:
+            corridor_figure(args.plot, [(res.k, res.N, res.mu, f"μ of {label}")])
+        except OSError as e:
+            raise InputError(f"cannot write the plot {args.plot!r}: {e.strerror}")
+        plot = args.plot
+    return res, plot
+
+
+def cmd_corridor(args) -> int:
+    from .corridor import corridor_json, corridor_text
+
+    res, plot = run_corridor(args)
+    if args.json:
+        sys.stdout.write(json.dumps(corridor_json(res, plot), indent=1, sort_keys=True, ensure_ascii=False) + "\n")
+    else:
+        sys.stdout.write(corridor_text(res, plot))
     return 0
 
 
@@ -476,6 +534,203 @@ def cmd_check(args) -> int:
                 print(f"  {line}")
         print(f"{path}: ACCEPTED")
     return status
+
+
+def _add_sweep_parsers(sub) -> None:
+    """``sweep``, ``bracket`` and ``refine`` (prover/sweep.py, numeric.py, refine.py)."""
+    sw = sub.add_parser("sweep", help="certified regions for a range of L (and t), their union, refuted and gap",
+                        description="For every difference order t and step count L of the ranges, the exact "
+                                    "certified C^K region (one `certify --steps L --diff t` each, certificates "
+                                    "written under --out), the running union over L, the refuted region and the "
+                                    "undecided gap, as a Markdown table (or --json).  With --numeric: float norms "
+                                    "and a regularity bracket on a grid instead (numerical, not a proof; no "
+                                    "certificate).")
+    sw.add_argument("scheme", help=SCHEME_HELP)
+    sw.add_argument("--smoothness", type=_nonneg_int("--smoothness"), required=True, metavar="K",
+                    help="the smoothness K of C^K (0 = convergence)")
+    sw.add_argument("--steps", required=True, metavar="A..B", help="the step counts L = A..B (e.g. 1..4)")
+    sw.add_argument("--diff", metavar="T1..T2", help="difference orders t = T1..T2 (default: every available t)")
+    sw.add_argument("--set", action="append", default=[], metavar="NAME=EXPR",
+                    help="substitute a parameter (repeatable)")
+    sw.add_argument("--param-range", metavar="LO,HI", help="restrict to the open interval (LO, HI)")
+    sw.add_argument("--plot", metavar="FILE.png",
+                    help="draw ‖L-step‖∞^(1/L) against the parameter with the certified/refuted regions")
+    sw.add_argument("--out", default="certificates", metavar="DIR",
+                    help="directory for the rows' certificates (default: certificates)")
+    sw.add_argument("--json", action="store_true", help="print a JSON list of rows instead of the table")
+    sw.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
+    sw.add_argument("--numeric", action="store_true",
+                    help="float norms on a grid (L up to 20 in seconds) and the bracket of the joint spectral "
+                         "radius of ΔD^K S: numerical, not a proof, no certificate")
+    sw.add_argument("--points", type=_positive_int("--points"), default=101, metavar="N",
+                    help="grid points for --numeric (default 101)")
+    sw.add_argument("--length", type=_positive_int("--length"), default=10, metavar="ℓ",
+                    help="longest product of control matrices for the ρ lower bound (--numeric; default 10)")
+
+    br = sub.add_parser("bracket", help="numerical bracket of the Hölder regularity (not a proof)",
+                        description="For ΔD^K S: lower bound max ρ(P)^(1/ℓ) over products of its control-point "
+                                    "matrices (ℓ <= --length), upper bound min_L ‖(ΔD^K S)^L‖∞^(1/L) (L <= --steps), "
+                                    "hence the Hölder exponent K - log2 ρ in a bracket, on a parameter grid. "
+                                    "Numerical, not a proof; nothing enters a certificate.")
+    br.add_argument("scheme", help=SCHEME_HELP)
+    br.add_argument("--smoothness", type=_nonneg_int("--smoothness"), metavar="K",
+                    help="use ΔD^K S (default: the largest K with (1+z)^(K+1) dividing the symbol identically)")
+    br.add_argument("--set", action="append", default=[], metavar="NAME=EXPR",
+                    help="substitute a parameter (repeatable)")
+    br.add_argument("--param-range", metavar="LO,HI", help="the parameter window (default: around the exact pieces)")
+    br.add_argument("--points", type=_positive_int("--points"), default=101, metavar="N",
+                    help="grid points (default 101)")
+    br.add_argument("--steps", type=_positive_int("--steps"), default=16, metavar="L",
+                    help="largest L of the norm upper bound (default 16)")
+    br.add_argument("--length", type=_positive_int("--length"), default=10, metavar="ℓ",
+                    help="longest product for the ρ lower bound (default 10)")
+    br.add_argument("--plot", metavar="FILE.png", help="draw the bracket against the parameter")
+    br.add_argument("--json", action="store_true", help="print one JSON object instead of the table")
+    br.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
+
+    rf = sub.add_parser("refine", help="refine a polygon with the scheme and draw it (K98 Fig. 1 style)",
+                        description="Apply the scheme's rules (DGL88 (2.1)) --levels times to an open or closed "
+                                    "polygon and draw the initial polygon, the refined polygons and the limit "
+                                    "curve.  FILE: JSON list of [x, y] pairs, or text with one 'x y' (or 'x, y') "
+                                    "per line, '#' comments.  Floating point, a picture.")
+    rf.add_argument("scheme", help=SCHEME_HELP + " (parameter-free, or fixed with --set)")
+    rf.add_argument("--set", action="append", default=[], metavar="NAME=EXPR",
+                    help="substitute a parameter (repeatable), e.g. --set w=1/16")
+    src = rf.add_mutually_exclusive_group(required=True)
+    src.add_argument("--polygon", metavar="FILE", help="the initial polygon (JSON or text, see above)")
+    src.add_argument("--demo", action="store_true", help="use a built-in 8-point polygon")
+    rf.add_argument("--levels", type=_positive_int("--levels"), required=True, metavar="K",
+                    help="refinement levels drawn (the limit curve uses max(K, 8))")
+    rf.add_argument("--closed", action="store_true", help="treat the polygon as closed (periodic)")
+    rf.add_argument("--plot", metavar="FILE.png", help="draw the polygons and the limit curve")
+    rf.add_argument("--json", action="store_true", help="print the polygons as JSON")
+
+
+def _progress(args, total: int, label: str):
+    from .progress import Progress
+
+    return Progress(total, label, enabled=False if args.quiet else None)
+
+
+def _plot_path(path):
+    from .refine import check_plot_path
+
+    check_plot_path(path)
+    return path
+
+
+def cmd_sweep(args) -> int:
+    from .spec import load_scheme
+    from .sweep import (available_diffs, exact_sweep, numeric_grid, numeric_json, numeric_markdown,
+                        numeric_sweep, parse_range, plot_numeric, plot_sweep, rows_json, rows_markdown)
+
+    steps = parse_range(args.steps, "--steps")
+    plot = _plot_path(args.plot)
+    spec = load_scheme(args.scheme, args.set)
+    prange = _param_range(args.param_range)
+    if prange is not None and spec.scheme.param is None:
+        raise InputError("--param-range given but the scheme has no free parameter")
+    avail = available_diffs(spec.scheme, args.smoothness, isolated=not args.numeric)
+    if args.diff is not None:
+        d = parse_range(args.diff, "--diff")
+        diffs = list(range(d[0], d[1] + 1))
+        bad = [t for t in diffs if t not in avail]
+        if bad:
+            have = f"{avail[0]}..{avail[-1]}" if avail else "none"
+            raise InputError(f"--diff {bad[0]} is not available for C^{args.smoothness} of {spec.scheme.name}: "
+                             f"(1+z)^{args.smoothness + bad[0]} does not divide the symbol (identically or at a rational value) "
+                             f"(available: {have})")
+        extra = []
+    else:
+        ident = available_diffs(spec.scheme, args.smoothness)
+        diffs = ident or [1]
+        extra = [t for t in avail if t not in diffs]
+    if args.numeric:
+        if 1 not in avail:
+            raise InputError(f"--numeric needs ΔD^{args.smoothness}S: (1+z)^{args.smoothness + 1} does not divide "
+                             f"the symbol of {spec.scheme.name} identically")
+        grid = numeric_grid(spec, args.smoothness, prange, args.points)
+        with _progress(args, len(grid) * (len(diffs) + (1 in diffs)), "grid points") as bar:
+            norms, bracket = numeric_sweep(spec, args.smoothness, steps, diffs, grid, args.length, tick=bar.step)
+        if plot:
+            try:
+                plot_numeric(plot, spec, args.smoothness, steps, norms, grid)
+            except OSError as e:
+                raise InputError(f"cannot write the plot {plot!r}: {e.strerror}")
+        if args.json:
+            out = numeric_json(spec, args.smoothness, steps, norms, bracket, grid)
+            out["plot"] = plot
+            sys.stdout.write(json.dumps(out, ensure_ascii=False) + "\n")
+        else:
+            sys.stdout.write(numeric_markdown(spec, args.smoothness, steps, norms, bracket, grid)
+                             + (f"\nplot: {plot}\n" if plot else ""))
+        return 0
+    with _progress(args, (steps[1] - steps[0] + 1) * len(diffs), "rows") as bar:
+        spec, rows = exact_sweep(args, steps, diffs, bar, extra)
+    if plot:
+        try:
+            plot_sweep(plot, spec, args.smoothness, rows)
+        except OSError as e:
+            raise InputError(f"cannot write the plot {plot!r}: {e.strerror}")
+    if args.json:
+        sys.stdout.write(json.dumps(rows_json(rows), indent=1, sort_keys=True, ensure_ascii=False) + "\n")
+    else:
+        sys.stdout.write(rows_markdown(spec, args.smoothness, rows) + (f"\nplot: {plot}\n" if plot else ""))
+    return 0
+
+
+def cmd_bracket(args) -> int:
+    from .numeric import default_bracket_smoothness, regularity_bracket
+    from .spec import load_scheme
+    from .sweep import numeric_grid, numeric_json, numeric_markdown, plot_bracket
+
+    plot = _plot_path(args.plot)
+    spec = load_scheme(args.scheme, args.set)
+    prange = _param_range(args.param_range)
+    if prange is not None and spec.scheme.param is None:
+        raise InputError("--param-range given but the scheme has no free parameter")
+    k = default_bracket_smoothness(spec.scheme) if args.smoothness is None else args.smoothness
+    grid = numeric_grid(spec, k, prange, args.points)
+    with _progress(args, 2 * len(grid), "grid points") as bar:
+        b = regularity_bracket(spec.scheme, k, grid, args.steps, args.length, tick=bar.step)
+    if plot:
+        try:
+            plot_bracket(plot, spec, b)
+        except OSError as e:
+            raise InputError(f"cannot write the plot {plot!r}: {e.strerror}")
+    norms = {1: b.norms}
+    if args.json:
+        out = numeric_json(spec, k, (1, args.steps), norms, b, grid)
+        out["plot"] = plot
+        sys.stdout.write(json.dumps(out, ensure_ascii=False) + "\n")
+    else:
+        sys.stdout.write(numeric_markdown(spec, k, (1, args.steps), norms, b, grid)
+                         + (f"\nplot: {plot}\n" if plot else ""))
+    return 0
+
+
+def cmd_refine(args) -> int:
+    import numpy as np
+
+    from .refine import DEMO, plot_refine, read_polygon, refine_json, refine_text, run_refine
+    from .spec import load_scheme
+
+    plot = _plot_path(args.plot)
+    spec = load_scheme(args.scheme, args.set)
+    points = np.array(DEMO) if args.demo else read_polygon(args.polygon)
+    polys, limit = run_refine(spec, points, args.levels, args.closed)
+    if plot:
+        subs = "".join(f", {k} = {v}" for k, v in spec.substitutions)
+        title = f"{spec.scheme.name}{subs}: {len(polys) - 1} levels and the limit curve"
+        try:
+            plot_refine(plot, title, polys, limit, args.closed)
+        except OSError as e:
+            raise InputError(f"cannot write the plot {plot!r}: {e.strerror}")
+    if args.json:
+        sys.stdout.write(json.dumps(refine_json(spec, polys, limit, args.closed, plot)) + "\n")
+    else:
+        sys.stdout.write(refine_text(spec, polys, limit, args.closed, plot))
+    return 0
 
 
 if __name__ == "__main__":  # pragma: no cover

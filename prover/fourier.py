@@ -84,8 +84,18 @@ The covering is refined (doubling the number of cells) until both
 enclosures are narrower than the tolerance.  The plain numerical estimates
 (float grids, *not* proofs) are reported next to them.
 
-Designed to extend (issue 4 §3–§5): implicit schemes give a rational
-``|λ_(N)|² = g/h`` (enclose both), parameter intervals give cell × interval
+**Implicit schemes** (K98 (2), (9), (11); :mod:`prover.implicit`): λ is rational,
+``λ_(N) = (z^N num/(1+z)^N)/den`` with ``num = sum (-1)^k beta_k z^{-k}`` and
+``den = sum beta_{2k} z^{-2k}``, so ``|λ_(N)|² = g/h`` with two exact cosine series
+(autocorrelations of the numerator and the denominator).  On each cell both are
+enclosed by the Taylor form above; the denominator must be certified positive on
+the cell (``inf h > 0``, otherwise the covering is refined, and the analysis is
+UNDECIDED if it never is), and then ``sup |λ_(N)| <= sqrt(sup g / inf h)``,
+``inf |λ_(N)| >= sqrt(inf g / sup h)``.  The recursions are unchanged.
+Positivity of ``h`` on every cell of a gap-free covering also certifies that
+the implicit system is solvable (``den`` has no zero on ``|z| = 1``).
+
+Designed to extend (issue 4 §4–§5): parameter intervals give cell × interval
 boxes, and corridors (Corollary 8) are pointwise bounds on the same cells.
 """
 
@@ -102,6 +112,7 @@ from flint import arb, arb_poly, fmpq, fmpq_poly
 
 from .derive import derived_symbol, one_plus_z_multiplicity
 from .errors import InputError
+from .implicit import ImplicitScheme
 from .scheme import Laurent, Scheme
 
 __all__ = [
@@ -230,23 +241,91 @@ class TransferFunction:
     """``g_k``: ``|λ_(N)(x)|² = sum_k g_k cos 2πkx``."""
     lam: TrigForm
     lam_n: TrigForm
+    denominator: Laurent | None = None
+    """Implicit schemes: ``λ_(N)(x) = derived/denominator`` at ``z = e^{-2πjx}`` (K98 (11))."""
+    den_modulus2: tuple | None = None
+    """``h_k``: ``|denominator|² = sum_k h_k cos 2πkx``."""
+    lam_den: TrigForm | None = None
 
     @property
     def key(self) -> tuple:
-        return (self.derived.low, tuple(str(_q(c)) for c in self.derived.coeffs))
+        k = (self.derived.low, tuple(str(_q(c)) for c in self.derived.coeffs))
+        if self.denominator is not None:
+            k += (self.denominator.low, tuple(str(_q(c)) for c in self.denominator.coeffs))
+        return k
+
+    @property
+    def rational(self) -> bool:
+        return self.denominator is not None
+
+    def _over_den(self, num: TrigForm) -> str:
+        den = self.lam_den
+        if den is None:
+            return num.text()
+        if len(den.cos) == 1 and den.is_real:   # a constant denominator (e.g. beta_2k = δ_k0: stationary)
+            c = den.cos[0]
+            return TrigForm(tuple(x / c for x in num.cos), tuple(x / c for x in num.sin), num.centre).text()
+        return f"({num.text()})/({den.text()})"
+
+    def lam_text(self) -> str:
+        return self._over_den(self.lam)
+
+    def lam_n_text(self) -> str:
+        return self._over_den(self.lam_n)
+
+    @staticmethod
+    def _cos_sum(coeffs, x) -> np.ndarray:
+        g = np.zeros_like(x)
+        for k, gk in enumerate(coeffs):
+            if gk != 0:
+                g += float(gk) * np.cos(2 * np.pi * k * x)
+        return g
 
     def abs_float(self, x) -> np.ndarray:
         """``|λ_(N)(x)|`` in floating point (numerical estimates only)."""
         x = np.asarray(x, dtype=float)
-        g = np.zeros_like(x)
-        for k, gk in enumerate(self.modulus2):
-            if gk != 0:
-                g += float(gk) * np.cos(2 * np.pi * k * x)
+        g = np.maximum(self._cos_sum(self.modulus2, x), 0.0)
+        if self.den_modulus2 is not None:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                g = g / self._cos_sum(self.den_modulus2, x)
         return np.sqrt(np.maximum(g, 0.0))
+
+
+def _multiplicity(sym: Laurent) -> int:
+    k, q = 0, sym
+    while True:
+        q2, r = q.divmod_one_plus_z()
+        if not r.is_zero() or q2.is_zero():
+            return k
+        k, q = k + 1, q2
+
+
+def _implicit_transfer(scheme: ImplicitScheme, order: int | None) -> TransferFunction:
+    """λ = num/den of an implicit scheme (K98 (11)) and ``λ_(N) = (z^N num/(1+z)^N)/den``."""
+    num, den = scheme.numerator, scheme.denominator
+    d1 = _q(den.at_one())
+    if d1 == 0:
+        raise InputError(f"{scheme.name}: sum_k beta_(2k) = 0, the implicit system (K98 (10)) is singular")
+    at_one = _q(num.at_one()) / d1
+    if at_one != 2:
+        raise InputError(f"{scheme.name} is not consistent: λ(0) = H(1) = {at_one}, not 2 "
+                         "(needs sum_k beta_k = 0, K98 (11))")
+    k = _multiplicity(num)
+    if k < 1:
+        raise InputError(f"λ of {scheme.name} has no root at x = 1/2: Theorem 7 needs N >= 1")
+    n = k if order is None else order
+    if not 1 <= n <= k:
+        raise InputError(f"--order {n}: N must be between 1 and the root order {k} of λ at x = 1/2 "
+                         "(λ_(N) has a pole at 1/2 otherwise, K98 §5)")
+    d = derived_symbol(num, 0, n)
+    return TransferFunction(scheme, k, n, d, modulus_squared(d), trig_form(num), trig_form(d),
+                            den, modulus_squared(den), trig_form(den))
 
 
 def transfer_function(scheme: Scheme, order: int | None = None) -> TransferFunction:
     """λ, its root order at ½ and ``λ_(N)`` for ``N = order`` (default: the root order)."""
+    if isinstance(scheme, ImplicitScheme) and scheme.param is None:
+        return _implicit_transfer(scheme, order)
     if scheme.param is not None:
         raise InputError(f"the Fourier criteria need a parameter-free scheme: fix {scheme.param} "
                          f"with --set {scheme.param}=VALUE")
@@ -391,23 +470,60 @@ def _float_down(x: arb) -> float:
     return max(v, 0.0)
 
 
+class DenominatorUndecided(Exception):
+    """The denominator of an implicit λ is not certified nonzero on some cell (refine)."""
+
+
 class _Encloser:
     """``sup``/``inf`` of ``|λ_(N)|`` on rational cells (module docstring, Taylor form)."""
 
     def __init__(self, tf: TransferFunction):
-        G = chebyshev_poly(tf.modulus2)
-        self.G = arb_poly(G)
-        self.dG = arb_poly(G.derivative())
         self.two_pi = 2 * arb.pi()
-        self.M2 = sum((arb(fmpq(abs(gk))) * (self.two_pi * k) ** 2 for k, gk in enumerate(tf.modulus2)), arb(0))
+        self.G, self.dG, self.M2 = self._series(tf.modulus2)
+        self.den = None
+        if tf.den_modulus2 is not None:
+            self.den = self._series(tf.den_modulus2)
+
+    def _series(self, coeffs):
+        P = chebyshev_poly(coeffs)
+        M2 = sum((arb(fmpq(abs(gk))) * (self.two_pi * k) ** 2 for k, gk in enumerate(coeffs)), arb(0))
+        return arb_poly(P), arb_poly(P.derivative()), M2
 
     def g_at(self, m: Fraction) -> tuple[arb, arb]:
-        """``(g(m), g'(m))`` as arb balls for an exact rational ``m``."""
+        """``(g(m), g'(m))`` as arb balls for an exact rational ``m`` (numerator series)."""
         s, c = arb.sin_cos_pi_fmpq(fmpq(2 * m.numerator, m.denominator))
         return self.G(c), -self.two_pi * s * self.dG(c)
 
+    def _rational_cells(self, lows, highs) -> tuple[np.ndarray, np.ndarray]:
+        """As :meth:`cells` for ``|λ_(N)|² = g/h``: ``inf h > 0`` certified on every cell."""
+        sup = np.empty(len(lows))
+        inf = np.empty(len(lows))
+        zero = arb(0)
+        H, dH, M2h = self.den
+        errs: dict = {}
+        for i, (a, b) in enumerate(zip(lows, highs)):
+            m2, w = a + b, b - a
+            s, c = arb.sin_cos_pi_fmpq(m2)
+            e = errs.get(w)
+            if e is None:
+                ha = arb(w / 2)
+                e = errs[w] = (ha * self.two_pi, self.M2 * ha * ha / 2, M2h * ha * ha / 2)
+            g = self.G(c)
+            eg = abs(s * self.dG(c)) * e[0] + e[1]
+            h = H(c)
+            eh = abs(s * dH(c)) * e[0] + e[2]
+            h_lo, h_hi = h - eh, h + eh
+            if not h_lo.lower() > zero:
+                raise DenominatorUndecided(f"[{a}, {b}]")
+            g_hi, g_lo = g + eg, g - eg
+            sup[i] = _float_up((g_hi / h_lo).nonnegative_part().sqrt()) if g_hi.upper() > zero else 0.0
+            inf[i] = _float_down((g_lo / h_hi).nonnegative_part().sqrt()) if g_lo.lower() > zero else 0.0
+        return sup, inf
+
     def cells(self, lows, highs) -> tuple[np.ndarray, np.ndarray]:
         """Float bounds ``sup`` (rounded up) and ``inf`` (rounded down, >= 0) of ``|λ_(N)|`` per cell."""
+        if self.den is not None:
+            return self._rational_cells(lows, highs)
         sup = np.empty(len(lows))
         inf = np.empty(len(lows))
         errs: dict = {}
@@ -428,7 +544,14 @@ class _Encloser:
 
     def modulus_at(self, u: Fraction) -> arb:
         """A ball containing ``|λ_(N)(u)|²`` (exact rational ``u``)."""
-        return self.g_at(u)[0]
+        g = self.g_at(u)[0]
+        if self.den is not None:
+            _s, c = arb.sin_cos_pi_fmpq(fmpq(2 * u.numerator, u.denominator))
+            h = self.den[0](c)
+            if not h > 0:   # used for the witness's lower bound only: 0 is a valid one
+                return arb(0)
+            g = g / h
+        return g
 
 
 @dataclass
@@ -568,8 +691,12 @@ def cycle_third(tf: TransferFunction) -> Fraction:
     ``P_r(1/3) = |λ_(N)(1/3)|^r`` and criterion (18) can never prove more than
     ``C_r <= -(1/2) log2 |λ_(N)(1/3)|²``, for every ``r``.
     """
-    q = sum((Fraction(int(g.p), int(g.q)) * (1 if k % 3 == 0 else Fraction(-1, 2))
-             for k, g in enumerate(tf.modulus2)), Fraction(0))
+    def at_third(series):
+        return sum((Fraction(int(g.p), int(g.q)) * (1 if k % 3 == 0 else Fraction(-1, 2))
+                    for k, g in enumerate(series)), Fraction(0))
+    q = at_third(tf.modulus2)
+    if tf.den_modulus2 is not None:
+        q /= at_third(tf.den_modulus2)
     return q
 
 
@@ -716,7 +843,15 @@ def analyse_fourier(scheme: Scheme, steps: int, order: int | None = None, cells:
     est = _estimates(tf, steps)
     while True:
         cov = Covering.uniform(m)
-        disc, cont = _analyse_on(tf, steps, cov, est)
+        try:
+            disc, cont = _analyse_on(tf, steps, cov, est)
+        except DenominatorUndecided as e:
+            if cells is not None or 2 * m > max_cells:
+                raise InputError(f"UNDECIDED: the denominator of λ of {scheme.name} is not certified nonzero "
+                                 f"on the cell {e} of {m} cells (K98 (11): den(e^(-2πjx)) = 0 would make the "
+                                 "implicit system singular); try more --cells") from None
+            m *= 2
+            continue
         refinements.append((m, disc.width, cont.width))
         if cells is not None or (disc.width <= tolerance and cont.width <= tolerance) or 2 * m > max_cells:
             break
@@ -733,6 +868,22 @@ def _laurent_json(sym: Laurent) -> dict:
     return {"low": sym.low, "coefficients": [str(_q(c)) for c in sym.coeffs]}
 
 
+def implicit_scheme_json(spec) -> dict:
+    """``scheme`` of a certificate for an implicit scheme (K98 (2)): the beta_k from ``implicit_offset``."""
+    from .scheme import poly_str
+
+    s = spec.scheme
+    return {
+        "name": s.name,
+        "source": spec.source,
+        "params": [s.param] if s.param else [],
+        "declared_params": list(spec.declared_params),
+        "substitutions": [list(x) for x in spec.substitutions],
+        "implicit": [poly_str(fmpq_poly(b) if not isinstance(b, fmpq_poly) else b, s.param) for b in s.beta],
+        "implicit_offset": s.offset,
+    }
+
+
 def fourier_certificate(spec, analysis: FourierAnalysis) -> dict:
     """The certificate dict (docs/certificate-format.md, "Fourier certificates")."""
     from .certificate import generator_info, scheme_json
@@ -740,20 +891,24 @@ def fourier_certificate(spec, analysis: FourierAnalysis) -> dict:
     a, tf = analysis, analysis.tf
     d, c = a.discrete, a.continuous
     n, r = tf.order, a.steps
+    transfer = {
+        "lambda": tf.lam_text(),
+        "lambda_centre": tf.lam.centre,
+        "root_order": tf.root_order,
+        "order": n,
+        "lambda_N": _laurent_json(tf.derived),
+        "modulus_squared_cosine": [str(g) for g in tf.modulus2],
+    }
+    if tf.rational:
+        transfer["denominator"] = _laurent_json(tf.denominator)
+        transfer["denominator_modulus_squared_cosine"] = [str(h) for h in tf.den_modulus2]
     return {
         "format": FORMAT,
         "version": VERSION,
-        "scheme": scheme_json(spec),
-        "transfer": {
-            "lambda": tf.lam.text(),
-            "lambda_centre": tf.lam.centre,
-            "root_order": tf.root_order,
-            "order": n,
-            "lambda_N": _laurent_json(tf.derived),
-            "modulus_squared_cosine": [str(g) for g in tf.modulus2],
-        },
+        "scheme": implicit_scheme_json(spec) if tf.rational else scheme_json(spec),
+        "transfer": transfer,
         "covering": a.covering.json(),
-        "enclosure": "taylor2",
+        "enclosure": "taylor2-quotient" if tf.rational else "taylor2",
         "claim": {
             "order": n,
             "steps": r,
@@ -802,13 +957,27 @@ def analysis_text(analysis: FourierAnalysis, path: str | None = None) -> str:
     d, c = a.discrete, a.continuous
     lam = tf.lam
     shift = "" if lam.centre in (None, 0) else f" (mask centred: shifted by z^{-lam.centre})"
+    g_text = TrigForm(tf.modulus2, (fmpq(0),), None).text()
+    if tf.rational:
+        h_text = TrigForm(tf.den_modulus2, (fmpq(0),), None).text()
+        head = [
+            f"  λ(x) = {tf.lam_text()}{shift}",
+            "    (implicit scheme, K98 (11): λ(x) = H(e^(-2πjx)), H(z) = Σ (-1)^k β_k z^(-k) / Σ β_2k z^(-2k))",
+            f"  root order of λ at x = 1/2: {tf.root_order} (multiplicity of (1+z) in the numerator)",
+            f"  λ_({n})(x) = λ(x)/(e^(j2πx)+1)^{n} = (z^{n} num/(1+z)^{n})/den at z = e^(-2πjx)",
+            f"  |λ_({n})(x)|² = ({g_text}) / ({h_text})   (denominator certified > 0 on every cell)",
+        ]
+    else:
+        head = [
+            f"  λ(x) = {lam.text()}{shift}",
+            "    (λ(x) = Σ α_n e^(-2πjxn), the symbol at z = e^(-2πjx); λ(0) = α(1) = 2, K98 §6)",
+            f"  root order of λ at x = 1/2: {tf.root_order} (multiplicity of (1+z) in α)",
+            f"  λ_({n})(x) = λ(x)/(e^(j2πx)+1)^{n} = symbol of Δ^{n}S at z = e^(-2πjx)",
+            f"  |λ_({n})(x)|² = {g_text}",
+        ]
     lines = [
         f"{tf.scheme.name}: Kobbelt's Fourier criteria (K98), N = {n}, r = {r} step{'s' if r > 1 else ''}",
-        f"  λ(x) = {lam.text()}{shift}",
-        "    (λ(x) = Σ α_n e^(-2πjxn), the symbol at z = e^(-2πjx); λ(0) = α(1) = 2, K98 §6)",
-        f"  root order of λ at x = 1/2: {tf.root_order} (multiplicity of (1+z) in α)",
-        f"  λ_({n})(x) = λ(x)/(e^(j2πx)+1)^{n} = symbol of Δ^{n}S at z = e^(-2πjx)",
-        f"  |λ_({n})(x)|² = {TrigForm(tf.modulus2, (fmpq(0),), None).text()}",
+        *head,
         f"  Theorem 7 (discrete):   C^k for every k < {d.value}   (certified; exact value in {_interval(d)})",
         f"    numerical estimate {d.estimate:.4f} (float grid, not a proof), {d.gap:+.4f} from the certified value",
         f"  (18) (continuous):      C^k for every k < {c.value}   (certified; exact value in {_interval(c)})",
@@ -836,7 +1005,7 @@ def analysis_json(analysis: FourierAnalysis, path: str | None) -> dict:
         "order": a.tf.order,
         "root_order": a.tf.root_order,
         "steps": a.steps,
-        "lambda": a.tf.lam.text(),
+        "lambda": a.tf.lam_text(),
         "discrete": _criterion_json(a.discrete),
         "continuous": _criterion_json(a.continuous),
         "cells": a.covering.cells,
@@ -876,11 +1045,49 @@ def k2_verdict(analysis: FourierAnalysis) -> str:
     return "violated"
 
 
+def rational_transfer(scheme) -> tuple[Laurent, Laurent]:
+    """``(num, den)`` with ``λ(x) = num/den`` at ``z = e^{-2πjx}`` (den = 1 for explicit rules)."""
+    if isinstance(scheme, ImplicitScheme):
+        return scheme.numerator, scheme.denominator
+    return scheme.symbol, Laurent.make(0, [1])
+
+
+def same_transfer_verdict(tf: TransferFunction, ref) -> tuple[str, int | None]:
+    """``("equal", s)`` if λ of ``tf.scheme`` is ``z^s`` times λ of the scheme ``ref = [NAME, SET...]``
+    identically (exact cross-multiplication, :func:`prover.implicit.same_transfer`), else ``("different", None)``."""
+    from .implicit import same_transfer
+    from .spec import load_scheme
+
+    other = load_scheme(ref[0], list(ref[1:]), implicit=True).scheme
+    s = same_transfer(*rational_transfer(tf.scheme), *rational_transfer(other))
+    return ("equal", s) if s is not None else ("different", None)
+
+
+def modulus_identity(tf: TransferFunction, numerator, denominator) -> bool:
+    """Exactly: ``|λ_(N)(x)| = |P(x)|/|Q(x)|`` for the real cosine sums ``P = sum p_k cos 2πkx``,
+    ``Q = sum q_k cos 2πkx`` (coefficient strings), i.e. ``g Q² = h P²`` as polynomials in
+    ``cos 2πx`` (Chebyshev form; ``h = 1`` for explicit rules)."""
+    P = chebyshev_poly([fmpq(Fraction(c).numerator, Fraction(c).denominator) for c in numerator])
+    Q = chebyshev_poly([fmpq(Fraction(c).numerator, Fraction(c).denominator) for c in denominator])
+    G = chebyshev_poly(tf.modulus2)
+    H = chebyshev_poly(tf.den_modulus2) if tf.den_modulus2 is not None else fmpq_poly([1])
+    return not Q.is_zero() and G * Q * Q == H * P * P
+
+
 def registry_summary(analysis: FourierAnalysis, check: dict, path: str) -> dict:
     """What a registry ``fourier`` check compares (prover/published/k98.toml)."""
+    from .fourier_range import RangeAnalysis, range_summary
+    if isinstance(analysis, RangeAnalysis):
+        return range_summary(analysis, check, path)
     tol = Fraction(check.get("tolerance", "0.002"))
-    out = {"lambda": analysis.tf.lam.text(), "k2": k2_verdict(analysis),
-           "fourier": analysis_json(analysis, path), "printed": {}}
+    out = {"lambda": analysis.tf.lam_text(), "k2": k2_verdict(analysis),
+           "fourier": analysis_json(analysis, path), "printed": {},
+           "root_order": analysis.tf.root_order, "theorem7_smoothness": analysis.discrete.smoothness}
+    if "same_transfer_as" in check:
+        out["same_transfer"], out["shift"] = same_transfer_verdict(analysis.tf, check["same_transfer_as"])
+    if "modulus_numerator" in check:
+        ok = modulus_identity(analysis.tf, check["modulus_numerator"], check["modulus_denominator"])
+        out["modulus"] = "holds" if ok else "fails"
     for name in ("discrete", "continuous"):
         printed = check.get(f"printed_{name}")
         if printed is not None:

@@ -112,6 +112,11 @@ JSON_COMMANDS = ("limit", "integrate")
 def run_check(check: dict, cert_dir: str) -> CheckResult:
     from .cli import build_parser, cmd_integrate, cmd_limit, cmd_show, run_certify
 
+    if check.get("kind") == "bandlimited":  # K98 §7.4 (K8): prover/bandlimited.py, no CLI command
+        from .bandlimited import registry_check
+        return CheckResult(check.get("label", ""), ["reproduce", "k98"], dict(check.get("expect", {})),
+                           registry_check(check),
+                           check.get("printed"), bool(check.get("agrees", True)), [])
     args = list(check["args"])
     ns = build_parser().parse_args(args)
     got: dict = {}
@@ -128,6 +133,12 @@ def run_check(check: dict, cert_dir: str) -> CheckResult:
         _spec, analysis, _cert, path = run_fourier(ns)
         got = registry_summary(analysis, check, path)
         certs.append(path)
+    elif ns.command == "corridor":  # K98 Corollary 8 (K7): prover/corridor.py
+        from .corridor import corridor_json, corridor_text
+        from .cli import run_corridor
+        ns.plot = None
+        res, _plot = run_corridor(ns)
+        got = {"verdict": res.verdict, "corridor": corridor_json(res), "output": corridor_text(res)}
     elif ns.command in TEXT_COMMANDS + JSON_COMMANDS:
         if "json" in check.get("expect", {}) and not getattr(ns, "json", False):
             raise InputError(f"registry check {check.get('label', args)!r}: a json expectation needs --json")
@@ -157,6 +168,11 @@ def reproduce(paper: str, out: str = ".") -> list[ClaimResult]:
     if paper == "dgl88":
         from .figures import four_point_norms_figure
         figures.append(four_point_norms_figure(os.path.join(report_dir, "dgl88-four-point-norms.png")))
+    if paper == "k98":  # K7 (Fig. 3 corridors) and K8 (Fig. 4, band-limited scheme) figures
+        from .bandlimited import bandlimited_figure
+        from .corridor import fig3_figure
+        figures.append(fig3_figure(os.path.join(report_dir, "k98-corridors.png")))
+        figures.append(bandlimited_figure(os.path.join(report_dir, "k98-bandlimited.png")))
     if paper == "k98":  # Table 1 side by side: prover/render/k98.py
         from .render.k98 import render_k98_report as render_report
     else:

@@ -418,7 +418,7 @@ class SchemeSpec:
     source: str
 
 
-_KEYS = ("name", "params", "even", "odd", "mask", "offset")
+_KEYS = ("name", "params", "even", "odd", "mask", "offset", "implicit", "implicit_offset")
 
 
 def _read_toml(ref: str) -> dict:
@@ -517,7 +517,7 @@ def _parse_sets(sets: Sequence[str], name: str, params: tuple[str, ...]) -> dict
     return out
 
 
-def load_scheme(ref: str, sets: Sequence[str] = ()) -> SchemeSpec:
+def load_scheme(ref: str, sets: Sequence[str] = (), implicit: bool = False) -> SchemeSpec:
     """Load a scheme from a catalog name or a TOML file and apply ``--set`` values.
 
     ``ref`` is a file if it names an existing file or ends in ``.toml``,
@@ -527,6 +527,10 @@ def load_scheme(ref: str, sets: Sequence[str] = ()) -> SchemeSpec:
     Raises :class:`~prover.errors.InputError` for bad input and
     :class:`~prover.errors.SchemeError` for two or more free parameters or an
     all-zero mask.
+
+    ``implicit = [beta_o, ...]`` with ``implicit_offset = o`` instead of the rules
+    gives an implicit scheme (K98 (2), :class:`prover.implicit.ImplicitScheme`);
+    only callers passing ``implicit=True`` (``prover fourier``) accept one.
     """
     table, source = _resolve(ref)
     where = source
@@ -542,11 +546,22 @@ def load_scheme(ref: str, sets: Sequence[str] = ()) -> SchemeSpec:
 
     rules = "even" in table or "odd" in table
     masked = "mask" in table or "offset" in table
-    if rules and masked:
+    implicit_rule = "implicit" in table or "implicit_offset" in table
+    if implicit_rule and (rules or masked):
+        raise InputError(f"{where}: give 'implicit' and 'implicit_offset' alone, without 'even'/'odd'/'mask'")
+    if implicit_rule:
+        for key in ("implicit", "implicit_offset"):
+            if key not in table:
+                raise InputError(f"{where}: missing key {key!r}")
+        if not implicit:
+            raise InputError(f"{where}: {name!r} is an implicit scheme (K98 (2)); only `prover fourier` "
+                             "analyses implicit schemes")
+        rules = masked = True  # checked below
+    if rules and masked and not implicit_rule:
         raise InputError(f"{where}: give either 'even' and 'odd' or 'mask' and 'offset', not both")
     if not rules and not masked:
         raise InputError(f"{where}: missing keys: give either 'even' and 'odd' or 'mask' and 'offset'")
-    for key in ("even", "odd") if rules else ("mask", "offset"):
+    for key in () if implicit_rule else ("even", "odd") if rules else ("mask", "offset"):
         if key not in table:
             raise InputError(f"{where}: missing key {key!r}")
 
@@ -563,7 +578,13 @@ def load_scheme(ref: str, sets: Sequence[str] = ()) -> SchemeSpec:
         """The list ``table[key]`` after substitution, in the free parameter."""
         return [c.substitute(substitutions).to_fmpq_poly(param) for c in _entries(table, key, params, where)]
 
-    if rules:
+    if implicit_rule:
+        from .implicit import ImplicitScheme
+        offset = table["implicit_offset"]
+        if isinstance(offset, bool) or not isinstance(offset, int):
+            raise InputError(f"{where}: 'implicit_offset' must be an integer, not {offset!r}")
+        scheme = ImplicitScheme(name, param, tuple(coefficients("implicit")), offset)
+    elif rules:
         even, odd = coefficients("even"), coefficients("odd")
         if len(even) != len(odd):
             raise InputError(f"{where}: 'even' has {len(even)} entries but 'odd' has {len(odd)}; they must have the same length")

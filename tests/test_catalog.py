@@ -39,8 +39,10 @@ def test_names():
         "linear",
         "chaikin",
         "corner-cutting",
+        "k98-implicit",
         "bspline-N",
         "dd-N",
+        "k98-variational-R",
     ]
     assert all(is_catalog_name(n) for n in ("four-point", "bspline-7", "dd-x"))
     assert not is_catalog_name("four-points")

@@ -207,7 +207,7 @@ def test_checker_imports_no_search_code():
     import sys
 
     allowed_prover = {"prover.errors", "prover.check", "prover.check.exact", "prover.check.derive",
-                      "prover.check.verify", "prover.check.fourier"}
+                      "prover.check.verify", "prover.check.fourier", "prover.check.fourier_range"}
     for path in (pathlib.Path(__file__).resolve().parent.parent / "prover" / "check").glob("*.py"):
         tree = ast.parse(path.read_text())
         for node in ast.walk(tree):
@@ -216,7 +216,7 @@ def test_checker_imports_no_search_code():
             elif isinstance(node, ast.ImportFrom):
                 if node.level:
                     base = "prover.check" if node.level == 1 else "prover"
-                    names = [f"{base}.{node.module}" if node.module else base]
+                    names = [f"{base}.{node.module}"] if node.module else [f"{base}.{a.name}" for a in node.names]
                 else:
                     names = [node.module]
             else:

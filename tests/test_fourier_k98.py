@@ -76,7 +76,9 @@ def test_table1_row(run, k, r, cont, disc):
 
 def test_every_check_ok_and_accepted(run):
     results = run[1]
-    assert [r.status for r in results] == ["differs, with evidence", "reproduced", "reproduced"] + ["pending"] * 5
+    status = {r.id: r.status for r in results}
+    assert [status[i] for i in ("K1", "K2", "K3")] == ["differs, with evidence", "reproduced", "reproduced"]
+    assert status["K7"] == status["K8"] == "reproduced"  # issue 4 §5: tests/test_corridor.py, test_bandlimited.py
     for r in results[1:3]:
         for c in r.checks:
             assert c.ok, (r.id, c.label, c.got, c.expect)
@@ -117,6 +119,8 @@ def test_k98_report_compiles(run, tmp_path):
     if shutil.which("pdflatex") is None:
         pytest.skip("pdflatex is not installed")
     shutil.copy(run[0] / "reports" / "k98.tex", tmp_path / "k98.tex")
+    for png in (run[0] / "reports").glob("*.png"):  # K7/K8 figures (prover/corridor.py, prover/bandlimited.py)
+        shutil.copy(png, tmp_path / png.name)
     p = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "k98.tex"],
                        cwd=tmp_path, capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stdout[-2000:]

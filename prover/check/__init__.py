@@ -28,6 +28,9 @@ def check_certificate(cert: dict) -> list[str]:
         if isinstance(cert, dict) and cert.get("format") == "prover-fourier-certificate":
             from . import fourier  # K98 Theorem 7 and (18): prover/check/fourier.py
             return fourier.check_fourier(cert)
+        if isinstance(cert, dict) and cert.get("format") == "prover-fourier-range-certificate":
+            from . import fourier_range  # K98 Theorem 7 on parameter intervals: prover/check/fourier_range.py
+            return fourier_range.check_fourier_range(cert)
         return check(cert)
     except CheckFailure:
         raise
@@ -43,6 +46,7 @@ def check_file(path) -> list[str]:
     except (OSError, UnicodeDecodeError, ValueError) as exc:
         raise InputError(f"cannot read certificate {path}: {exc}") from exc
     if not isinstance(cert, dict) or cert.get("format") not in ("prover-certificate",
-                                                                 "prover-fourier-certificate"):
+                                                                 "prover-fourier-certificate",
+                                                                 "prover-fourier-range-certificate"):
         raise InputError(f"{path} is not a prover-certificate (or prover-fourier-certificate) JSON object")
     return check_certificate(cert)

@@ -24,6 +24,15 @@ outward after every operation.
 6. Claimed bounds against the recomputed ones (exact rational comparison),
    claimed values against the bounds (arb: ``2^{r(c - v)}`` vs the bound),
    the continuous witness re-evaluated in arb.
+
+Implicit schemes (K98 (2), (11); ``scheme.implicit`` = beta_k from
+``scheme.implicit_offset``): step 1 re-derives ``num = sum (-1)^k beta_k z^{-k}``
+and ``den = sum beta_{2k} z^{-2k}``, requires ``den(1) != 0`` and
+``num(1) = 2 den(1)``, the root order is that of ``num``; step 2 divides ``num``
+and adds ``|den|² = sum h_k cos 2πkx``, both compared with ``transfer``; step 4
+encloses ``g`` and ``h`` separately and requires ``inf h > 0`` on every cell
+(otherwise the certificate is rejected), ``|λ_(N)|`` in
+``[sqrt(inf g / sup h), sqrt(sup g / inf h)]``; the witness is ``g/h`` in arb.
 """
 
 import bisect
@@ -142,13 +151,22 @@ def _down_float(x):
     return v if Fraction(v) <= f else math.nextafter(v, -math.inf)
 
 
-def _enclose(G, a, b):
-    """``(sup, inf)`` of ``|λ_(N)| = sqrt(g)`` on ``[a, b]`` as outward floats."""
-    m, h = (a + b) / 2, (b - a) / 2
+def _taylor(G, m, ha):
     val, der = G.at(m)
-    ha = arb(fmpq(h.numerator, h.denominator))
     err = abs(der) * ha + G.M2 * ha * ha / 2
-    hi, lo = val + err, val - err
+    return val + err, val - err
+
+
+def _enclose(G, a, b, H=None):
+    """``(sup, inf)`` of ``|λ_(N)| = sqrt(g)`` (or ``sqrt(g/h)``) on ``[a, b]`` as outward floats."""
+    m, h = (a + b) / 2, (b - a) / 2
+    ha = arb(fmpq(h.numerator, h.denominator))
+    hi, lo = _taylor(G, m, ha)
+    if H is not None:
+        dhi, dlo = _taylor(H, m, ha)
+        if not dlo.lower() > 0:
+            fail("enclosure", f"the denominator |den|² of λ is not certified positive on the cell [{a}, {b}]")
+        hi, lo = hi / dlo, (lo / dhi if lo.lower() > 0 else lo)
     sup = _up_float(hi.nonnegative_part().sqrt()) if hi.upper() > 0 else 0.0
     inf = _down_float(lo.nonnegative_part().sqrt()) if lo.lower() > 0 else 0.0
     return sup, inf
@@ -267,18 +285,39 @@ def check_fourier(cert):
     name = _field(sch, "name", "scheme", str)
     if _field(sch, "params", "scheme", list) != []:
         fail("scheme params", "the Fourier criteria need a parameter-free scheme")
-    even, odd = _field(sch, "even", "scheme", list), _field(sch, "odd", "scheme", list)
-    if not even or len(even) != len(odd):
-        fail("scheme", "even and odd must be nonempty and of equal length")
-    ev = [parse_expr(c, None, f"scheme even[{i}]") for i, c in enumerate(even)]
-    od = [parse_expr(c, None, f"scheme odd[{i}]") for i, c in enumerate(odd)]
-    if od[0].is_zero():
-        fail("scheme odd[0]", "b_0 is zero (the scheme is not normalised)")
-    alpha = D.symbol(ev, od)
-    if sum(alpha[1], fmpq_poly([])) != 2:
-        fail("scheme", "alpha(1) != 2: not consistent")
-    k = D.multiplicity(alpha)
-    lines.append(f"scheme {name!r}: alpha(1) = 2, root order of λ at 1/2 = {k}")
+    den = None
+    if "implicit" in sch:  # K98 (2), (11)
+        if "even" in sch or "odd" in sch:
+            fail("scheme", "an implicit scheme has no even/odd rules")
+        betas = _field(sch, "implicit", "scheme", list)
+        off = _field(sch, "implicit_offset", "scheme", int)
+        if not betas:
+            fail("scheme implicit", "empty")
+        bs = [parse_expr(c, None, f"scheme implicit[{i}]") for i, c in enumerate(betas)]
+        hi = off + len(bs) - 1
+        num_c = [bs[-n - off] if (-n) % 2 == 0 else -bs[-n - off] for n in range(-hi, -off + 1)]
+        den_c = [bs[-n - off] if (-n) % 2 == 0 else fmpq_poly([]) for n in range(-hi, -off + 1)]
+        alpha, den = D.laurent(-hi, num_c), D.laurent(-hi, den_c)
+        d1 = sum(den[1], fmpq_poly([]))
+        if d1 == 0:
+            fail("scheme", "sum_k beta_2k = 0: the implicit system is singular")
+        if sum(alpha[1], fmpq_poly([])) != 2 * d1:
+            fail("scheme", "H(1) = num(1)/den(1) != 2: not consistent")
+        k = D.multiplicity(alpha)
+        lines.append(f"implicit scheme {name!r} (K98 (2)): H(1) = 2, root order of the numerator at z = -1: {k}")
+    else:
+        even, odd = _field(sch, "even", "scheme", list), _field(sch, "odd", "scheme", list)
+        if not even or len(even) != len(odd):
+            fail("scheme", "even and odd must be nonempty and of equal length")
+        ev = [parse_expr(c, None, f"scheme even[{i}]") for i, c in enumerate(even)]
+        od = [parse_expr(c, None, f"scheme odd[{i}]") for i, c in enumerate(odd)]
+        if od[0].is_zero():
+            fail("scheme odd[0]", "b_0 is zero (the scheme is not normalised)")
+        alpha = D.symbol(ev, od)
+        if sum(alpha[1], fmpq_poly([])) != 2:
+            fail("scheme", "alpha(1) != 2: not consistent")
+        k = D.multiplicity(alpha)
+        lines.append(f"scheme {name!r}: alpha(1) = 2, root order of λ at 1/2 = {k}")
 
     tr = _field(cert, "transfer", "top level", dict)
     cl = _field(cert, "claim", "top level", dict)
@@ -300,11 +339,26 @@ def check_fourier(cert):
         fail("transfer modulus_squared_cosine", f"differs from the autocorrelation {[str(c) for c in g]}")
     lines.append(f"λ_({n}) = z^{n} alpha/(1+z)^{n} re-derived ({len(cs)} coefficients), |λ_({n})|² cosine "
                  f"series of degree {len(g) - 1}")
+    H = None
+    if den is not None:
+        dl = _field(tr, "denominator", "transfer", dict)
+        dcs = [_q(fmpq(c.coeffs()[0])) if not c.is_zero() else Fraction(0) for c in den[1]]
+        if _field(dl, "low", "transfer denominator", int) != den[0] or \
+                _field(dl, "coefficients", "transfer denominator", list) != [str(c) for c in dcs]:
+            fail("transfer denominator", f"differs from sum beta_2k z^-2k = {[str(c) for c in dcs]} from z^{den[0]}")
+        hk = _cosine_coefficients(dcs)
+        if _field(tr, "denominator_modulus_squared_cosine", "transfer", list) != [str(c) for c in hk]:
+            fail("transfer denominator_modulus_squared_cosine", f"differs from the autocorrelation {[str(c) for c in hk]}")
+        H = _G(hk)
+        lines.append(f"denominator sum beta_2k z^-2k re-derived, |den|² cosine series of degree {len(hk) - 1}")
+    elif "denominator" in tr:
+        fail("transfer denominator", "a scheme with explicit rules has no denominator")
 
     bps, X, Dn = _covering(_field(cert, "covering", "top level", dict))
     M = len(bps) - 1
-    if _field(cert, "enclosure", "top level", str) != "taylor2":
-        fail("enclosure", f"unknown enclosure method {cert['enclosure']!r}")
+    method = "taylor2" if H is None else "taylor2-quotient"
+    if _field(cert, "enclosure", "top level", str) != method:
+        fail("enclosure", f"enclosure method {cert['enclosure']!r}, expected {method!r}")
     lines.append(f"covering: {M} cells, consecutive from 0 to 1")
 
     G = _G(g)
@@ -314,13 +368,13 @@ def check_fourier(cert):
     for h in (0, 1):
         ss, ii = [], []
         for i in range(M):
-            s, f = _enclose(G, (bps[i] + h) * half, (bps[i + 1] + h) * half)
+            s, f = _enclose(G, (bps[i] + h) * half, (bps[i + 1] + h) * half, H)
             ss.append(s)
             ii.append(f)
         img_sup.append(ss)
         img_inf.append(ii)
         disc_nb.append(_ranges(B2, [(X[i] + h * Dn, X[i + 1] + h * Dn) for i in range(M)]))
-    cell_sup = [_enclose(G, bps[i], bps[i + 1])[0] for i in range(M)]
+    cell_sup = [_enclose(G, bps[i], bps[i + 1], H)[0] for i in range(M)]
     cont_nb = []
     for i in range(M):
         a, b = 2 * X[i], 2 * X[i + 1]
@@ -330,7 +384,8 @@ def check_fourier(cert):
         if b > Dn:
             pieces.append((max(a, Dn) - Dn, b - Dn))
         cont_nb.append(_ranges(X, pieces))
-    lines.append(f"enclosures of |λ_({n})| re-evaluated on {3 * M} cells (Taylor form, arb)")
+    lines.append(f"enclosures of |λ_({n})| re-evaluated on {3 * M} cells (Taylor form, arb"
+                 + (", denominator > 0 on every cell)" if H is not None else ")"))
 
     # ---- Theorem 7
     dc = _field(cl, "discrete", "claim", dict)
@@ -370,7 +425,13 @@ def check_fourier(cert):
     u = _unit_rational(_field(cc, "witness", "claim continuous", str), "claim continuous witness")
     prod = arb(1)
     for t in range(r):
-        prod *= G.at((u * 2**t) % 1)[0]
+        ut = (u * 2**t) % 1
+        prod *= G.at(ut)[0]
+        if H is not None:
+            hv = H.at(ut)[0]
+            if not hv > 0:
+                fail("claim continuous witness", f"the denominator is not certified positive at {ut}")
+            prod /= hv
     wl = _exact_endpoint(prod.nonnegative_part().sqrt().lower()) if prod.lower() > 0 else Fraction(0)
     sl = _bound(_field(cc, "sup_lower", "claim continuous", str), "claim continuous sup_lower")
     if not sl <= wl * scale:

@@ -19,13 +19,18 @@ def render_fourier_markdown(cert: dict) -> str:
         f"# Fourier certificate: {md_text(s['name'])}, N = {n}, r = {r}",
         "",
         f"Scheme `{s['name']}` ({md_text(s['source'])}{', ' + md_text(subs) if subs else ''}): "
-        f"even rule `[{', '.join(s['even'])}]`, odd rule `[{', '.join(s['odd'])}]`.",
+        + (f"implicit rule (K98 (2)) `[{', '.join(s['implicit'])}]` from beta_{s['implicit_offset']}."
+         if "implicit" in s else
+         f"even rule `[{', '.join(s['even'])}]`, odd rule `[{', '.join(s['odd'])}]`."),
         "",
         f"* Transfer function (K98 §6, λ(0) = 2): λ(x) = {md_text(t['lambda'])}"
         + (f" (mask centred at {t['lambda_centre']})" if t.get("lambda_centre") else ""),
         f"* Root order of λ at x = ½: {t['root_order']}; difference order N = {n}",
         f"* λ\\_({n})(x) = λ(x)/(e^(j2πx)+1)^{n} is the symbol of Δ^{n}S; "
         f"\\|λ\\_({n})(x)\\|² = Σ g\\_k cos 2πkx with g = [{', '.join(t['modulus_squared_cosine'])}]",
+        *([f"* Implicit scheme: λ\\_({n}) = numerator/denominator, \\|denominator\\|² = Σ h\\_k cos 2πkx with "
+           f"h = [{', '.join(t['denominator_modulus_squared_cosine'])}], certified > 0 on every cell"]
+          if "denominator" in t else []),
         f"* Covering of [0, 1]: {cover}; enclosures: Taylor form with Lagrange remainder, arb balls",
         "",
         "| criterion | proves C^k for k < | exact value in | bound | numerical estimate |",

@@ -20,6 +20,8 @@ from .report import _ENV
 from .texts import md_code, md_text, tex_code, tex_text
 
 BENCH_FILE = "k98-bench.json"
+CLAIM_FIGURES = {"K7": "k98-corridors.png", "K8": "k98-bandlimited.png"}
+"""Figures written by ``prover reproduce k98`` (prover/reproduce.py), shown in these claims' sections."""
 
 
 def _bench(report_dir: str) -> dict | None:
@@ -101,7 +103,8 @@ def render_k98_report(paper: str, title: str, results, figures, report_dir: str,
                     wrong_cont.setdefault(scheme, []).append(c.got["printed"]["continuous"])
         claims.append({"id": r.id, "where": text(r.where), "printed": text(r.printed),
                        "note": text(r.note) if r.note else "", "status": r.status,
-                       "anchor": r.id.lower(), "checks": checks})
+                       "anchor": r.id.lower(), "checks": checks,
+                       "figure": next((f for f in figures if f == CLAIM_FIGURES.get(r.id)), None)})
     evidence = []
     for scheme, printed in sorted(wrong_cont.items()):
         ev = _cycle_evidence(scheme, printed)
@@ -126,6 +129,19 @@ def _result(check) -> str:
     """What a K98 registry check certified, in words."""
     g = check.got
     f = g.get("fourier")
+    if "corridor" in g:  # K7: K98 Corollary 8 (prover/corridor.py)
+        cj = g["corridor"]
+        out = f"{cj['verdict']}: μ = {cj['mu']}, C^{cj['k']} corridor, N = {cj['N']}"
+        for key in ("lower", "upper", "assumption"):
+            w = cj[key]
+            if not w["holds"]:
+                out += f"; {key} bound fails at x ≈ {w['witness_x']} ({w['witness']})"
+        return out
+    if "bandlimited" in g:  # K8: K98 §7.4 (prover/bandlimited.py)
+        b = g["bandlimited"]
+        return (f"{b['vertices']} vertices → {b['points']} points ({b['levels']} levels): interpolates the "
+                f"vertices: {g['interpolates']}; reproduces a sampled band-limited curve "
+                f"({b['curve_vertices']} samples): {g['reproduces']} (float tolerance {b['tolerance']:g})")
     if not f:
         return "; ".join(f"{k}: {g.get(k)}" for k in check.expect)
     d, c = f["discrete"], f["continuous"]
@@ -134,7 +150,8 @@ def _result(check) -> str:
         parts.append(f"λ(x) = {g.get('lambda')}")
     parts.append(f"Theorem 7: C^k for k < {d['value']} (exact value in [{d['value']}, {d['upper']}])")
     parts.append(f"(18): k < {c['value']} (in [{c['value']}, {c['upper']}])")
-    for key in ("discrete", "continuous", "k2"):
+    for key in ("discrete", "continuous", "k2", "root_order", "theorem7_smoothness", "modulus",
+                "same_transfer"):  # the last four: K4-K6 (prover/implicit.py)
         if key in check.expect:
             parts.append(f"{key}: {g.get(key)}")
     return "; ".join(parts)

@@ -9,18 +9,8 @@ from __future__ import annotations
 import os
 import re
 
-import jinja2
-
+from . import _ENV
 from .texts import md_code, md_text, tex_code, tex_text
-
-_ENV = jinja2.Environment(
-    loader=jinja2.PackageLoader("prover.render", "templates"),
-    block_start_string="<%", block_end_string="%>",
-    variable_start_string="<<", variable_end_string=">>",
-    comment_start_string="<#", comment_end_string="#>",
-    trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
-    autoescape=False, undefined=jinja2.StrictUndefined,
-)
 
 _EXPECT_KEYS = ("verdict", "proved", "points", "refuted", "undecided", "contains")
 
