@@ -23,8 +23,12 @@ Exact proofs of convergence (C^0) and C^l smoothness ranges of binary
 subdivision schemes with a parameter, after Dyn, Gregory & Levin (1988):
 the L-step infinity-norm criterion (Theorem 3.4) on the difference schemes
 Δ^t D^l S, with the spectral condition of Corollary 3.3 for t >= 2.
-Every claim is decided in exact arithmetic and written as a certificate that
-`prover check` re-verifies independently."""
+Kobbelt's Fourier criteria (1998, Theorem 7 and (18)) are certified with
+rigorous interval enclosures (`prover fourier`, `prover corridor`).
+Every claim is decided exactly (or rigorously, never by a bare float) and
+written as a certificate that `prover check` re-verifies independently.
+Examples: `prover certify four-point --smoothness 0 --steps 2`,
+`prover reproduce dgl88`, `prover fourier dd-8 --steps 20`."""
 
 SCHEME_HELP = ("a catalog name (four-point, integrated-four-point, linear, chaikin, bspline-N, dd-N, "
                "corner-cutting) or a TOML scheme file")
