@@ -85,18 +85,22 @@ def _binding(x: RealAlgebraic | None, rows: list[RowAnalysis], spectral_points, 
             "range": any(p == x for p in range_points)}
 
 
-def scheme_json(spec: SchemeSpec) -> dict:
+def scheme_header(spec) -> dict:
+    """The part of a certificate's ``scheme`` that says where the scheme came from."""
     s = spec.scheme
-    a, b = s.rules()
     return {
         "name": s.name,
         "source": spec.source,
         "params": [s.param] if s.param else [],
         "declared_params": list(spec.declared_params),
         "substitutions": [list(x) for x in spec.substitutions],
-        "even": [poly_str(c, s.param) for c in a],
-        "odd": [poly_str(c, s.param) for c in b],
     }
+
+
+def scheme_json(spec: SchemeSpec) -> dict:
+    s = spec.scheme
+    a, b = s.rules()
+    return dict(scheme_header(spec), even=[poly_str(c, s.param) for c in a], odd=[poly_str(c, s.param) for c in b])
 
 
 def matrices_json(spec: SchemeSpec) -> dict:

@@ -224,24 +224,10 @@ def main(argv: list[str] | None = None) -> int:
     except SystemExit as e:  # --help (0) or a usage error (2, already printed on one line)
         return int(e.code or 0)
     try:
-        if args.command == "show":
-            return cmd_show(args)
-        if args.command == "integrate":
-            return cmd_integrate(args)
-        if args.command == "limit":
-            return cmd_limit(args)
-        if args.command == "certify":
-            return cmd_certify(args)
-        if args.command == "check":
-            return cmd_check(args)
-        if args.command == "fourier":
-            return cmd_fourier(args)
-        if args.command == "reproduce":
-            return cmd_reproduce(args)
-        if args.command == "corridor":
-            return cmd_corridor(args)
-        if args.command in ("sweep", "bracket", "refine"):
-            return {"sweep": cmd_sweep, "bracket": cmd_bracket, "refine": cmd_refine}[args.command](args)
+        commands = {"show": cmd_show, "integrate": cmd_integrate, "limit": cmd_limit, "certify": cmd_certify,
+                    "check": cmd_check, "fourier": cmd_fourier, "reproduce": cmd_reproduce,
+                    "corridor": cmd_corridor, "sweep": cmd_sweep, "bracket": cmd_bracket, "refine": cmd_refine}
+        return commands[args.command](args)
     except ProverError as e:
         msg = " ".join(str(e).split("\n"))
         print(f"prover: error: {msg}", file=sys.stderr)

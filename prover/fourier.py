@@ -870,18 +870,13 @@ def _laurent_json(sym: Laurent) -> dict:
 
 def implicit_scheme_json(spec) -> dict:
     """``scheme`` of a certificate for an implicit scheme (K98 (2)): the beta_k from ``implicit_offset``."""
+    from .certificate import scheme_header
     from .scheme import poly_str
 
     s = spec.scheme
-    return {
-        "name": s.name,
-        "source": spec.source,
-        "params": [s.param] if s.param else [],
-        "declared_params": list(spec.declared_params),
-        "substitutions": [list(x) for x in spec.substitutions],
-        "implicit": [poly_str(fmpq_poly(b) if not isinstance(b, fmpq_poly) else b, s.param) for b in s.beta],
-        "implicit_offset": s.offset,
-    }
+    return dict(scheme_header(spec),
+                implicit=[poly_str(fmpq_poly(b) if not isinstance(b, fmpq_poly) else b, s.param) for b in s.beta],
+                implicit_offset=s.offset)
 
 
 def fourier_certificate(spec, analysis: FourierAnalysis) -> dict:
