@@ -64,12 +64,13 @@ class RealAlgebraic:
     constructor trusts its arguments.
     """
 
-    __slots__ = ("minpoly", "lo", "hi")
+    __slots__ = ("minpoly", "lo", "hi", "canonical")
 
     def __init__(self, minpoly: fmpz_poly, lo: fmpq, hi: fmpq):
         self.minpoly = minpoly
         self.lo = lo
         self.hi = hi
+        self.canonical = None  # cache of canonical_interval
 
     @classmethod
     def from_rational(cls, q) -> "RealAlgebraic":
@@ -205,12 +206,28 @@ def _has_root_in_closed(p: fmpz_poly, lo: fmpq, hi: fmpq) -> bool:
     return _sturm_count(p, lo, hi) > 0
 
 
+_STURM: dict[str, tuple] = {}
+
+
+def _sturm_sequence(p: fmpz_poly) -> tuple:
+    """The Sturm sequence of ``p`` (cached by its exact text)."""
+    key = str(p)
+    seq = _STURM.get(key)
+    if seq is None:
+        if len(_STURM) > 50_000:
+            _STURM.clear()
+        q = fmpq_poly(p)
+        chain = [q, q.derivative()]
+        while not chain[-1].is_zero():
+            chain.append(-(chain[-2] % chain[-1]))
+        chain.pop()
+        seq = _STURM[key] = tuple(chain)
+    return seq
+
+
 def _sturm_count(p: fmpz_poly, lo: fmpq, hi: fmpq) -> int:
-    """Number of distinct roots of ``p`` in ``(lo, hi]``."""
-    seq = [fmpq_poly(p), fmpq_poly(p).derivative()]
-    while not seq[-1].is_zero():
-        seq.append(-(seq[-2] % seq[-1]))
-    seq.pop()
+    """Number of distinct roots of ``p`` in ``(lo, hi]`` (Sturm)."""
+    seq = _sturm_sequence(p)
 
     def changes(x):
         signs = [s for s in (_sign(f(x)) for f in seq) if s]
@@ -406,6 +423,8 @@ def canonical_interval(x: RealAlgebraic) -> tuple[fmpq, fmpq]:
     not depend on how often ``x`` has been refined, so certificates are
     byte-identical across runs.
     """
+    if x.canonical is not None:
+        return x.canonical
     if x.is_rational():
         q = x.rational()
         return q, q
@@ -420,5 +439,6 @@ def canonical_interval(x: RealAlgebraic) -> tuple[fmpq, fmpq]:
             k -= 1
         lo, hi = fmpq(k, 2**j), fmpq(k + 1, 2**j)
         if x.minpoly(lo) != 0 and x.minpoly(hi) != 0 and _sturm_count(x.minpoly, lo, hi) == 1:
+            x.canonical = (lo, hi)
             return lo, hi
         j += 1
