@@ -8,6 +8,7 @@ no timestamps).  Library versions live in the separate ``generator`` field.
 from __future__ import annotations
 
 import json
+import os
 import platform
 from importlib import metadata
 
@@ -18,6 +19,7 @@ from .contract import RowAnalysis
 from .derive import derived_scheme
 from .region import Interval
 from .scheme import poly_str
+from .errors import InputError
 from .lineset import Piece
 from .matrices import paper_matrices
 from .smoothness import NECESSARY, Refuted, SmoothnessAnalysis
@@ -217,6 +219,24 @@ def generator_info() -> dict:
         "sympy": version("sympy"),
         "python": platform.python_version(),
     }
+
+
+def write_certificate_files(out_dir: str, stem: str, texts: dict[str, str]) -> str:
+    """Write ``stem + ext`` for each ``ext: text`` into ``out_dir``; returns the .json path.
+
+    Raises :class:`InputError` (one line) when the directory cannot be used.
+    """
+    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
+        raise InputError(f"--out {out_dir!r} exists and is not a directory")
+    base = os.path.join(out_dir, stem)
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+        for ext, text in texts.items():
+            with open(base + ext, "w", encoding="utf-8") as f:
+                f.write(text)
+    except OSError as e:
+        raise InputError(f"cannot write the certificate into {out_dir!r}: {e.strerror}")
+    return base + ".json"
 
 
 def dumps(cert: dict) -> str:

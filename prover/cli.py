@@ -316,7 +316,7 @@ def pieces_text(pieces, param: str | None) -> str:
 
 def run_certify(args):
     """Analyse, build and write a certificate; returns ``(spec, analysis, cert, json_path)``."""
-    from .certificate import build_certificate, dumps
+    from .certificate import build_certificate, dumps, write_certificate_files
     from .render import render_latex, render_markdown
     from .render.model import file_stem
     from .smoothness import analyse_smoothness
@@ -331,18 +331,7 @@ def run_certify(args):
                                   diff=args.diff, param_range=prange)
     cert = build_certificate(spec, analysis)
     texts = {".json": dumps(cert), ".md": render_markdown(cert), ".tex": render_latex(cert)}
-    out_dir = args.out
-    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
-        raise InputError(f"--out {out_dir!r} exists and is not a directory")
-    try:
-        os.makedirs(out_dir, exist_ok=True)
-        stem = os.path.join(out_dir, file_stem(cert))
-        for ext, text in texts.items():
-            with open(stem + ext, "w", encoding="utf-8") as f:
-                f.write(text)
-    except OSError as e:
-        raise InputError(f"cannot write the certificate into {out_dir!r}: {e.strerror}")
-    return spec, analysis, cert, stem + ".json"
+    return spec, analysis, cert, write_certificate_files(args.out, file_stem(cert), texts)
 
 
 def cmd_certify(args) -> int:
@@ -431,7 +420,7 @@ def cmd_reproduce(args) -> int:
 
 def run_fourier(args):
     """Analyse and write a Fourier certificate; returns ``(spec, analysis, cert, json_path)``."""
-    from .certificate import dumps
+    from .certificate import dumps, write_certificate_files
     from .fourier import analyse_fourier, file_stem, fourier_certificate
     from .render.fourier import render_fourier_markdown
     from .spec import load_scheme
@@ -451,18 +440,8 @@ def run_fourier(args):
     spec = load_scheme(args.scheme, args.set, implicit=True)  # K98 (2) implicit schemes too
     analysis = analyse_fourier(spec.scheme, args.steps, order=args.order, cells=args.cells, tolerance=tol)
     cert = fourier_certificate(spec, analysis)
-    out_dir = args.out
-    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
-        raise InputError(f"--out {out_dir!r} exists and is not a directory")
-    stem = os.path.join(out_dir, file_stem(analysis))
-    try:
-        os.makedirs(out_dir, exist_ok=True)
-        for ext, text in ((".json", dumps(cert)), (".md", render_fourier_markdown(cert))):
-            with open(stem + ext, "w", encoding="utf-8") as f:
-                f.write(text)
-    except OSError as e:
-        raise InputError(f"cannot write the certificate into {out_dir!r}: {e.strerror}")
-    return spec, analysis, cert, stem + ".json"
+    texts = {".json": dumps(cert), ".md": render_fourier_markdown(cert)}
+    return spec, analysis, cert, write_certificate_files(args.out, file_stem(analysis), texts)
 
 
 def cmd_fourier(args) -> int:

@@ -300,6 +300,17 @@ def _multiplicity(sym: Laurent) -> int:
         k, q = k + 1, q2
 
 
+def _difference_order(name: str, k: int, order: int | None, why: str) -> int:
+    """N for λ_(N): ``order`` or the root order ``k`` of λ at ½, checked to be in 1..k."""
+    if k < 1:
+        raise InputError(f"λ of {name} has no root at x = 1/2{why}: Theorem 7 needs N >= 1")
+    n = k if order is None else order
+    if not 1 <= n <= k:
+        raise InputError(f"--order {n}: N must be between 1 and the root order {k} of λ at x = 1/2 "
+                         "(λ_(N) has a pole at 1/2 otherwise, K98 §5)")
+    return n
+
+
 def _implicit_transfer(scheme: ImplicitScheme, order: int | None) -> TransferFunction:
     """λ = num/den of an implicit scheme (K98 (11)) and ``λ_(N) = (z^N num/(1+z)^N)/den``."""
     num, den = scheme.numerator, scheme.denominator
@@ -311,12 +322,7 @@ def _implicit_transfer(scheme: ImplicitScheme, order: int | None) -> TransferFun
         raise InputError(f"{scheme.name} is not consistent: λ(0) = H(1) = {at_one}, not 2 "
                          "(needs sum_k beta_k = 0, K98 (11))")
     k = _multiplicity(num)
-    if k < 1:
-        raise InputError(f"λ of {scheme.name} has no root at x = 1/2: Theorem 7 needs N >= 1")
-    n = k if order is None else order
-    if not 1 <= n <= k:
-        raise InputError(f"--order {n}: N must be between 1 and the root order {k} of λ at x = 1/2 "
-                         "(λ_(N) has a pole at 1/2 otherwise, K98 §5)")
+    n = _difference_order(scheme.name, k, order, "")
     d = derived_symbol(num, 0, n)
     return TransferFunction(scheme, k, n, d, modulus_squared(d), trig_form(num), trig_form(d),
                             den, modulus_squared(den), trig_form(den))
@@ -333,12 +339,7 @@ def transfer_function(scheme: Scheme, order: int | None = None) -> TransferFunct
     if at_one != 2:
         raise InputError(f"{scheme.name} is not consistent: λ(0) = alpha(1) = {at_one}, not 2 (K98 §5)")
     k = one_plus_z_multiplicity(scheme)
-    if k < 1:
-        raise InputError(f"λ of {scheme.name} has no root at x = 1/2 (alpha(-1) != 0): Theorem 7 needs N >= 1")
-    n = k if order is None else order
-    if not 1 <= n <= k:
-        raise InputError(f"--order {n}: N must be between 1 and the root order {k} of λ at x = 1/2 "
-                         "(λ_(N) has a pole at 1/2 otherwise, K98 §5)")
+    n = _difference_order(scheme.name, k, order, " (alpha(-1) != 0)")
     d = derived_symbol(scheme.symbol, 0, n)
     return TransferFunction(scheme, k, n, d, modulus_squared(d), trig_form(scheme.symbol), trig_form(d))
 

@@ -290,9 +290,7 @@ def _parse_range(text: str) -> tuple[Fraction, Fraction]:
 def run_range(args):
     """``prover fourier SCHEME --smoothness K --param-range LO,HI [--steps r | --max-steps r]``:
     analyse, write the certificate; returns ``(spec, analysis, cert, json_path)``."""
-    import os
-
-    from .certificate import dumps
+    from .certificate import dumps, write_certificate_files
     from .spec import load_scheme
 
     if args.param_range is None or args.smoothness is None:
@@ -304,18 +302,7 @@ def run_range(args):
     spec = load_scheme(args.scheme, args.set, implicit=True)
     ra = analyse_range(spec.scheme, args.smoothness, lo, hi, steps, order=args.order, cells=args.cells)
     cert = range_certificate(spec, ra)
-    out_dir = args.out
-    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
-        raise InputError(f"--out {out_dir!r} exists and is not a directory")
-    path = os.path.join(out_dir, range_stem(ra) + ".json")
-    try:
-        os.makedirs(out_dir, exist_ok=True)
-        with open(path, "w", encoding="utf-8") as f:
-            f.write(dumps(cert))
-        with open(path[:-5] + ".md", "w", encoding="utf-8") as f:
-            f.write(range_markdown(cert))
-    except OSError as e:
-        raise InputError(f"cannot write the certificate into {out_dir!r}: {e.strerror}")
+    path = write_certificate_files(args.out, range_stem(ra), {".json": dumps(cert), ".md": range_markdown(cert)})
     return spec, ra, cert, path
 
 

@@ -7,6 +7,8 @@ is substituted); no zero coefficient at either end; zero is ``(0, [])``.
 
 from flint import fmpq, fmpq_mat, fmpq_poly
 
+from .exact import fail, parse_expr
+
 ZERO, ONE = fmpq_poly([]), fmpq_poly([1])
 
 
@@ -62,6 +64,18 @@ def symbol(even, odd):
     cs = [ZERO] * (2 * len(even))
     cs[-1::-2], cs[-2::-2] = odd, even  # exponents 1, -1, -3, ... and 0, -2, -4, ...
     return laurent(2 - 2 * len(even), cs)
+
+
+def rules_symbol(even, odd, param):
+    """Parse the scheme's ``even``/``odd`` coefficient strings and return its symbol
+    (DGL (2.1)); rejects unequal or empty lists and a non-normalised ``b_0 = 0``."""
+    if not even or len(even) != len(odd):
+        fail("scheme", "even and odd must be nonempty and of equal length")
+    ev = [parse_expr(c, param, f"scheme even[{i}]") for i, c in enumerate(even)]
+    od = [parse_expr(c, param, f"scheme odd[{i}]") for i, c in enumerate(odd)]
+    if od[0].is_zero():
+        fail("scheme odd[0]", "b_0 is identically zero (the scheme is not normalised)")
+    return symbol(ev, od)
 
 
 def normalise(a):

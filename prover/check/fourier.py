@@ -306,14 +306,7 @@ def check_fourier(cert):
         k = D.multiplicity(alpha)
         lines.append(f"implicit scheme {name!r} (K98 (2)): H(1) = 2, root order of the numerator at z = -1: {k}")
     else:
-        even, odd = _field(sch, "even", "scheme", list), _field(sch, "odd", "scheme", list)
-        if not even or len(even) != len(odd):
-            fail("scheme", "even and odd must be nonempty and of equal length")
-        ev = [parse_expr(c, None, f"scheme even[{i}]") for i, c in enumerate(even)]
-        od = [parse_expr(c, None, f"scheme odd[{i}]") for i, c in enumerate(odd)]
-        if od[0].is_zero():
-            fail("scheme odd[0]", "b_0 is zero (the scheme is not normalised)")
-        alpha = D.symbol(ev, od)
+        alpha = D.rules_symbol(_field(sch, "even", "scheme", list), _field(sch, "odd", "scheme", list), None)
         if sum(alpha[1], fmpq_poly([])) != 2:
             fail("scheme", "alpha(1) != 2: not consistent")
         k = D.multiplicity(alpha)

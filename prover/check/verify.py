@@ -408,13 +408,7 @@ def check(cert):
         fail("scheme params", f"{params!r}: at most one free parameter, a plain name")
     param = params[0] if params else None
     even, odd = strings(sch, "even", "scheme"), strings(sch, "odd", "scheme")
-    if not even or len(even) != len(odd):
-        fail("scheme", "even and odd must be nonempty and of equal length")
-    ev = [parse_expr(c, param, f"scheme even[{i}]") for i, c in enumerate(even)]
-    od = [parse_expr(c, param, f"scheme odd[{i}]") for i, c in enumerate(odd)]
-    if od[0].is_zero():
-        fail("scheme odd[0]", "b_0 is identically zero (the scheme is not normalised)")
-    alpha = D.symbol(ev, od)
+    alpha = D.rules_symbol(even, odd, param)
     lines.append(f"scheme {name!r}: {len(even)}+{len(odd)} coefficients parsed, parameter {param}")
     lines.append(check_matrices(cert, alpha, param))
 

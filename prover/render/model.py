@@ -416,14 +416,7 @@ class _Builder:
     def interval_raw(self, iv) -> str:
         """``lo < w < hi`` (raw math; the Style turns < into \\lt for Markdown)."""
         lo, hi = iv.get("lower"), iv.get("upper")
-        v = self.var or "x"
-        if lo is None and hi is None:
-            return f"-\\infty < {v} < \\infty"
-        if lo is None:
-            return f"{v} < {self.num(hi)}"
-        if hi is None:
-            return f"{self.num(lo)} < {v}"
-        return f"{self.num(lo)} < {v} < {self.num(hi)}"
+        return self.between_raw(None if lo is None else self.num(lo), None if hi is None else self.num(hi))
 
     def interval_decimals(self, iv) -> str:
         lo, hi = iv.get("lower"), iv.get("upper")
