@@ -26,7 +26,7 @@ from .smoothness import NECESSARY, Refuted, SmoothnessAnalysis
 from .spec import SchemeSpec
 
 FORMAT = "prover-certificate"
-VERSION = 1
+VERSION = 2
 
 
 def q_str(q: fmpq) -> str:
@@ -144,6 +144,8 @@ def build_certificate(spec: SchemeSpec, analysis: SmoothnessAnalysis) -> dict:
                          "upper": _binding(iv.upper, c.contractivity.rows, spectral_points if c.t >= 2 else [], range_points)}
                         for iv in c.region],
             "rows": [_row_json(ra) for ra in c.contractivity.rows],
+            "cover": [[q_str(a), q_str(b)] for a, b in c.contractivity.cover],
+            "covered": [{"residues": list(cr.row.residues), "depth": cr.depth} for cr in c.contractivity.covered],
         })
     if a.spectral is not None:
         evidence.append({

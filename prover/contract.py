@@ -17,11 +17,14 @@ them and :mod:`prover.check` re-verifies them with Sturm sequences.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+
+import numpy as np
 
 from flint import fmpq, fmpq_poly
 
 from .algebraic import RealAlgebraic, rational_between, real_roots
+from .covering import cover_of, covering_depth, float_norms
 from .derive import Row, step_rows
 from .region import Interval, intersect
 from .scheme import Laurent
@@ -125,25 +128,126 @@ def _dedupe(points: list[RealAlgebraic]) -> list[RealAlgebraic]:
 
 
 @dataclass
+class CoveredRow:
+    """A row proved < 1 on the cover at this depth (:mod:`prover.covering`)."""
+
+    row: Row
+    depth: int
+
+
+@dataclass
 class Contractivity:
-    """``R = {param : ||L-step operator||_inf < 1}`` within a range, with evidence."""
+    """``R = {param : ||L-step operator||_inf < 1}`` within a range, with evidence.
+
+    ``rows`` are decomposed exactly; ``covered`` rows are proved < 1 on every
+    interval of ``cover``, which contains the closure of ``region``, so they do
+    not change it (module :mod:`prover.covering`)."""
 
     steps: int
     rows: list[RowAnalysis]
     region: list[Interval]
+    cover: list[tuple[fmpq, fmpq]] = field(default_factory=list)
+    covered: list[CoveredRow] = field(default_factory=list)
+
+
+COVER_ABOVE = 16
+"""Operators with more distinct rows than this get the cover (fewer: every row
+is decomposed, and the rendered certificate shows every decomposition)."""
+
+GUIDE_MARGIN = 0.05
+"""Float guide: rows whose norm comes within this of 1 where the operator looks
+contractive are decomposed exactly rather than covered."""
+
+GUIDE_POINTS = 257
 
 
 def contractivity_region(symbol: Laurent, steps: int,
                          lower: RealAlgebraic | None = None,
-                         upper: RealAlgebraic | None = None) -> Contractivity:
+                         upper: RealAlgebraic | None = None, *,
+                         within: list[Interval] | None = None,
+                         cover_above: int | None = COVER_ABOVE) -> Contractivity:
     """Exact region where the L-step operator of the scheme with this symbol
-    has infinity norm < 1, inside ``(lower, upper)`` (DGL Theorem 3.4)."""
-    rows = [analyse_row(r, lower, upper) for r in step_rows(symbol, steps)]
-    region = [Interval(lower, upper)]
-    for ra in rows:
-        region = intersect(region, ra.region(lower, upper))
-        if not region:
-            break
-    return Contractivity(steps, rows, region)
+    has infinity norm < 1, inside ``(lower, upper)`` and, if given, inside the
+    open set ``within`` (DGL Theorem 3.4).
+
+    With more than ``cover_above`` distinct rows (None: never) only the rows
+    that come near 1 are decomposed; the others are covered, see
+    :mod:`prover.covering`.  The region is the same either way."""
+    rows = step_rows(symbol, steps)
+    universe = [Interval(lower, upper)] if within is None else intersect([Interval(lower, upper)], within)
+    if cover_above is None or len(rows) <= cover_above:
+        analysed = [analyse_row(r, lower, upper) for r in rows]
+        region = universe
+        for ra in analysed:
+            region = intersect(region, ra.region(lower, upper))
+            if not region:
+                break
+        return Contractivity(steps, analysed, region)
+    return _with_cover(rows, steps, lower, upper, universe)
 
 
+def _with_cover(rows: list[Row], steps: int, lower, upper, universe: list[Interval]) -> Contractivity:
+    analysed: dict[int, RowAnalysis] = {}
+    region = universe
+
+    def decompose(i: int) -> None:
+        nonlocal region
+        analysed[i] = analyse_row(rows[i], lower, upper)
+        region = intersect(region, analysed[i].region(lower, upper))
+
+    for i in _guess_critical(rows, lower, upper, universe):
+        decompose(i)
+    cover = cover_of(region)
+    if cover is None:  # unbounded: decompose a row whose region is bounded first
+        seed = _bounded_row(rows, analysed)
+        if seed is None:
+            for i in range(len(rows)):
+                if i not in analysed:
+                    decompose(i)
+            return Contractivity(steps, [analysed[i] for i in sorted(analysed)], region)
+        decompose(seed)
+        cover = cover_of(region)
+    covered = []
+    for i, row in enumerate(rows):
+        if i in analysed:
+            continue
+        depth = covering_depth(list(row.entries), cover)
+        if depth is None:
+            decompose(i)  # the region only shrinks: the cover still contains it
+        else:
+            covered.append(CoveredRow(row, depth))
+    return Contractivity(steps, [analysed[i] for i in sorted(analysed)], region, cover if covered else [], covered)
+
+
+def _bounded_row(rows: list[Row], analysed) -> int | None:
+    """A row with a nonconstant entry (its region is bounded), not yet decomposed."""
+    for i, row in enumerate(rows):
+        if i not in analysed and any(p.degree() > 0 for p in row.entries):
+            return i
+    return None
+
+
+def _guess_critical(rows: list[Row], lower, upper, universe: list[Interval]) -> list[int]:
+    """Rows to decompose exactly, guessed in floats (heuristic; see module
+    :mod:`prover.covering`): those that come within GUIDE_MARGIN of 1 where the
+    operator looks contractive, and a few that exclude the rest of the window."""
+    seed = _bounded_row(rows, {})
+    if seed is None:
+        return list(range(len(rows)))
+    window = intersect(universe, analyse_row(rows[seed], lower, upper).region(lower, upper))
+    if not window:
+        return [seed]
+    lo, hi = float(window[0].lower), float(window[-1].upper)
+    grid = np.linspace(lo, hi, GUIDE_POINTS)
+    norms = float_norms([r.entries for r in rows], grid)
+    inside = norms.max(axis=0) < 1
+    chosen = set()
+    near = np.convolve(inside, np.ones(5), mode="same") > 0  # inside, widened by 2 points
+    if inside.any():
+        chosen |= {int(i) for i in np.nonzero(norms[:, near].max(axis=1) >= 1 - GUIDE_MARGIN)[0]}
+    outside = ~inside
+    while outside.any():  # greedy: rows with norm >= 1 at the most remaining points
+        i = int(np.argmax((norms[:, outside] >= 1).sum(axis=1)))
+        chosen.add(i)
+        outside &= norms[i] < 1
+    return sorted(chosen)

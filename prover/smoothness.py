@@ -19,12 +19,12 @@ from dataclasses import dataclass, field
 from flint import fmpq
 
 from .algebraic import RealAlgebraic
-from .contract import Contractivity, contractivity_region
+from .contract import COVER_ABOVE, Contractivity, contractivity_region
 from .derive import (Condition, consistency, derived_symbol, charpoly, control_matrices,
                      one_plus_z_multiplicity, row_norm_at, smoothness_conditions, step_rows)
 from .errors import InputError
 from .lineset import LineSet, Piece
-from .region import Interval, contains, intersect, union
+from .region import Interval, contains, union
 from .scheme import Scheme
 from .spectral import Spectral, all_roots_in_unit_disk, spectral_region
 from flint import fmpq_poly
@@ -114,8 +114,12 @@ class SmoothnessAnalysis:
 
 def analyse_smoothness(scheme: Scheme, smoothness: int, steps: int, *, max_steps: bool = False,
                        diff: int | None = None,
-                       param_range: tuple[fmpq, fmpq] | None = None) -> SmoothnessAnalysis:
-    """Exact certified Cˡ region of ``scheme`` (see module docstring)."""
+                       param_range: tuple[fmpq, fmpq] | None = None,
+                       cover_above: int | None = COVER_ABOVE) -> SmoothnessAnalysis:
+    """Exact certified Cˡ region of ``scheme`` (see module docstring).
+
+    ``cover_above``: operators with more distinct rows get the rational cover
+    of :mod:`prover.covering` for the rows far from 1 (None: decompose every row)."""
     if smoothness < 0:
         raise InputError("--smoothness must be >= 0")
     if steps < 1:
@@ -143,8 +147,9 @@ def analyse_smoothness(scheme: Scheme, smoothness: int, steps: int, *, max_steps
     for t in applicable:
         gamma = derived_symbol(scheme.symbol, l, t)
         for L in steps_used:
-            c = contractivity_region(gamma, L, lower, upper)
-            region = c.region if t == 1 else intersect(c.region, spectral.region)
+            c = contractivity_region(gamma, L, lower, upper, within=spectral.region if t >= 2 else None,
+                                     cover_above=cover_above)
+            region = c.region
             contributions.append(Contribution(t, L, c, region))
 
     isolated, unsupported = _isolated_values(scheme, l, max(t_ident, 0), diff, steps_used, lower, upper)

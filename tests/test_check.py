@@ -104,7 +104,7 @@ CORRUPTIONS = {
     "derived rules misstated": (lambda c: c["conditions"]["derived"][0]["even"].__setitem__(0, "2*w"), "derived"),
     "extra point": (lambda c: c["claim"]["points"].append(E([-1, 16], "1/16", "1/16", "0.062500000000000000")),
                     "points"),
-    "wrong format": (lambda c: c.update(version=2), "version"),
+    "wrong format": (lambda c: c.update(version=1), "version"),
     # DGL88's matrices: A (2.9), C_1 (3.24), a characteristic polynomial
     "changed entry of A": (lambda c: c["matrices"]["A"][1].__setitem__(0, "-2*w"), "matrices A"),
     "changed entry of C1": (lambda c: c["matrices"]["C1"][0].__setitem__(0, "w"), "matrices C1"),
@@ -207,7 +207,8 @@ def test_checker_imports_no_search_code():
     import sys
 
     allowed_prover = {"prover.errors", "prover.check", "prover.check.exact", "prover.check.derive",
-                      "prover.check.verify", "prover.check.fourier", "prover.check.fourier_range"}
+                      "prover.check.verify", "prover.check.fourier", "prover.check.fourier_range",
+                      "prover.check.cover"}
     for path in (pathlib.Path(__file__).resolve().parent.parent / "prover" / "check").glob("*.py"):
         tree = ast.parse(path.read_text())
         for node in ast.walk(tree):

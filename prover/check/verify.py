@@ -6,6 +6,7 @@ CheckFailure naming it."""
 from flint import fmpq, fmpq_poly
 
 from . import derive as D
+from .cover import check_below_one, check_cover
 from .exact import (NEG, POS, Alg, alg_from_json, cmp_ext, cmp_q, const, count_roots, fail,
                     no_root_between, parse_expr, poly, rational, schur_cohn, sgn)
 
@@ -145,20 +146,29 @@ def _mkey(p):
     return tuple(str(c) for c in p.coeffs())
 
 
-def check_row(row, where, derived, rng, seen):
-    """Verify one ROW; return its region {N < 1} and its breakpoints with "=1"."""
+def residues_of(row, where, derived, seen):
+    """The row's residues: integers in range, each in one row only, all with one multiset
+    of entries; returns (residues, the entries of the first)."""
     res = field(row, "residues", where, list)
     where = f"{where} row residues {res}"
     if not res or len(set(map(repr, res))) < len(res) or any(
             type(r) is not int or not 0 <= r < len(derived) or r in seen for r in res):
         fail(where, f"residues must be integers in 0..{len(derived) - 1}, each in one row once")
     seen.update(res)
-    ents = [poly(p, f"{where} entry {i}") for i, p in enumerate(field(row, "entries", where, list))]
-    if ents != derived[res[0]]:
-        fail(where, f"entries are not those of residue {res[0]}: {[str(c) for c in derived[res[0]]]}")
-    for r in res:
-        if sorted(map(_mkey, derived[r])) != sorted(map(_mkey, ents)):
+    first = sorted(map(_mkey, derived[res[0]]))
+    for r in res[1:]:
+        if sorted(map(_mkey, derived[r])) != first:
             fail(where, f"residue {r} has the entries {[str(c) for c in derived[r]]}, another multiset")
+    return res, derived[res[0]]
+
+
+def check_row(row, where, derived, rng, seen):
+    """Verify one ROW; return its region {N < 1} and its breakpoints with "=1"."""
+    res, want = residues_of(row, where, derived, seen)
+    where = f"{where} row residues {res}"
+    ents = [poly(p, f"{where} entry {i}") for i, p in enumerate(field(row, "entries", where, list))]
+    if ents != want:
+        fail(where, f"entries are not those of residue {res[0]}: {[str(c) for c in want]}")
     bps, cells = layout(row, where, rng)
     sides, Ns = [], []
     for j, cell, s, lo, hi in cells:
@@ -199,18 +209,31 @@ def check_row(row, where, derived, rng, seen):
 
 
 def contractivity_region(item, where, alpha, l, rng, P):
-    """Verify the rows of a contractivity item; return R = ∩ rows [∩ P(l)] ∩ range."""
+    """Verify the rows of a contractivity item; return R = ∩ rows [∩ P(l)] ∩ range.
+
+    Decomposed rows give their regions exactly; covered rows are < 1 on a cover
+    of the closure of what the decomposed rows leave (inside P(l) for t >= 2),
+    so they do not change R there."""
     t, L = item["t"], item["steps"]
     derived = D.lstep_rows(D.difference_symbol(alpha, l, t), L)
     seen, R, ones = set(), [rng], []
-    rows = field(item, "rows", where, list)
-    for row in rows:
+    for row in field(item, "rows", where, list):
         region, eq = check_row(row, where, derived, rng, seen)
         R = intersect(R, region)
         ones.append(eq)
+    if t >= 2:
+        R = intersect(R, P)
+    covered = field(item, "covered", where, list)
+    if not covered and field(item, "cover", where, list):
+        fail(where + " cover", "a cover without covered rows must be empty")
+    cover = check_cover(item["cover"], where + " cover", R) if covered else []
+    for group in covered:
+        res, ents = residues_of(group, where + " covered", derived, seen)
+        check_below_one(ents, cover, field(group, "depth", f"{where} covered {res}", int),
+                        f"{where} covered row residues {res}")
     if len(seen) != len(derived):
         fail(where, f"residues {sorted(set(range(len(derived))) - seen)} are in no row")
-    return (intersect(R, P) if t >= 2 else R), ones
+    return R, ones
 
 
 def check_binding(item, where, region, ones, spectral_bps, rng):
@@ -393,10 +416,10 @@ def check(cert):
     lines = []
     if field(cert, "format", "top level", str) != "prover-certificate":
         fail("top level", f"format is {cert['format']!r}, not 'prover-certificate'")
-    if field(cert, "version", "top level", int) != 1:
-        fail("top level", f"unsupported version {cert['version']!r}")
+    if field(cert, "version", "top level", int) != 2:
+        fail("top level", f"unsupported version {cert['version']!r} (this checker reads version 2)")
     field(cert, "generator", "top level", dict)
-    lines.append("format prover-certificate, version 1")
+    lines.append("format prover-certificate, version 2")
 
     sch = field(cert, "scheme", "top level", dict)
     name, _ = field(sch, "name", "scheme", str), field(sch, "source", "scheme", str)

@@ -560,6 +560,10 @@ class _Builder:
                     "upper": self.endpoint(e, iv.get("upper"), (why or {}).get("upper"), "upper"),
                 })
             nres = sum(len(r.get("residues") or []) for r in e.get("rows") or [])
+            covered = e.get("covered") or []
+            depths: dict = {}
+            for g in covered:
+                depths[g.get("depth")] = depths.get(g.get("depth"), 0) + 1
             out.append({
                 "index": idx,
                 "t": t, "steps": L,
@@ -576,6 +580,12 @@ class _Builder:
                 "nrows": len(raw_rows),
                 "omitted": len(raw_rows) - len(rows),
                 "nresidues": nres,
+                "ncovered": len(covered),
+                "ncovered_residues": sum(len(g.get("residues") or []) for g in covered),
+                "cover": ", ".join(self.st.m("[" + ", ".join(rational_latex(q) for q in iv) + "]")
+                                   for iv in e.get("cover") or []),
+                "depths": [{"depth": d, "count": n, "pieces": 2**d if isinstance(d, int) else "?"}
+                           for d, n in sorted(depths.items(), key=lambda x: str(x[0]))],
                 "spectral": t is not None and t >= 2,
             })
         return out

@@ -1,0 +1,130 @@
+"""Rows proved below 1 on a rational cover, without a cell decomposition.
+
+Most rows of a large L-step operator stay well below norm 1 wherever the
+operator can be contractive; only the few that come near 1 need the exact
+decomposition of :mod:`prover.contract`.  For the others an exact bound on
+closed rational intervals suffices:
+
+    on ``[a, b]`` with midpoint ``m`` and half-width ``h``, an entry with the
+    Taylor expansion ``p(m + x) = Σ_k c_k x^k`` satisfies
+    ``|p| <= Σ_k |c_k| h^k`` (a centred form),
+
+so if ``Σ_j Σ_k |c_jk| h^k < 1`` on every piece of a cover, the row's norm is
+< 1 on the whole cover.  A row is covered at *depth* ``d`` when this holds on
+the ``2^d`` equal pieces of every cover interval.
+
+What is proved: exact rational inequalities (python-flint ``fmpq``), which
+:mod:`prover.check` re-verifies.  Which rows to cover is chosen by a float
+guide (:func:`float_norms`, heuristic): a wrong guess costs time, never
+soundness, since a row that cannot be covered is decomposed exactly.
+
+The functions that run per row take plain coefficient lists, so that the work
+can be shipped to other processes (python-flint objects do not pickle).
+
+References: R. E. Moore, *Interval Analysis* (1966), centred forms.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from flint import fmpq, fmpq_poly
+
+from .algebraic import RealAlgebraic
+from .region import Interval
+
+MAX_DEPTH = 8
+"""Deepest subdivision tried: ``2^8`` pieces per cover interval."""
+
+COVER_BITS = 24
+"""Cover ends are dyadic rationals ``k / 2^24`` just outside the region."""
+
+
+def row_bound(entries: list[fmpq_poly], a: fmpq, b: fmpq) -> fmpq:
+    """An exact upper bound of ``Σ_j |p_j|`` on the closed interval ``[a, b]``."""
+    m, h = (a + b) / 2, (b - a) / 2
+    shift = fmpq_poly([m, 1])
+    total = fmpq(0)
+    for p in entries:
+        total += fmpq_poly([abs(c) for c in p(shift).coeffs()])(h)
+    return total
+
+
+def covered_at(entries: list[fmpq_poly], cover: list[tuple[fmpq, fmpq]], depth: int) -> bool:
+    """Whether the row's bound is < 1 on all ``2^depth`` pieces of every cover interval."""
+    n = 2**depth
+    for a, b in cover:
+        w = (b - a) / n
+        if not all(row_bound(entries, a + k * w, a + (k + 1) * w) < 1 for k in range(n)):
+            return False
+    return True
+
+
+def covering_depth(entries: list[fmpq_poly], cover: list[tuple[fmpq, fmpq]],
+                   max_depth: int = MAX_DEPTH) -> int | None:
+    """The least depth at which the row is covered, or None up to ``max_depth``."""
+    for d in range(max_depth + 1):
+        if covered_at(entries, cover, d):
+            return d
+    return None
+
+
+def covering_depths(rows: list[list[list[str]]], cover: list[tuple[str, str]],
+                    max_depth: int = MAX_DEPTH) -> list[int | None]:
+    """:func:`covering_depth` for rows given as coefficient strings (picklable,
+    for an :class:`concurrent.futures.Executor`)."""
+    cv = [(fmpq(*_frac(a)), fmpq(*_frac(b))) for a, b in cover]
+    return [covering_depth([fmpq_poly([fmpq(*_frac(c)) for c in p]) for p in row], cv, max_depth)
+            for row in rows]
+
+
+def _frac(text: str) -> tuple[int, int]:
+    num, _, den = text.partition("/")
+    return int(num), int(den or 1)
+
+
+def dyadic_below(x: RealAlgebraic, bits: int = COVER_BITS) -> fmpq:
+    """A dyadic rational ``k / 2^bits <= x``, within ``2^(1 - bits)`` of ``x``."""
+    y = x.copy()
+    y.refine_to(fmpq(1, 2**bits))
+    return fmpq((y.lo * 2**bits).floor(), 2**bits)
+
+
+def dyadic_above(x: RealAlgebraic, bits: int = COVER_BITS) -> fmpq:
+    """A dyadic rational ``k / 2^bits >= x``, within ``2^(1 - bits)`` of ``x``."""
+    y = x.copy()
+    y.refine_to(fmpq(1, 2**bits))
+    return fmpq((y.hi * 2**bits).ceil(), 2**bits)
+
+
+def cover_of(region: list[Interval]) -> list[tuple[fmpq, fmpq]] | None:
+    """Closed dyadic intervals, one per interval of ``region``, containing its
+    closure; None if the region is unbounded."""
+    if any(iv.lower is None or iv.upper is None for iv in region):
+        return None
+    return [(dyadic_below(iv.lower), dyadic_above(iv.upper)) for iv in region]
+
+
+def float_norms(rows_entries: list[tuple[fmpq_poly, ...]], grid: np.ndarray) -> np.ndarray:
+    """``(rows, G)`` float norms ``Σ_j |p_j|`` on the grid (a guide, not a proof).
+
+    Elementwise Horner in IEEE doubles and sequential sums, so the guide (and
+    the certificate it shapes) does not depend on the platform."""
+    flat = [p for entries in rows_entries for p in entries]
+    if not flat:
+        return np.zeros((len(rows_entries), len(grid)))
+    width = max(p.degree() for p in flat) + 1
+    coeffs = np.zeros((len(flat), max(width, 1)))
+    for i, p in enumerate(flat):
+        cs = [float(c) for c in p.coeffs()]
+        coeffs[i, :len(cs)] = cs
+    values = np.zeros((len(flat), len(grid)))
+    for k in range(coeffs.shape[1] - 1, -1, -1):
+        values *= grid
+        values += coeffs[:, k:k + 1]
+    np.abs(values, out=values)
+    out = np.zeros((len(rows_entries), len(grid)))
+    sizes = np.array([len(e) for e in rows_entries])
+    nonempty = sizes > 0
+    starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])[nonempty]
+    out[nonempty] = np.add.reduceat(values, starts, axis=0)
+    return out
