@@ -104,27 +104,29 @@ def cover_of(region: list[Interval]) -> list[tuple[fmpq, fmpq]] | None:
     return [(dyadic_below(iv.lower), dyadic_above(iv.upper)) for iv in region]
 
 
-def float_norms(rows_entries: list[tuple[fmpq_poly, ...]], grid: np.ndarray) -> np.ndarray:
+def float_norms(rows_entries: list[tuple[fmpq_poly, ...]], grid: np.ndarray, chunk: int = 4096) -> np.ndarray:
     """``(rows, G)`` float norms ``Σ_j |p_j|`` on the grid (a guide, not a proof).
 
     Elementwise Horner in IEEE doubles and sequential sums, so the guide (and
-    the certificate it shapes) does not depend on the platform."""
-    flat = [p for entries in rows_entries for p in entries]
-    if not flat:
-        return np.zeros((len(rows_entries), len(grid)))
-    width = max(p.degree() for p in flat) + 1
-    coeffs = np.zeros((len(flat), max(width, 1)))
-    for i, p in enumerate(flat):
-        cs = [float(c) for c in p.coeffs()]
-        coeffs[i, :len(cs)] = cs
-    values = np.zeros((len(flat), len(grid)))
-    for k in range(coeffs.shape[1] - 1, -1, -1):
-        values *= grid
-        values += coeffs[:, k:k + 1]
-    np.abs(values, out=values)
+    the certificate it shapes) does not depend on the platform; ``chunk`` rows
+    at a time bound the memory."""
     out = np.zeros((len(rows_entries), len(grid)))
-    sizes = np.array([len(e) for e in rows_entries])
-    nonempty = sizes > 0
-    starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])[nonempty]
-    out[nonempty] = np.add.reduceat(values, starts, axis=0)
+    for start in range(0, len(rows_entries), chunk):
+        part = rows_entries[start:start + chunk]
+        flat = [p for entries in part for p in entries]
+        if not flat:
+            continue
+        coeffs = np.zeros((len(flat), max(p.degree() for p in flat) + 1))
+        for i, p in enumerate(flat):
+            cs = [float(c) for c in p.coeffs()]
+            coeffs[i, :len(cs)] = cs
+        values = np.zeros((len(flat), len(grid)))
+        for k in range(coeffs.shape[1] - 1, -1, -1):
+            values *= grid
+            values += coeffs[:, k:k + 1]
+        np.abs(values, out=values)
+        sizes = np.array([len(e) for e in part])
+        nonempty = np.nonzero(sizes)[0]
+        starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])[nonempty]
+        out[start + nonempty] = np.add.reduceat(values, starts, axis=0)
     return out

@@ -165,13 +165,22 @@ def step_rows(symbol: Laurent, steps: int) -> list[Row]:
     groups: dict[tuple, list[int]] = {}
     firsts: dict[tuple, tuple] = {}
     for r in range(period):
-        key = tuple(sorted(tuple(int(x) for x in (c * c.denom()).coeffs()) + (int(c.denom()),)
-                           for c in by_residue[r]))
+        key = tuple(sorted((tuple(map(int, c.numer().coeffs())), int(c.denom())) for c in by_residue[r]))
         groups.setdefault(key, []).append(r)
         firsts.setdefault(key, tuple(by_residue[r]))
     rows = [Row(tuple(rs), firsts[k]) for k, rs in groups.items()]
     rows.sort(key=lambda row: row.residues[0])
     return rows
+
+
+def step_norm_at(symbol: Laurent, steps: int, value: fmpq) -> fmpq:
+    """The infinity norm of the L-step operator at a rational parameter value."""
+    big = step_symbol(symbol.map_coeffs(lambda c: fmpq_poly([c(value)])), steps)
+    period = 2**steps
+    sums = [fmpq(0)] * period
+    for n, c in big.items():
+        sums[n % period] += abs(c(0))
+    return max(sums)
 
 
 def row_norm_at(row: Row, value: fmpq) -> fmpq:

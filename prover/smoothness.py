@@ -21,7 +21,7 @@ from flint import fmpq
 from .algebraic import RealAlgebraic
 from .contract import COVER_ABOVE, Contractivity, contractivity_region
 from .derive import (Condition, consistency, derived_symbol, charpoly, control_matrices,
-                     one_plus_z_multiplicity, row_norm_at, smoothness_conditions, step_rows)
+                     one_plus_z_multiplicity, smoothness_conditions, step_norm_at)
 from .errors import InputError
 from .lineset import LineSet, Piece
 from .region import Interval, contains, union
@@ -257,7 +257,7 @@ def _isolated_values(scheme: Scheme, l: int, t_ident: int, diff, steps_used, low
                 chis = [charpoly(m) for m in control_matrices(derived_symbol(at_v.symbol, l, 1))]
                 inside = all(all_roots_in_unit_disk(fmpq_poly([c[0] for c in chi])) for chi in chis)
             for L in steps_used:
-                norm = max(row_norm_at(r, fmpq(0)) for r in step_rows(gamma, L))
+                norm = step_norm_at(gamma, L, fmpq(0))
                 proved = norm < 1 and (t == 1 or bool(inside))
                 out.append(IsolatedValue(v, t, L, norm, inside, proved))
     return out, unsupported

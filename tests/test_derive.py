@@ -108,3 +108,12 @@ def test_integration_inverts_divided_difference(four_point):
     back = derived_scheme(Scheme("x", "w", integ), 1, 0)
     assert back.rules() == four_point.rules()
     assert rules_of(back.symbol) == four_point.rules()
+
+
+def test_step_norm_at_is_the_largest_row_norm():
+    # the norm at a value without merging rows equals max over the merged rows (DGL Theorem 3.4)
+    from prover.derive import derived_symbol, row_norm_at, step_norm_at, step_rows
+    from prover.spec import load_scheme
+    g = derived_symbol(load_scheme("four-point").scheme.symbol, 0, 1)
+    for v in (fmpq(-1, 3), fmpq(1, 16), fmpq(2, 5)):
+        assert step_norm_at(g, 4, v) == max(row_norm_at(r, v) for r in step_rows(g, 4))

@@ -20,10 +20,7 @@ def bound(entries, a, b):
     total = fmpq(0)
     for p in entries:
         taylor = p(fmpq_poly([m, 1]))  # p(m + x)
-        hk = fmpq(1)
-        for c in taylor.coeffs():
-            total += abs(c) * hk
-            hk *= h
+        total += fmpq_poly([abs(c) for c in taylor.coeffs()])(h)
     return total
 
 

@@ -142,8 +142,8 @@ def check_spectral(item, where, alpha, rng):
 
 
 # --------------------------------------------------------------- contractivity
-def _mkey(p):
-    return tuple(str(c) for c in p.coeffs())
+def _multiset(polys):
+    return sorted(tuple(p.coeffs()) for p in polys)
 
 
 def residues_of(row, where, derived, seen):
@@ -155,9 +155,9 @@ def residues_of(row, where, derived, seen):
             type(r) is not int or not 0 <= r < len(derived) or r in seen for r in res):
         fail(where, f"residues must be integers in 0..{len(derived) - 1}, each in one row once")
     seen.update(res)
-    first = sorted(map(_mkey, derived[res[0]]))
+    first = _multiset(derived[res[0]]) if len(res) > 1 else None
     for r in res[1:]:
-        if sorted(map(_mkey, derived[r])) != first:
+        if _multiset(derived[r]) != first:
             fail(where, f"residue {r} has the entries {[str(c) for c in derived[r]]}, another multiset")
     return res, derived[res[0]]
 
