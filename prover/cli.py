@@ -7,6 +7,7 @@ certificate exits 1; a completed analysis exits 0 whatever the region.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import sys
@@ -81,6 +82,30 @@ def _param_range(text: str | None):
     return lo, hi
 
 
+JOBS_HELP = ("worker processes for the rows proved by rational covers (default 1: none); the certificate "
+             "is the same for every N")
+MAX_JOBS = 256
+
+
+def _jobs(text: str) -> int:
+    n = _positive_int("--jobs")(text)
+    if n > MAX_JOBS:
+        raise argparse.ArgumentTypeError(f"--jobs must be at most {MAX_JOBS}, got {n}")
+    return n
+
+
+@contextlib.contextmanager
+def _executor(args):
+    """A process pool for ``--jobs N > 1``, else None (work stays in this process)."""
+    if getattr(args, "jobs", 1) <= 1:
+        yield None
+        return
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+        yield pool
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="prover", description=DESCRIPTION,
                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -138,6 +163,7 @@ def build_parser() -> argparse.ArgumentParser:
     cert.add_argument("--param-range", metavar="LO,HI", help="restrict to the open interval (LO, HI)")
     cert.add_argument("--out", default="certificates", metavar="DIR",
                       help="directory for the .json, .md and .tex certificate (default: certificates)")
+    cert.add_argument("--jobs", type=_jobs, default=1, metavar="N", help=JOBS_HELP)
     cert.add_argument("--json", action="store_true", help="print one JSON object instead of text")
 
     fou = sub.add_parser("fourier", help="Kobbelt's Fourier criteria (K98 Theorem 7 and (18)), certified",
@@ -314,7 +340,7 @@ def pieces_text(pieces, param: str | None) -> str:
     return " ∪ ".join(piece_text(p, param) for p in pieces)
 
 
-def run_certify(args):
+def run_certify(args, executor=None):
     """Analyse, build and write a certificate; returns ``(spec, analysis, cert, json_path)``."""
     from .certificate import build_certificate, dumps, write_certificate_files
     from .render import render_latex, render_markdown
@@ -328,14 +354,15 @@ def run_certify(args):
         raise InputError("--param-range given but the scheme has no free parameter")
     steps = args.steps if args.steps is not None else args.max_steps
     analysis = analyse_smoothness(spec.scheme, args.smoothness, steps, max_steps=args.max_steps is not None,
-                                  diff=args.diff, param_range=prange)
+                                  diff=args.diff, param_range=prange, executor=executor)
     cert = build_certificate(spec, analysis)
     texts = {".json": dumps(cert), ".md": render_markdown(cert), ".tex": render_latex(cert)}
     return spec, analysis, cert, write_certificate_files(args.out, file_stem(cert), texts)
 
 
 def cmd_certify(args) -> int:
-    spec, analysis, cert, path = run_certify(args)
+    with _executor(args) as executor:
+        spec, analysis, cert, path = run_certify(args, executor)
     if args.json:
         out = {
             "scheme": cert["scheme"]["name"],
@@ -527,6 +554,7 @@ def _add_sweep_parsers(sub) -> None:
     sw.add_argument("--out", default="certificates", metavar="DIR",
                     help="directory for the rows' certificates (default: certificates)")
     sw.add_argument("--json", action="store_true", help="print a JSON list of rows instead of the table")
+    sw.add_argument("--jobs", type=_jobs, default=1, metavar="N", help=JOBS_HELP + " (exact rows only)")
     sw.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
     sw.add_argument("--numeric", action="store_true",
                     help="float norms on a grid (L up to 20 in seconds) and the bracket of the joint spectral "
@@ -634,8 +662,8 @@ def cmd_sweep(args) -> int:
             sys.stdout.write(numeric_markdown(spec, args.smoothness, steps, norms, bracket, grid)
                              + (f"\nplot: {plot}\n" if plot else ""))
         return 0
-    with _progress(args, (steps[1] - steps[0] + 1) * len(diffs), "rows") as bar:
-        spec, rows = exact_sweep(args, steps, diffs, bar, extra)
+    with _progress(args, (steps[1] - steps[0] + 1) * len(diffs), "rows") as bar, _executor(args) as executor:
+        spec, rows = exact_sweep(args, steps, diffs, bar, extra, executor)
     if plot:
         try:
             plot_sweep(plot, spec, args.smoothness, rows)

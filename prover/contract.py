@@ -17,6 +17,7 @@ them and :mod:`prover.check` re-verifies them with Sturm sequences.
 
 from __future__ import annotations
 
+from concurrent.futures import Executor
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -24,7 +25,7 @@ import numpy as np
 from flint import fmpq, fmpq_poly
 
 from .algebraic import RealAlgebraic, rational_between, real_roots
-from .covering import cover_of, covering_depth, float_norms
+from .covering import cover_of, covering_depth, covering_depths, float_norms, plain_row
 from .derive import Row, step_rows
 from .region import Interval, intersect
 from .scheme import Laurent
@@ -165,14 +166,17 @@ def contractivity_region(symbol: Laurent, steps: int,
                          lower: RealAlgebraic | None = None,
                          upper: RealAlgebraic | None = None, *,
                          within: list[Interval] | None = None,
-                         cover_above: int | None = COVER_ABOVE) -> Contractivity:
+                         cover_above: int | None = COVER_ABOVE,
+                         executor: Executor | None = None) -> Contractivity:
     """Exact region where the L-step operator of the scheme with this symbol
     has infinity norm < 1, inside ``(lower, upper)`` and, if given, inside the
     open set ``within`` (DGL Theorem 3.4).
 
     With more than ``cover_above`` distinct rows (None: never) only the rows
     that come near 1 are decomposed; the others are covered, see
-    :mod:`prover.covering`.  The region is the same either way."""
+    :mod:`prover.covering`.  The region is the same either way.  An
+    ``executor`` (e.g. ``ProcessPoolExecutor`` or a ``dask.distributed``
+    client's ``get_executor()``) bounds the covered rows in parallel."""
     rows = step_rows(symbol, steps)
     universe = [Interval(lower, upper)] if within is None else intersect([Interval(lower, upper)], within)
     if cover_above is None or len(rows) <= cover_above:
@@ -183,10 +187,10 @@ def contractivity_region(symbol: Laurent, steps: int,
             if not region:
                 break
         return Contractivity(steps, analysed, region)
-    return _with_cover(rows, steps, lower, upper, universe)
+    return _with_cover(rows, steps, lower, upper, universe, executor)
 
 
-def _with_cover(rows: list[Row], steps: int, lower, upper, universe: list[Interval]) -> Contractivity:
+def _with_cover(rows: list[Row], steps: int, lower, upper, universe: list[Interval], executor) -> Contractivity:
     analysed: dict[int, RowAnalysis] = {}
     region = universe
 
@@ -208,15 +212,24 @@ def _with_cover(rows: list[Row], steps: int, lower, upper, universe: list[Interv
         decompose(seed)
         cover = cover_of(region)
     covered = []
-    for i, row in enumerate(rows):
-        if i in analysed:
-            continue
-        depth = covering_depth(list(row.entries), cover)
+    todo = [i for i in range(len(rows)) if i not in analysed]
+    for i, depth in zip(todo, _covering_depths([rows[i] for i in todo], cover, executor)):
         if depth is None:
             decompose(i)  # the region only shrinks: the cover still contains it
         else:
-            covered.append(CoveredRow(row, depth))
+            covered.append(CoveredRow(rows[i], depth))
     return Contractivity(steps, [analysed[i] for i in sorted(analysed)], region, cover if covered else [], covered)
+
+
+CHUNK_ROWS = 256
+"""Rows per task sent to an executor."""
+
+
+def _covering_depths(rows: list[Row], cover, executor) -> list[int | None]:
+    if executor is None:
+        return [covering_depth(list(r.entries), cover) for r in rows]
+    chunks = [[plain_row(r.entries) for r in rows[k:k + CHUNK_ROWS]] for k in range(0, len(rows), CHUNK_ROWS)]
+    return [d for part in executor.map(covering_depths, chunks, [cover] * len(chunks)) for d in part]
 
 
 def _bounded_row(rows: list[Row], analysed) -> int | None:

@@ -68,18 +68,17 @@ def covering_depth(entries: list[fmpq_poly], cover: list[tuple[fmpq, fmpq]],
     return None
 
 
-def covering_depths(rows: list[list[list[str]]], cover: list[tuple[str, str]],
+def covering_depths(rows: list[list[tuple[list[int], int]]], cover: list[tuple[fmpq, fmpq]],
                     max_depth: int = MAX_DEPTH) -> list[int | None]:
-    """:func:`covering_depth` for rows given as coefficient strings (picklable,
-    for an :class:`concurrent.futures.Executor`)."""
-    cv = [(fmpq(*_frac(a)), fmpq(*_frac(b))) for a, b in cover]
-    return [covering_depth([fmpq_poly([fmpq(*_frac(c)) for c in p]) for p in row], cv, max_depth)
-            for row in rows]
+    """:func:`covering_depth` for rows given as plain data, each entry a pair
+    (integer numerator coefficients, denominator): picklable, for a
+    :class:`concurrent.futures.Executor` (``fmpq`` pickles, ``fmpq_poly`` does not)."""
+    return [covering_depth([fmpq_poly(num) / den for num, den in row], cover, max_depth) for row in rows]
 
 
-def _frac(text: str) -> tuple[int, int]:
-    num, _, den = text.partition("/")
-    return int(num), int(den or 1)
+def plain_row(entries) -> list[tuple[list[int], int]]:
+    """A row's entries as the plain data :func:`covering_depths` takes."""
+    return [(list(map(int, p.numer().coeffs())), int(p.denom())) for p in entries]
 
 
 def dyadic_below(x: RealAlgebraic, bits: int = COVER_BITS) -> fmpq:

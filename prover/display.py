@@ -37,13 +37,17 @@ class Certificate(dict):
 
 
 def certify(scheme, smoothness: int, steps: int, *, max_steps: bool = False, diff: int | None = None,
-            sets: Sequence[str] = (), param_range: tuple | None = None) -> Certificate:
+            sets: Sequence[str] = (), param_range: tuple | None = None, executor=None) -> Certificate:
     """Prove the Cˡ region of ``scheme`` (a catalog name, TOML file or
     :class:`~prover.spec.SchemeSpec`) and return the :class:`Certificate`.
 
     >>> c = certify("four-point", 0, 2)            # doctest: +SKIP
     >>> c["claim"]["region"][0]["upper"]["latex"]  # doctest: +SKIP
     '\\\\frac{-1 + \\\\sqrt{17}}{8}'
+
+    ``executor`` (any :class:`concurrent.futures.Executor`, e.g. a
+    ``ProcessPoolExecutor`` or ``dask.distributed.Client(...).get_executor()``)
+    bounds the covered rows in parallel; the certificate does not change.
     """
     from flint import fmpq
 
@@ -57,5 +61,5 @@ def certify(scheme, smoothness: int, steps: int, *, max_steps: bool = False, dif
         lo, hi = (Fraction(str(x)) for x in param_range)
         prange = (fmpq(lo.numerator, lo.denominator), fmpq(hi.numerator, hi.denominator))
     analysis = analyse_smoothness(spec.scheme, smoothness, steps, max_steps=max_steps, diff=diff,
-                                  param_range=prange)
+                                  param_range=prange, executor=executor)
     return Certificate(build_certificate(spec, analysis))

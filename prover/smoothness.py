@@ -115,11 +115,14 @@ class SmoothnessAnalysis:
 def analyse_smoothness(scheme: Scheme, smoothness: int, steps: int, *, max_steps: bool = False,
                        diff: int | None = None,
                        param_range: tuple[fmpq, fmpq] | None = None,
-                       cover_above: int | None = COVER_ABOVE) -> SmoothnessAnalysis:
+                       cover_above: int | None = COVER_ABOVE,
+                       executor=None) -> SmoothnessAnalysis:
     """Exact certified Cˡ region of ``scheme`` (see module docstring).
 
     ``cover_above``: operators with more distinct rows get the rational cover
-    of :mod:`prover.covering` for the rows far from 1 (None: decompose every row)."""
+    of :mod:`prover.covering` for the rows far from 1 (None: decompose every row);
+    ``executor``: a :class:`concurrent.futures.Executor` for that work
+    (:func:`prover.contract.contractivity_region`)."""
     if smoothness < 0:
         raise InputError("--smoothness must be >= 0")
     if steps < 1:
@@ -148,7 +151,7 @@ def analyse_smoothness(scheme: Scheme, smoothness: int, steps: int, *, max_steps
         gamma = derived_symbol(scheme.symbol, l, t)
         for L in steps_used:
             c = contractivity_region(gamma, L, lower, upper, within=spectral.region if t >= 2 else None,
-                                     cover_above=cover_above)
+                                     cover_above=cover_above, executor=executor)
             region = c.region
             contributions.append(Contribution(t, L, c, region))
 

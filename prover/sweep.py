@@ -71,7 +71,7 @@ class SweepRow:
 
 
 def exact_sweep(args, steps: tuple[int, int], diffs: list[int], progress=None,
-                extra: list[int] = ()) -> tuple[object, list[SweepRow]]:
+                extra: list[int] = (), executor=None) -> tuple[object, list[SweepRow]]:
     """Run ``certify`` for every ``(t, L)``; returns ``(spec, rows)`` ordered by L, then t.
 
     ``extra`` difference orders (available only at isolated parameter values) get a row
@@ -90,12 +90,13 @@ def exact_sweep(args, steps: tuple[int, int], diffs: list[int], progress=None,
                 from .spec import load_scheme
 
                 sch = load_scheme(args.scheme, args.set).scheme
-                a = analyse_smoothness(sch, args.smoothness, L, diff=t, param_range=_param_range(args.param_range))
+                a = analyse_smoothness(sch, args.smoothness, L, diff=t, param_range=_param_range(args.param_range),
+                                       executor=executor)
                 covered = union([r.analysis.region for r in rows])
                 old = [v for r in rows for v in r.analysis.points]
                 if all(contains(covered, v) or any(v == w for w in old) for v in a.points):
                     continue
-            spec, analysis, _cert, path = run_certify(ns)
+            spec, analysis, _cert, path = run_certify(ns, executor)
             rows.append(SweepRow(t, L, analysis, path))
             if progress is not None and t in diffs:
                 progress.step()

@@ -43,6 +43,16 @@ def test_certificate_is_deterministic(tmp_path, capsys):
         assert a == b
 
 
+def test_jobs_give_the_same_certificate(tmp_path, capsys):
+    # four-point C^0 at L = 6 (covered rows, bounded in 2 worker processes with --jobs 2)
+    for d, jobs in (("a", "1"), ("b", "2")):
+        assert main(["certify", "four-point", "--smoothness", "0", "--steps", "6", "--jobs", jobs,
+                     "--out", str(tmp_path / d)]) == 0
+    capsys.readouterr()
+    a = (tmp_path / "a" / "four-point-C0-L6.json").read_bytes()
+    assert a == (tmp_path / "b" / "four-point-C0-L6.json").read_bytes() and b'"covered": [' in a
+
+
 def test_text_output_and_param_range(tmp_path, capsys):
     code, out, _ = run(["certify", "four-point", "--smoothness", "0", "--steps", "1",
                         "--param-range", "0,1", "--out", str(tmp_path)], capsys)
@@ -80,6 +90,8 @@ BAD = [
     (["certify", "four-point", "--smoothness", "0", "--steps", "1", "--diff", "0"], "--diff"),
     (["certify", "four-point", "--smoothness", "0"], "required"),
     (["certify", "four-point", "--smoothness", "0", "--steps", "1", "--max-steps", "2"], "not allowed"),
+    (["certify", "four-point", "--smoothness", "0", "--steps", "1", "--jobs", "0"], "--jobs must be >= 1"),
+    (["certify", "four-point", "--smoothness", "0", "--steps", "1", "--jobs", "9999"], "at most 256"),
     (["check", "/nonexistent/cert.json"], "cert.json"),
     (["show", "bspline-0"], "bspline"),
     (["frobnicate"], "invalid choice"),

@@ -12,7 +12,7 @@ from prover.algebraic import RealAlgebraic
 from prover.certificate import build_certificate, dumps
 from prover.check import check_certificate
 from prover.contract import contractivity_region
-from prover.covering import covering_depth, covering_depths, cover_of, row_bound
+from prover.covering import covering_depth, covering_depths, cover_of, plain_row, row_bound
 from prover.derive import derived_symbol
 from prover.errors import CheckFailure
 from prover.region import Interval
@@ -65,11 +65,11 @@ def test_covering_depth_is_the_least_that_works():
     assert covering_depth([fmpq(9, 10) * (1 - W * W)], [(fmpq(-1, 2), fmpq(1, 2))]) == 2
 
 
-def test_covering_depths_takes_plain_strings():
+def test_covering_depths_takes_plain_data():
     # the picklable form used with --jobs: the same answers as on flint objects
-    rows = [[["0", "1"]], [["1/2", "0", "1"]], [["0", "2"]]]
-    assert covering_depths(rows, [("-3/4", "3/4")]) == [0, None, None]
-    assert covering_depths(rows[:2], [("-1/2", "1/2")]) == [0, 0]
+    rows = [[W], [fmpq(1, 2) + W * W], [2 * W], [W / 3 - fmpq(1, 7), W * W / 5]]
+    for cover in ([(fmpq(-3, 4), fmpq(3, 4))], [(fmpq(-1, 2), fmpq(1, 2)), (fmpq(1, 2), fmpq(2, 3))]):
+        assert covering_depths([plain_row(r) for r in rows], cover) == [covering_depth(r, cover) for r in rows]
 
 
 def test_cover_of_contains_the_closure_with_dyadic_ends():
