@@ -25,7 +25,7 @@ import numpy as np
 from flint import fmpq, fmpq_poly
 
 from .algebraic import RealAlgebraic, rational_between, real_roots
-from .covering import cover_of, covering_depth, covering_depths, float_norms, plain_row
+from .covering import FloatNorms, cover_of, covering_depth, covering_depths, plain_row
 from .derive import Row, step_rows
 from .region import Interval, intersect
 from .scheme import Laurent
@@ -242,22 +242,35 @@ def _bounded_row(rows: list[Row], analysed) -> int | None:
 
 def _guess_critical(rows: list[Row], lower, upper, universe: list[Interval]) -> list[int]:
     """Rows to decompose exactly, guessed in floats (heuristic; see module
-    :mod:`prover.covering`): those that come within GUIDE_MARGIN of 1 where the
-    operator looks contractive, and a few that exclude the rest of the window."""
+    :mod:`prover.covering`): those within GUIDE_MARGIN of 1 where the operator
+    looks contractive (on a grid and at the ends of that set, found by float
+    bisection), and a few with norm >= 1 on the rest of the window."""
     seed = _bounded_row(rows, {})
     if seed is None:
         return list(range(len(rows)))
     window = intersect(universe, analyse_row(rows[seed], lower, upper).region(lower, upper))
     if not window:
         return [seed]
-    lo, hi = float(window[0].lower), float(window[-1].upper)
-    grid = np.linspace(lo, hi, GUIDE_POINTS)
-    norms = float_norms([r.entries for r in rows], grid)
+    norms_at = FloatNorms([r.entries for r in rows])
+    grid = np.linspace(float(window[0].lower), float(window[-1].upper), GUIDE_POINTS)
+    norms = norms_at(grid)
     inside = norms.max(axis=0) < 1
+    ends = []
+    for k in np.nonzero(inside[:-1] != inside[1:])[0]:
+        a, b = (grid[k], grid[k + 1]) if inside[k] else (grid[k + 1], grid[k])
+        for _ in range(40):  # a stays inside, b outside
+            mid = (a + b) / 2
+            if norms_at(np.array([mid])).max() < 1:
+                a = mid
+            else:
+                b = mid
+        ends.append(a)
     chosen = set()
-    near = np.convolve(inside, np.ones(5), mode="same") > 0  # inside, widened by 2 points
     if inside.any():
-        chosen |= {int(i) for i in np.nonzero(norms[:, near].max(axis=1) >= 1 - GUIDE_MARGIN)[0]}
+        score = norms[:, inside].max(axis=1)
+        if ends:
+            score = np.maximum(score, norms_at(np.array(ends)).max(axis=1))
+        chosen |= {int(i) for i in np.nonzero(score >= 1 - GUIDE_MARGIN)[0]}
     outside = ~inside
     while outside.any():  # greedy: rows with norm >= 1 at the most remaining points
         i = int(np.argmax((norms[:, outside] >= 1).sum(axis=1)))

@@ -15,7 +15,7 @@ the ``2^d`` equal pieces of every cover interval.
 
 What is proved: exact rational inequalities (python-flint ``fmpq``), which
 :mod:`prover.check` re-verifies.  Which rows to cover is chosen by a float
-guide (:func:`float_norms`, heuristic): a wrong guess costs time, never
+guide (:class:`FloatNorms`, heuristic): a wrong guess costs time, never
 soundness, since a row that cannot be covered is decomposed exactly.
 
 The functions that run per row take plain coefficient lists, so that the work
@@ -103,29 +103,38 @@ def cover_of(region: list[Interval]) -> list[tuple[fmpq, fmpq]] | None:
     return [(dyadic_below(iv.lower), dyadic_above(iv.upper)) for iv in region]
 
 
-def float_norms(rows_entries: list[tuple[fmpq_poly, ...]], grid: np.ndarray, chunk: int = 4096) -> np.ndarray:
-    """``(rows, G)`` float norms ``Σ_j |p_j|`` on the grid (a guide, not a proof).
+class FloatNorms:
+    """Float norms ``Σ_j |p_j|`` of many rows at any points: a guide, not a proof.
 
     Elementwise Horner in IEEE doubles and sequential sums, so the guide (and
-    the certificate it shapes) does not depend on the platform; ``chunk`` rows
-    at a time bound the memory."""
-    out = np.zeros((len(rows_entries), len(grid)))
-    for start in range(0, len(rows_entries), chunk):
-        part = rows_entries[start:start + chunk]
-        flat = [p for entries in part for p in entries]
-        if not flat:
-            continue
-        coeffs = np.zeros((len(flat), max(p.degree() for p in flat) + 1))
-        for i, p in enumerate(flat):
-            cs = [float(c) for c in p.coeffs()]
-            coeffs[i, :len(cs)] = cs
-        values = np.zeros((len(flat), len(grid)))
-        for k in range(coeffs.shape[1] - 1, -1, -1):
-            values *= grid
-            values += coeffs[:, k:k + 1]
-        np.abs(values, out=values)
-        sizes = np.array([len(e) for e in part])
-        nonempty = np.nonzero(sizes)[0]
-        starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])[nonempty]
-        out[start + nonempty] = np.add.reduceat(values, starts, axis=0)
-    return out
+    the certificate it shapes) does not depend on the platform; rows are held
+    in chunks of ``chunk`` so that one evaluation needs bounded memory."""
+
+    def __init__(self, rows_entries: list[tuple[fmpq_poly, ...]], chunk: int = 4096):
+        self.count = len(rows_entries)
+        self.parts = []  # (first row, coefficient matrix, rows with entries, their first entry)
+        for start in range(0, len(rows_entries), chunk):
+            part = rows_entries[start:start + chunk]
+            flat = [p for entries in part for p in entries]
+            if not flat:
+                continue
+            coeffs = np.zeros((len(flat), max(p.degree() for p in flat) + 1))
+            for i, p in enumerate(flat):
+                cs = [float(c) for c in p.coeffs()]
+                coeffs[i, :len(cs)] = cs
+            sizes = np.array([len(e) for e in part])
+            nonempty = np.nonzero(sizes)[0]
+            firsts = np.concatenate([[0], np.cumsum(sizes)[:-1]])[nonempty]
+            self.parts.append((start, coeffs, nonempty, firsts))
+
+    def __call__(self, points: np.ndarray) -> np.ndarray:
+        """``(rows, len(points))`` norms."""
+        out = np.zeros((self.count, len(points)))
+        for start, coeffs, nonempty, firsts in self.parts:
+            values = np.zeros((coeffs.shape[0], len(points)))
+            for k in range(coeffs.shape[1] - 1, -1, -1):
+                values *= points
+                values += coeffs[:, k:k + 1]
+            np.abs(values, out=values)
+            out[start + nonempty] = np.add.reduceat(values, firsts, axis=0)
+        return out

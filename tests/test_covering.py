@@ -12,7 +12,8 @@ from prover.algebraic import RealAlgebraic
 from prover.certificate import build_certificate, dumps
 from prover.check import check_certificate
 from prover.contract import contractivity_region
-from prover.covering import covering_depth, covering_depths, cover_of, plain_row, row_bound
+import numpy as np
+from prover.covering import FloatNorms, covering_depth, covering_depths, cover_of, plain_row, row_bound
 from prover.derive import derived_symbol
 from prover.errors import CheckFailure
 from prover.region import Interval
@@ -166,3 +167,13 @@ def test_corrupted_cover_is_rejected(covered_cert, name):
     corrupt(cert)
     with pytest.raises(CheckFailure, match=message):
         check_certificate(cert)
+
+
+def test_float_norms_match_exact_norms():
+    # the guide is floats, but it must be the right floats: Σ|p_j| at each point
+    rows = [(W, 1 - 2 * W), (), (fmpq(1, 3) * W * W,)]
+    xs = [fmpq(-1, 2), fmpq(0), fmpq(3, 4)]
+    got = FloatNorms(rows, chunk=2)(np.array([float(x) for x in xs]))
+    for i, r in enumerate(rows):
+        for j, x in enumerate(xs):
+            assert got[i, j] == pytest.approx(float(sum((abs(p(x)) for p in r), fmpq(0))), abs=1e-15)
