@@ -159,7 +159,8 @@ GUIDE_MARGIN = 0.05
 """Float guide: rows whose norm comes within this of 1 where the operator looks
 contractive are decomposed exactly rather than covered."""
 
-GUIDE_POINTS = 257
+GUIDE_POINTS = 129
+GUIDE_TOP = 64  # rows followed when the float guide bisects for the ends of the region
 
 
 def contractivity_region(symbol: Laurent, steps: int,
@@ -258,9 +259,11 @@ def _guess_critical(rows: list[Row], lower, upper, universe: list[Interval]) -> 
     ends = []
     for k in np.nonzero(inside[:-1] != inside[1:])[0]:
         a, b = (grid[k], grid[k + 1]) if inside[k] else (grid[k + 1], grid[k])
+        top = np.argsort(-norms[:, k:k + 2].max(axis=1))[:GUIDE_TOP]  # the rows that can be largest there
+        near_end = FloatNorms([rows[i].entries for i in top])
         for _ in range(40):  # a stays inside, b outside
             mid = (a + b) / 2
-            if norms_at(np.array([mid])).max() < 1:
+            if near_end(np.array([mid])).max() < 1:
                 a = mid
             else:
                 b = mid

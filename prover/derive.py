@@ -174,12 +174,22 @@ def step_rows(symbol: Laurent, steps: int) -> list[Row]:
 
 
 def step_norm_at(symbol: Laurent, steps: int, value: fmpq) -> fmpq:
-    """The infinity norm of the L-step operator at a rational parameter value."""
-    big = step_symbol(symbol.map_coeffs(lambda c: fmpq_poly([c(value)])), steps)
-    period = 2**steps
+    """The infinity norm of the L-step operator at a rational parameter value.
+
+    At a value the symbol is a rational polynomial in z (times ``z^low``), so the
+    L-step symbol is one flint product ``Π_k γ(z^{2^k})``."""
+    if symbol.is_zero():
+        return fmpq(0)
+    cs = [c(value) for c in symbol.coeffs]
+    big = fmpq_poly([1])
+    for k in range(steps):
+        dilated = [fmpq(0)] * ((len(cs) - 1) * 2**k + 1)
+        dilated[::2**k] = cs
+        big *= fmpq_poly(dilated)
+    period, low = 2**steps, symbol.low * (2**steps - 1)
     sums = [fmpq(0)] * period
-    for n, c in big.items():
-        sums[n % period] += abs(c(0))
+    for i, c in enumerate(big.coeffs()):
+        sums[(low + i) % period] += abs(c)
     return max(sums)
 
 
