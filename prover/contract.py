@@ -11,8 +11,14 @@ the roots of ``N_r - 1``.  On every resulting piece ``N_r - 1`` has one sign,
 decided at a rational sample point.  The region is the intersection over the
 rows (DESIGN.md: cost linear in the number of distinct rows).
 
-What is proved: every piece's sign claims are exact; the certificate records
-them and :mod:`prover.check` re-verifies them with Sturm sequences.
+Large operators decompose only the rows a float guide finds near 1; the region
+``X`` they leave is then covered by dyadic intervals on which every other row
+is proved below 1 (:mod:`prover.covering`), so the region is ``X`` exactly.
+
+What is proved: every piece's sign claims and every cover bound are exact; the
+certificate records them and :mod:`prover.check` re-verifies them (Sturm
+sequences, exact rational bounds).  The float guide only decides which rows
+get which kind of evidence.
 """
 
 from __future__ import annotations

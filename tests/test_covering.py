@@ -95,6 +95,18 @@ def test_four_point_region_is_the_same_with_and_without_the_cover(t, steps):
     assert n == 2**steps
 
 
+@pytest.mark.parametrize("l,prange", [(0, (fmpq(-1, 2), fmpq(0))), (0, (fmpq(1, 4), fmpq(1, 2))), (1, None)])
+def test_four_point_with_the_cover_on_every_operator(l, prange):
+    # C^0 on parameter ranges (the cover inside the range) and C^1 (DGL88 (5.19) grows with L):
+    # forced covers give the same answer as the full decomposition, and the checker accepts them
+    spec = load_scheme("four-point")
+    fast = analyse_smoothness(spec.scheme, l, 4, param_range=prange, cover_above=0)
+    full = analyse_smoothness(spec.scheme, l, 4, param_range=prange, cover_above=None)
+    assert repr(fast.region) == repr(full.region) and fast.region
+    assert any(c.contractivity.covered for c in fast.contributions)
+    check_certificate(json.loads(dumps(build_certificate(spec, fast))))
+
+
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(s=parameterised_scheme(), l=st.integers(0, 1), steps=st.integers(1, 3))
 def test_random_schemes_with_the_cover_are_accepted_and_agree(s, l, steps):
