@@ -18,8 +18,9 @@ What is proved: exact rational inequalities (python-flint ``fmpq``), which
 guide (:class:`FloatNorms`, heuristic): a wrong guess costs time, never
 soundness, since a row that cannot be covered is decomposed exactly.
 
-The functions that run per row take plain coefficient lists, so that the work
-can be shipped to other processes (python-flint objects do not pickle).
+:func:`covering_depths` takes rows as plain integer lists (:func:`plain_row`),
+so that the work can be shipped to other processes (python-flint polynomials do
+not pickle).
 
 References: R. E. Moore, *Interval Analysis* (1966), centred forms.
 """
