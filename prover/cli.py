@@ -164,6 +164,7 @@ def build_parser() -> argparse.ArgumentParser:
     cert.add_argument("--out", default="certificates", metavar="DIR",
                       help="directory for the .json, .md and .tex certificate (default: certificates)")
     cert.add_argument("--jobs", type=_jobs, default=1, metavar="N", help=JOBS_HELP)
+    cert.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
     cert.add_argument("--json", action="store_true", help="print one JSON object instead of text")
 
     fou = sub.add_parser("fourier", help="Kobbelt's Fourier criteria (K98 Theorem 7 and (18)), certified",
@@ -340,8 +341,9 @@ def pieces_text(pieces, param: str | None) -> str:
     return " ∪ ".join(piece_text(p, param) for p in pieces)
 
 
-def run_certify(args, executor=None):
-    """Analyse, build and write a certificate; returns ``(spec, analysis, cert, json_path)``."""
+def run_certify(args, executor=None, tick=None):
+    """Analyse, build and write a certificate; returns ``(spec, analysis, cert, json_path)``.
+    ``tick(k)``: progress (k residues of the L-step operators done)."""
     from .certificate import build_certificate, dumps, write_certificate_files
     from .render import render_latex, render_markdown
     from .render.model import file_stem
@@ -354,15 +356,21 @@ def run_certify(args, executor=None):
         raise InputError("--param-range given but the scheme has no free parameter")
     steps = args.steps if args.steps is not None else args.max_steps
     analysis = analyse_smoothness(spec.scheme, args.smoothness, steps, max_steps=args.max_steps is not None,
-                                  diff=args.diff, param_range=prange, executor=executor)
+                                  diff=args.diff, param_range=prange, executor=executor, tick=tick)
     cert = build_certificate(spec, analysis)
     texts = {".json": dumps(cert), ".md": render_markdown(cert), ".tex": render_latex(cert)}
     return spec, analysis, cert, write_certificate_files(args.out, file_stem(cert), texts)
 
 
 def cmd_certify(args) -> int:
-    with _executor(args) as executor:
-        spec, analysis, cert, path = run_certify(args, executor)
+    from .smoothness import operator_residues
+    from .spec import load_scheme
+
+    steps = args.steps if args.steps is not None else args.max_steps
+    total = operator_residues(load_scheme(args.scheme, args.set).scheme, args.smoothness, steps,
+                              args.max_steps is not None, args.diff)
+    with _executor(args) as executor, _progress(args, total, "residues") as bar:
+        spec, analysis, cert, path = run_certify(args, executor, bar.step)
     if args.json:
         out = {
             "scheme": cert["scheme"]["name"],

@@ -23,6 +23,7 @@ get which kind of evidence.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from concurrent.futures import Executor
 from dataclasses import dataclass, field
 
@@ -174,7 +175,8 @@ def contractivity_region(symbol: Laurent, steps: int,
                          upper: RealAlgebraic | None = None, *,
                          within: list[Interval] | None = None,
                          cover_above: int | None = COVER_ABOVE,
-                         executor: Executor | None = None) -> Contractivity:
+                         executor: Executor | None = None,
+                         tick: Callable[[int], None] | None = None) -> Contractivity:
     """Exact region where the L-step operator of the scheme with this symbol
     has infinity norm < 1, inside ``(lower, upper)`` and, if given, inside the
     open set ``within`` (DGL Theorem 3.4).
@@ -183,21 +185,27 @@ def contractivity_region(symbol: Laurent, steps: int,
     that come near 1 are decomposed; the others are covered, see
     :mod:`prover.covering`.  The region is the same either way.  An
     ``executor`` (e.g. ``ProcessPoolExecutor`` or a ``dask.distributed``
-    client's ``get_executor()``) bounds the covered rows in parallel."""
+    client's ``get_executor()``) bounds the covered rows in parallel;
+    ``tick(k)`` (optional) is called as the rows of ``k`` residues are done."""
     rows = step_rows(symbol, steps)
     universe = [Interval(lower, upper)] if within is None else intersect([Interval(lower, upper)], within)
+    tick = tick or (lambda k: None)
     if cover_above is None or len(rows) <= cover_above:
-        analysed = [analyse_row(r, lower, upper) for r in rows]
+        analysed = []
+        for r in rows:
+            analysed.append(analyse_row(r, lower, upper))
+            tick(len(r.residues))
         region = universe
         for ra in analysed:
             region = intersect(region, ra.region(lower, upper))
             if not region:
                 break
         return Contractivity(steps, analysed, region)
-    return _with_cover(rows, steps, lower, upper, universe, executor)
+    return _with_cover(rows, steps, lower, upper, universe, executor, tick)
 
 
-def _with_cover(rows: list[Row], steps: int, lower, upper, universe: list[Interval], executor) -> Contractivity:
+def _with_cover(rows: list[Row], steps: int, lower, upper, universe: list[Interval], executor,
+                tick) -> Contractivity:
     analysed: dict[int, RowAnalysis] = {}
     region = universe
 
@@ -208,6 +216,7 @@ def _with_cover(rows: list[Row], steps: int, lower, upper, universe: list[Interv
 
     for i in _guess_critical(rows, lower, upper, universe):
         decompose(i)
+        tick(len(rows[i].residues))
     cover = cover_of(region)
     if cover is None:  # unbounded: decompose a row whose region is bounded first
         seed = _bounded_row(rows, analysed)
@@ -215,12 +224,14 @@ def _with_cover(rows: list[Row], steps: int, lower, upper, universe: list[Interv
             for i in range(len(rows)):
                 if i not in analysed:
                     decompose(i)
+                    tick(len(rows[i].residues))
             return Contractivity(steps, [analysed[i] for i in sorted(analysed)], region)
         decompose(seed)
+        tick(len(rows[seed].residues))
         cover = cover_of(region)
     covered = []
     todo = [i for i in range(len(rows)) if i not in analysed]
-    for i, depth in zip(todo, _covering_depths([rows[i] for i in todo], cover, executor)):
+    for i, depth in zip(todo, _covering_depths([rows[i] for i in todo], cover, executor, tick)):
         if depth is None:
             decompose(i)  # the region only shrinks: the cover still contains it
         else:
@@ -232,11 +243,20 @@ CHUNK_ROWS = 256
 """Rows per task sent to an executor."""
 
 
-def _covering_depths(rows: list[Row], cover, executor) -> list[int | None]:
+def _covering_depths(rows: list[Row], cover, executor, tick) -> list[int | None]:
+    """Depths in the order of ``rows``; ``tick`` as each row (or chunk) is done."""
+    out = []
     if executor is None:
-        return [covering_depth(list(r.entries), cover) for r in rows]
-    chunks = [[plain_row(r.entries) for r in rows[k:k + CHUNK_ROWS]] for k in range(0, len(rows), CHUNK_ROWS)]
-    return [d for part in executor.map(covering_depths, chunks, [cover] * len(chunks)) for d in part]
+        for r in rows:
+            out.append(covering_depth(list(r.entries), cover))
+            tick(len(r.residues))
+        return out
+    parts = [rows[k:k + CHUNK_ROWS] for k in range(0, len(rows), CHUNK_ROWS)]
+    chunks = [[plain_row(r.entries) for r in part] for part in parts]
+    for part, depths in zip(parts, executor.map(covering_depths, chunks, [cover] * len(chunks))):
+        out += depths
+        tick(sum(len(r.residues) for r in part))
+    return out
 
 
 def _bounded_row(rows: list[Row], analysed) -> int | None:

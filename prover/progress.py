@@ -12,6 +12,9 @@ import time
 DELAY = 1.0
 """Seconds before the bar first appears."""
 
+REDRAW = 0.1
+"""Seconds between redraws (steps in between only count)."""
+
 
 class Progress:
     def __init__(self, total: int, label: str = "rows", *, enabled: bool | None = None, stream=None,
@@ -27,6 +30,7 @@ class Progress:
         self.done = 0
         self.start = time.monotonic()
         self.shown = False
+        self.drawn = 0.0
 
     def text(self) -> str:
         frac = self.done / self.total if self.total else 1.0
@@ -38,9 +42,10 @@ class Progress:
         self.done += k
         if not self.enabled:
             return
-        if not self.shown and time.monotonic() - self.start < DELAY:
+        now = time.monotonic()
+        if (not self.shown and now - self.start < DELAY) or (self.shown and now - self.drawn < REDRAW):
             return
-        self.shown = True
+        self.shown, self.drawn = True, now
         self.stream.write("\r" + self.text())
         self.stream.flush()
 

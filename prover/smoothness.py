@@ -112,17 +112,27 @@ class SmoothnessAnalysis:
         return "no L-step operator tried has infinity norm < 1 anywhere (DGL Theorem 3.4)"
 
 
+def operator_residues(scheme: Scheme, smoothness: int, steps: int, max_steps: bool = False,
+                      diff: int | None = None) -> int:
+    """How many L-step residues :func:`analyse_smoothness` works through (for a progress bar)."""
+    if consistency(scheme).status != "identically":
+        return 0
+    ts = [t for t in range(1, one_plus_z_multiplicity(scheme) - smoothness + 1) if diff in (None, t)]
+    return len(ts) * sum(2**L for L in (range(1, steps + 1) if max_steps else [steps]))
+
+
 def analyse_smoothness(scheme: Scheme, smoothness: int, steps: int, *, max_steps: bool = False,
                        diff: int | None = None,
                        param_range: tuple[fmpq, fmpq] | None = None,
                        cover_above: int | None = COVER_ABOVE,
-                       executor=None) -> SmoothnessAnalysis:
+                       executor=None, tick=None) -> SmoothnessAnalysis:
     """Exact certified Cˡ region of ``scheme`` (see module docstring).
 
     ``cover_above``: operators with more distinct rows get the rational cover
     of :mod:`prover.covering` for the rows far from 1 (None: decompose every row);
     ``executor``: a :class:`concurrent.futures.Executor` for that work
-    (:func:`prover.contract.contractivity_region`)."""
+    (:func:`prover.contract.contractivity_region`); ``tick(k)``: progress, ``k`` of
+    the :func:`operator_residues` residues done."""
     if smoothness < 0:
         raise InputError("--smoothness must be >= 0")
     if steps < 1:
@@ -151,7 +161,7 @@ def analyse_smoothness(scheme: Scheme, smoothness: int, steps: int, *, max_steps
         gamma = derived_symbol(scheme.symbol, l, t)
         for L in steps_used:
             c = contractivity_region(gamma, L, lower, upper, within=spectral.region if t >= 2 else None,
-                                     cover_above=cover_above, executor=executor)
+                                     cover_above=cover_above, executor=executor, tick=tick)
             region = c.region
             contributions.append(Contribution(t, L, c, region))
 

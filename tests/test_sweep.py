@@ -136,3 +136,28 @@ def test_progress_bar(monkeypatch):
     with Progress(2, enabled=True, stream=slow) as bar:
         bar.step(2)
     assert slow.getvalue() == ""
+
+
+def test_progress_bar_redraws_at_most_every_redraw_seconds(monkeypatch):
+    # certify ticks once per row (2^L of them): the bar must not write each one
+    buf = io.StringIO()
+    monkeypatch.setattr(progress, "DELAY", 0.0)
+    monkeypatch.setattr(progress, "REDRAW", 60.0)
+    with Progress(1000, "residues", enabled=True, stream=buf) as bar:
+        for _ in range(1000):
+            bar.step()
+    text = buf.getvalue()  # the first step draws, later ones within REDRAW only count, close draws the end
+    assert text.count("\r") == 2 and "1/1000 residues" in text and "1000/1000 residues" in text
+
+
+def test_certify_ticks_every_residue(tmp_path):
+    # the certify bar's total (t = 1, 2 at L = 6: 2 * 64 residues) is exactly what the analysis ticks
+    from prover.smoothness import analyse_smoothness, operator_residues
+    from prover.spec import load_scheme
+    s = load_scheme("four-point").scheme
+    done = []
+    analyse_smoothness(s, 0, 6, tick=done.append)
+    assert sum(done) == operator_residues(s, 0, 6) == 128
+    done.clear()
+    analyse_smoothness(s, 1, 3, max_steps=True, tick=done.append)  # C^1: t = 1 only
+    assert sum(done) == operator_residues(s, 1, 3, max_steps=True) == 2 + 4 + 8
