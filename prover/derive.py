@@ -162,15 +162,30 @@ def step_rows(symbol: Laurent, steps: int) -> list[Row]:
     by_residue: dict[int, list[fmpq_poly]] = {r: [] for r in range(period)}
     for n, c in big.items():
         by_residue[n % period].append(c)
-    groups: dict[tuple, list[int]] = {}
-    firsts: dict[tuple, tuple] = {}
+    buckets: dict[tuple, list[list[int]]] = {}  # a cheap key (values at _PROBE), then exact comparison
+    groups: list[list[int]] = []
     for r in range(period):
-        key = tuple(sorted((tuple(map(int, c.numer().coeffs())), int(c.denom())) for c in by_residue[r]))
-        groups.setdefault(key, []).append(r)
-        firsts.setdefault(key, tuple(by_residue[r]))
-    rows = [Row(tuple(rs), firsts[k]) for k, rs in groups.items()]
-    rows.sort(key=lambda row: row.residues[0])
-    return rows
+        ents = by_residue[r]
+        key = tuple(sorted((int(v.p), int(v.q)) for v in (c(_PROBE) for c in ents)))
+        same = buckets.setdefault(key, [])
+        for g in same:
+            if _same_multiset(by_residue[g[0]], ents):
+                g.append(r)
+                break
+        else:
+            same.append([r])
+            groups.append(same[-1])
+    return [Row(tuple(g), tuple(by_residue[g[0]])) for g in groups]
+
+
+_PROBE = fmpq(1, 7919)
+
+
+def _same_multiset(a: list[fmpq_poly], b: list[fmpq_poly]) -> bool:
+    """Exactly; mirror rows of symmetric schemes are the same list reversed (the quick path)."""
+    if a == b or a == b[::-1]:
+        return True
+    return sorted(tuple(c.coeffs()) for c in a) == sorted(tuple(c.coeffs()) for c in b)
 
 
 def step_norm_at(symbol: Laurent, steps: int, value: fmpq) -> fmpq:

@@ -187,3 +187,14 @@ def test_critical_polys_reciprocal_resultant():
     c1, cm1, res = D.critical_polys(C)
     assert c1 == (1 - w) / 2 and cm1 == (1 + w) * Q(3, 2)
     assert res == (1 - w ** 2) * (1 - w / 2) ** 2 * Q(3, 4)  # prod_{i,j} (1 - l_i l_j)
+
+
+def test_lstep_norm_const_is_the_largest_row_sum():
+    # the checker's one-product norm at a value equals max over its derived rows (DGL88 Theorem 3.4)
+    from flint import fmpq
+    from prover.check import derive as D
+    alpha = D.rules_symbol(["0", "1", "0", "0"], ["-w", "1/2 + w", "1/2 + w", "-w"], "w")  # the 4-point scheme
+    for v in (fmpq(1, 16), fmpq(-1, 3)):
+        g = D.difference_symbol(D.normalise(D.substitute(alpha, v)), 0, 2)
+        rows = D.lstep_rows(g, 4)
+        assert D.lstep_norm_const(g, 4) == max(sum((abs(c.coeffs()[0]) for c in r), fmpq(0)) for r in rows)

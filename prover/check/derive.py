@@ -122,6 +122,21 @@ def lstep_rows(gamma, L):
     return rows
 
 
+def lstep_norm_const(gamma, L):
+    """``max_r sum |Gamma_n|`` (n = r mod 2^L) for a symbol with constant coefficients: the
+    product ``gamma(z) gamma(z^2) ... gamma(z^{2^{L-1}})`` as one rational polynomial in z."""
+    cs = [c.coeffs()[0] if not c.is_zero() else fmpq(0) for c in gamma[1]]
+    G = fmpq_poly([1])
+    for k in range(L):
+        spread = [fmpq(0)] * (2 ** k * (len(cs) - 1) + 1)
+        spread[::2 ** k] = cs
+        G *= fmpq_poly(spread)
+    sums = [fmpq(0)] * 2 ** L
+    for i, c in enumerate(G.coeffs()):
+        sums[(gamma[0] * (2 ** L - 1) + i) % 2 ** L] += abs(c)
+    return max(sums)
+
+
 def generator_matrix(alpha):
     """DGL (2.9) for a symbol with highest exponent 1: ``a_j = alpha_{-2j}``, ``b_j = alpha_{1-2j}``
     (``j = 0..m``, ``m = (1 - lowest exponent) // 2``), order ``M = 2m+2`` if ``a_m`` is not

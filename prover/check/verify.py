@@ -7,7 +7,7 @@ from flint import fmpq, fmpq_poly
 
 from . import derive as D
 from .cover import check_below_one, check_cover
-from .exact import (NEG, POS, Alg, alg_from_json, cmp_ext, cmp_q, const, count_roots, fail,
+from .exact import (NEG, POS, Alg, alg_from_json, cmp_ext, cmp_q, count_roots, fail,
                     no_root_between, parse_expr, poly, rational, schur_cohn, sgn)
 
 NONE = type(None)
@@ -155,11 +155,12 @@ def residues_of(row, where, derived, seen):
             type(r) is not int or not 0 <= r < len(derived) or r in seen for r in res):
         fail(where, f"residues must be integers in 0..{len(derived) - 1}, each in one row once")
     seen.update(res)
-    first = _multiset(derived[res[0]]) if len(res) > 1 else None
+    ents = derived[res[0]]
     for r in res[1:]:
-        if _multiset(derived[r]) != first:
-            fail(where, f"residue {r} has the entries {[str(c) for c in derived[r]]}, another multiset")
-    return res, derived[res[0]]
+        other = derived[r]  # mirror rows of symmetric schemes: the same list reversed (quick paths)
+        if other != ents and other != ents[::-1] and _multiset(other) != _multiset(ents):
+            fail(where, f"residue {r} has the entries {[str(c) for c in other]}, another multiset")
+    return res, ents
 
 
 def check_row(row, where, derived, rng, seen):
@@ -402,8 +403,7 @@ def isolated_expected(alpha, param, l, T, diff, steps, rng):
 def isolated_values(alpha, v, l, t, L):
     """(norm, spectral_inside, proved) for Delta^t D^l S of the scheme at w = v."""
     av = D.normalise(D.substitute(alpha, v))
-    rows = D.lstep_rows(D.difference_symbol(av, l, t), L)
-    norm = max(sum((abs(const(c)) for c in row), fmpq(0)) for row in rows)
+    norm = D.lstep_norm_const(D.difference_symbol(av, l, t), L)
     inside = None
     if t >= 2:
         C0, C1 = D.control_matrices(D.difference_symbol(av, l, 1))
