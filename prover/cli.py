@@ -341,16 +341,16 @@ def pieces_text(pieces, param: str | None) -> str:
     return " ∪ ".join(piece_text(p, param) for p in pieces)
 
 
-def run_certify(args, executor=None, tick=None):
+def run_certify(args, executor=None, tick=None, spec=None):
     """Analyse, build and write a certificate; returns ``(spec, analysis, cert, json_path)``.
-    ``tick(k)``: progress (k residues of the L-step operators done)."""
+    ``tick(k)``: progress (k residues of the L-step operators done); ``spec``: the loaded scheme."""
     from .certificate import build_certificate, dumps, write_certificate_files
     from .render import render_latex, render_markdown
     from .render.model import file_stem
     from .smoothness import analyse_smoothness
     from .spec import load_scheme
 
-    spec = load_scheme(args.scheme, args.set)
+    spec = spec or load_scheme(args.scheme, args.set)
     prange = _param_range(args.param_range)
     if prange is not None and spec.scheme.param is None:
         raise InputError("--param-range given but the scheme has no free parameter")
@@ -366,11 +366,11 @@ def cmd_certify(args) -> int:
     from .smoothness import operator_residues
     from .spec import load_scheme
 
+    spec = load_scheme(args.scheme, args.set)
     steps = args.steps if args.steps is not None else args.max_steps
-    total = operator_residues(load_scheme(args.scheme, args.set).scheme, args.smoothness, steps,
-                              args.max_steps is not None, args.diff)
+    total = operator_residues(spec.scheme, args.smoothness, steps, args.max_steps is not None, args.diff)
     with _executor(args) as executor, _progress(args, total, "residues") as bar:
-        spec, analysis, cert, path = run_certify(args, executor, bar.step)
+        spec, analysis, cert, path = run_certify(args, executor, bar.step, spec)
     if args.json:
         out = {
             "scheme": cert["scheme"]["name"],
