@@ -78,6 +78,19 @@ def rules_symbol(even, odd, param):
     return symbol(ev, od)
 
 
+def implicit_symbol(betas, offset, param):
+    """K98 (2), (11): the implicit rule with coefficients ``beta`` (strings, the first at
+    ``offset``) as ``(num, den)``, ``H = num/den``: ``num_n = ±beta_{-n-offset}`` (minus for
+    odd n), ``den_n = beta_{-n-offset}`` for even n only."""
+    if not betas:
+        fail("scheme implicit", "empty")
+    bs = [parse_expr(c, param, f"scheme implicit[{i}]") for i, c in enumerate(betas)]
+    hi = offset + len(bs) - 1
+    ns = range(-hi, -offset + 1)
+    return (laurent(-hi, [bs[-n - offset] if n % 2 == 0 else -bs[-n - offset] for n in ns]),
+            laurent(-hi, [bs[-n - offset] if n % 2 == 0 else ZERO for n in ns]))
+
+
 def normalise(a):
     """Shift so that the highest exponent is 1 (only translates the limit)."""
     return (2 - len(a[1]), a[1]) if a[1] else a

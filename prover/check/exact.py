@@ -22,6 +22,15 @@ def fail(where, msg):
     raise CheckFailure(f"{where}: {msg}")
 
 
+def field(obj, key, where, *types):
+    """``obj[key]``, present and of one of ``types`` exactly (so bool is not int)."""
+    if not isinstance(obj, dict) or key not in obj:
+        fail(where, f"missing field {key!r}")
+    if types and type(obj[key]) not in types:
+        fail(where, f"field {key!r} must be {'/'.join(t.__name__ for t in types)}, got {obj[key]!r}")
+    return obj[key]
+
+
 def sgn(x):
     return (x > 0) - (x < 0)
 

@@ -43,7 +43,7 @@ from fractions import Fraction
 from flint import arb, fmpq, fmpq_poly
 
 from . import derive as D
-from .exact import fail, parse_expr
+from .exact import fail, field
 
 FORMAT = "prover-fourier-certificate"
 MAX_CELLS = 2**20
@@ -51,14 +51,6 @@ MAX_STEPS = 200
 _VALUE = re.compile(r"-?[0-9]+\.[0-9]{4}\Z")
 _BOUND = re.compile(r"(0|[0-9](\.[0-9]+)?E[+-][0-9]+)\Z")
 _RATIONAL = re.compile(r"(0|[1-9][0-9]*)(/[1-9][0-9]*)?\Z")
-
-
-def _field(obj, key, where, *types):
-    if not isinstance(obj, dict) or key not in obj:
-        fail(where, f"missing field {key!r}")
-    if types and type(obj[key]) not in types:
-        fail(where, f"field {key!r} must be {'/'.join(t.__name__ for t in types)}, got {obj[key]!r}")
-    return obj[key]
 
 
 def _value(s, where):
@@ -175,17 +167,17 @@ def _enclose(G, a, b, H=None):
 # ------------------------------------------------------------------- covering
 def _covering(cov):
     where = "covering"
-    if _field(cov, "domain", where, list) != ["0", "1"]:
+    if field(cov, "domain", where, list) != ["0", "1"]:
         fail(where, "domain must be [\"0\", \"1\"]")
-    runs = _field(cov, "runs", where, list)
+    runs = field(cov, "runs", where, list)
     if not runs:
         fail(where, "no runs")
     bps, total, end = [Fraction(0)], 0, Fraction(0)
     for i, run in enumerate(runs):
         w = f"covering run {i}"
-        lo = _unit_rational(_field(run, "lower", w, str), w + " lower")
-        hi = _unit_rational(_field(run, "upper", w, str), w + " upper")
-        n = _field(run, "cells", w, int)
+        lo = _unit_rational(field(run, "lower", w, str), w + " lower")
+        hi = _unit_rational(field(run, "upper", w, str), w + " upper")
+        n = field(run, "cells", w, int)
         if lo != end:
             fail(w, f"starts at {lo} but the covering so far ends at {end}: "
                     f"{'a gap' if lo > end else 'an overlap'}")
@@ -274,30 +266,23 @@ def _check_value(v, bound, r, offset, upper, where):
 # ---------------------------------------------------------------------- check
 def check_fourier(cert):
     lines = []
-    if _field(cert, "format", "top level", str) != FORMAT:
+    if field(cert, "format", "top level", str) != FORMAT:
         fail("top level", f"format is {cert['format']!r}, not {FORMAT!r}")
-    if _field(cert, "version", "top level", int) != 1:
+    if field(cert, "version", "top level", int) != 1:
         fail("top level", f"unsupported version {cert['version']!r}")
-    _field(cert, "generator", "top level", dict)
+    field(cert, "generator", "top level", dict)
     lines.append(f"format {FORMAT}, version 1")
 
-    sch = _field(cert, "scheme", "top level", dict)
-    name = _field(sch, "name", "scheme", str)
-    if _field(sch, "params", "scheme", list) != []:
+    sch = field(cert, "scheme", "top level", dict)
+    name = field(sch, "name", "scheme", str)
+    if field(sch, "params", "scheme", list) != []:
         fail("scheme params", "the Fourier criteria need a parameter-free scheme")
     den = None
     if "implicit" in sch:  # K98 (2), (11)
         if "even" in sch or "odd" in sch:
             fail("scheme", "an implicit scheme has no even/odd rules")
-        betas = _field(sch, "implicit", "scheme", list)
-        off = _field(sch, "implicit_offset", "scheme", int)
-        if not betas:
-            fail("scheme implicit", "empty")
-        bs = [parse_expr(c, None, f"scheme implicit[{i}]") for i, c in enumerate(betas)]
-        hi = off + len(bs) - 1
-        num_c = [bs[-n - off] if (-n) % 2 == 0 else -bs[-n - off] for n in range(-hi, -off + 1)]
-        den_c = [bs[-n - off] if (-n) % 2 == 0 else fmpq_poly([]) for n in range(-hi, -off + 1)]
-        alpha, den = D.laurent(-hi, num_c), D.laurent(-hi, den_c)
+        alpha, den = D.implicit_symbol(field(sch, "implicit", "scheme", list),
+                                       field(sch, "implicit_offset", "scheme", int), None)
         d1 = sum(den[1], fmpq_poly([]))
         if d1 == 0:
             fail("scheme", "sum_k beta_2k = 0: the implicit system is singular")
@@ -306,51 +291,51 @@ def check_fourier(cert):
         k = D.multiplicity(alpha)
         lines.append(f"implicit scheme {name!r} (K98 (2)): H(1) = 2, root order of the numerator at z = -1: {k}")
     else:
-        alpha = D.rules_symbol(_field(sch, "even", "scheme", list), _field(sch, "odd", "scheme", list), None)
+        alpha = D.rules_symbol(field(sch, "even", "scheme", list), field(sch, "odd", "scheme", list), None)
         if sum(alpha[1], fmpq_poly([])) != 2:
             fail("scheme", "alpha(1) != 2: not consistent")
         k = D.multiplicity(alpha)
         lines.append(f"scheme {name!r}: alpha(1) = 2, root order of λ at 1/2 = {k}")
 
-    tr = _field(cert, "transfer", "top level", dict)
-    cl = _field(cert, "claim", "top level", dict)
-    n, r = _field(cl, "order", "claim", int), _field(cl, "steps", "claim", int)
-    if _field(tr, "root_order", "transfer", int) != k:
+    tr = field(cert, "transfer", "top level", dict)
+    cl = field(cert, "claim", "top level", dict)
+    n, r = field(cl, "order", "claim", int), field(cl, "steps", "claim", int)
+    if field(tr, "root_order", "transfer", int) != k:
         fail("transfer root_order", f"is {tr['root_order']}, the multiplicity of (1+z) is {k}")
-    if _field(tr, "order", "transfer", int) != n or not 1 <= n <= k:
+    if field(tr, "order", "transfer", int) != n or not 1 <= n <= k:
         fail("claim order", f"N = {n} must equal transfer.order and lie in [1, {k}]")
     if not 1 <= r <= MAX_STEPS:
         fail("claim steps", f"r = {r} must lie in [1, {MAX_STEPS}]")
     low, cs = _lambda_n(alpha, n)
-    lam = _field(tr, "lambda_N", "transfer", dict)
-    if _field(lam, "low", "transfer lambda_N", int) != low or \
-            _field(lam, "coefficients", "transfer lambda_N", list) != [str(c) for c in cs]:
+    lam = field(tr, "lambda_N", "transfer", dict)
+    if field(lam, "low", "transfer lambda_N", int) != low or \
+            field(lam, "coefficients", "transfer lambda_N", list) != [str(c) for c in cs]:
         fail("transfer lambda_N", f"differs from z^{n} alpha(z)/(1+z)^{n} = "
                                   f"{[str(c) for c in cs]} from z^{low}")
     g = _cosine_coefficients(cs)
-    if _field(tr, "modulus_squared_cosine", "transfer", list) != [str(c) for c in g]:
+    if field(tr, "modulus_squared_cosine", "transfer", list) != [str(c) for c in g]:
         fail("transfer modulus_squared_cosine", f"differs from the autocorrelation {[str(c) for c in g]}")
     lines.append(f"λ_({n}) = z^{n} alpha/(1+z)^{n} re-derived ({len(cs)} coefficients), |λ_({n})|² cosine "
                  f"series of degree {len(g) - 1}")
     H = None
     if den is not None:
-        dl = _field(tr, "denominator", "transfer", dict)
+        dl = field(tr, "denominator", "transfer", dict)
         dcs = [_q(fmpq(c.coeffs()[0])) if not c.is_zero() else Fraction(0) for c in den[1]]
-        if _field(dl, "low", "transfer denominator", int) != den[0] or \
-                _field(dl, "coefficients", "transfer denominator", list) != [str(c) for c in dcs]:
+        if field(dl, "low", "transfer denominator", int) != den[0] or \
+                field(dl, "coefficients", "transfer denominator", list) != [str(c) for c in dcs]:
             fail("transfer denominator", f"differs from sum beta_2k z^-2k = {[str(c) for c in dcs]} from z^{den[0]}")
         hk = _cosine_coefficients(dcs)
-        if _field(tr, "denominator_modulus_squared_cosine", "transfer", list) != [str(c) for c in hk]:
+        if field(tr, "denominator_modulus_squared_cosine", "transfer", list) != [str(c) for c in hk]:
             fail("transfer denominator_modulus_squared_cosine", f"differs from the autocorrelation {[str(c) for c in hk]}")
         H = _G(hk)
         lines.append(f"denominator sum beta_2k z^-2k re-derived, |den|² cosine series of degree {len(hk) - 1}")
     elif "denominator" in tr:
         fail("transfer denominator", "a scheme with explicit rules has no denominator")
 
-    bps, X, Dn = _covering(_field(cert, "covering", "top level", dict))
+    bps, X, Dn = _covering(field(cert, "covering", "top level", dict))
     M = len(bps) - 1
     method = "taylor2" if H is None else "taylor2-quotient"
-    if _field(cert, "enclosure", "top level", str) != method:
+    if field(cert, "enclosure", "top level", str) != method:
         fail("enclosure", f"enclosure method {cert['enclosure']!r}, expected {method!r}")
     lines.append(f"covering: {M} cells, consecutive from 0 to 1")
 
@@ -381,41 +366,41 @@ def check_fourier(cert):
                  + (", denominator > 0 on every cell)" if H is not None else ")"))
 
     # ---- Theorem 7
-    dc = _field(cl, "discrete", "claim", dict)
+    dc = field(cl, "discrete", "claim", dict)
     Umax, Lmax = _discrete(img_sup, img_inf, disc_nb, r)
-    mb = _bound(_field(dc, "max_bound", "claim discrete", str), "claim discrete max_bound")
+    mb = _bound(field(dc, "max_bound", "claim discrete", str), "claim discrete max_bound")
     if not Fraction(Umax) / 2**r <= mb:
         fail("claim discrete max_bound", f"{mb} is below the verified bound {float(Fraction(Umax) / 2**r):.6e} "
                                          "of max 2^-r T_r")
     if mb <= 0:
         fail("claim discrete max_bound", "must be positive")
-    dv = _value(_field(dc, "value", "claim discrete", str), "claim discrete value")
+    dv = _value(field(dc, "value", "claim discrete", str), "claim discrete value")
     _check_value(dv, mb, r, 0, False, "claim discrete value")
-    ml = _bound(_field(dc, "max_lower", "claim discrete", str), "claim discrete max_lower")
+    ml = _bound(field(dc, "max_lower", "claim discrete", str), "claim discrete max_lower")
     if not ml <= Fraction(Lmax) / 2**r:
         fail("claim discrete max_lower", f"{ml} exceeds the verified lower bound {float(Fraction(Lmax) / 2**r):.6e}")
-    du = _field(dc, "value_upper", "claim discrete", str, type(None))
+    du = field(dc, "value_upper", "claim discrete", str, type(None))
     if du is not None:
         if ml <= 0:
             fail("claim discrete value_upper", "needs a positive max_lower")
         _check_value(_value(du, "claim discrete value_upper"), ml, r, 0, True, "claim discrete value_upper")
-    dk = _field(dc, "smoothness", "claim discrete", int)
+    dk = field(dc, "smoothness", "claim discrete", int)
     if not dk < dv:
         fail("claim discrete smoothness", f"C^{dk} needs {dk} < {dv}")
     lines.append(f"Theorem 7 (N = {n}, r = {r}): max 2^-r T_r <= {dc['max_bound']} verified, value "
                  f"{dc['value']} <= -log2(bound)/r; exact value <= {du} (lower recursion >= {dc['max_lower']})")
 
     # ---- criterion (18)
-    cc = _field(cl, "continuous", "claim", dict)
+    cc = field(cl, "continuous", "claim", dict)
     Vmax = _continuous(cell_sup, cont_nb, r)
-    sb = _bound(_field(cc, "sup_bound", "claim continuous", str), "claim continuous sup_bound")
+    sb = _bound(field(cc, "sup_bound", "claim continuous", str), "claim continuous sup_bound")
     scale = Fraction(2) ** ((n - 1) * r)
     if not Fraction(Vmax) * scale <= sb or sb <= 0:
         fail("claim continuous sup_bound", f"{sb} is below the verified bound {float(Fraction(Vmax) * scale):.6e} "
                                            "of sup |prod L(2^-s y)|")
-    cv = _value(_field(cc, "value", "claim continuous", str), "claim continuous value")
+    cv = _value(field(cc, "value", "claim continuous", str), "claim continuous value")
     _check_value(cv, sb, r, n - 1, False, "claim continuous value")
-    u = _unit_rational(_field(cc, "witness", "claim continuous", str), "claim continuous witness")
+    u = _unit_rational(field(cc, "witness", "claim continuous", str), "claim continuous witness")
     prod = arb(1)
     for t in range(r):
         ut = (u * 2**t) % 1
@@ -426,16 +411,16 @@ def check_fourier(cert):
                 fail("claim continuous witness", f"the denominator is not certified positive at {ut}")
             prod /= hv
     wl = _exact_endpoint(prod.nonnegative_part().sqrt().lower()) if prod.lower() > 0 else Fraction(0)
-    sl = _bound(_field(cc, "sup_lower", "claim continuous", str), "claim continuous sup_lower")
+    sl = _bound(field(cc, "sup_lower", "claim continuous", str), "claim continuous sup_lower")
     if not sl <= wl * scale:
         fail("claim continuous sup_lower", f"{sl} exceeds prod |L| at the witness {u} ({float(wl * scale):.6e})")
-    cu = _field(cc, "value_upper", "claim continuous", str, type(None))
+    cu = field(cc, "value_upper", "claim continuous", str, type(None))
     if cu is not None:
         if sl <= 0:
             fail("claim continuous value_upper", "needs a positive sup_lower")
         _check_value(_value(cu, "claim continuous value_upper"), sl, r, n - 1, True,
                      "claim continuous value_upper")
-    ck = _field(cc, "smoothness", "claim continuous", int)
+    ck = field(cc, "smoothness", "claim continuous", int)
     if not ck < cv:
         fail("claim continuous smoothness", f"C^{ck} needs {ck} < {cv}")
     lines.append(f"(18) (N = {n}, r = {r}): sup |prod L| <= {cc['sup_bound']} verified, value {cc['value']} "

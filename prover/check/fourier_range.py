@@ -23,8 +23,8 @@ from fractions import Fraction
 from flint import arb, arb_poly, fmpq, fmpq_poly
 
 from . import derive as D
-from .exact import fail, parse_expr
-from .fourier import _covering, _discrete, _field, _ranges, _up_float, _BOUND
+from .exact import fail, field, parse_expr
+from .fourier import _covering, _discrete, _ranges, _up_float, _BOUND
 
 FORMAT = "prover-fourier-range-certificate"
 MAX_STEPS = 64
@@ -49,32 +49,22 @@ def _autocorr(cs):
 
 
 def _scheme(sch):
-    params = _field(sch, "params", "scheme", list)
+    params = field(sch, "params", "scheme", list)
     if len(params) != 1 or not isinstance(params[0], str):
         fail("scheme params", "a parameter range needs exactly one free parameter")
     p = params[0]
     if "implicit" in sch:
-        betas = _field(sch, "implicit", "scheme", list)
-        off = _field(sch, "implicit_offset", "scheme", int)
-        if not betas:
-            fail("scheme implicit", "empty")
-        bs = [parse_expr(c, p, f"scheme implicit[{i}]") for i, c in enumerate(betas)]
-        hi = off + len(bs) - 1
-        num = D.laurent(-hi, [bs[-n - off] if n % 2 == 0 else -bs[-n - off] for n in range(-hi, -off + 1)])
-        den = D.laurent(-hi, [bs[-n - off] if n % 2 == 0 else fmpq_poly([]) for n in range(-hi, -off + 1)])
+        num, den = D.implicit_symbol(field(sch, "implicit", "scheme", list),
+                                     field(sch, "implicit_offset", "scheme", int), p)
     else:
-        even, odd = _field(sch, "even", "scheme", list), _field(sch, "odd", "scheme", list)
-        if not even or len(even) != len(odd):
-            fail("scheme", "even and odd must be nonempty and of equal length")
-        num = D.symbol([parse_expr(c, p, f"scheme even[{i}]") for i, c in enumerate(even)],
-                       [parse_expr(c, p, f"scheme odd[{i}]") for i, c in enumerate(odd)])
+        num = D.rules_symbol(field(sch, "even", "scheme", list), field(sch, "odd", "scheme", list), p)
         den = (0, [fmpq_poly([1])])
     return p, num, den
 
 
 def _same_laurent(obj, lau, p, where):
-    low = _field(obj, "low", where, int)
-    cs = _field(obj, "coefficients", where, list)
+    low = field(obj, "low", where, int)
+    cs = field(obj, "coefficients", where, list)
     got = D.laurent(low, [parse_expr(c, p, f"{where}[{i}]") for i, c in enumerate(cs)])
     if got[0] != lau[0] or got[1] != lau[1]:
         fail(where, "differs from the re-derived Laurent polynomial")
@@ -121,23 +111,23 @@ def _box_sups(g, h, P, bps, half_shift):
 
 def check_fourier_range(cert):
     lines = []
-    if _field(cert, "format", "top level", str) != FORMAT:
+    if field(cert, "format", "top level", str) != FORMAT:
         fail("top level", f"format is not {FORMAT!r}")
-    if _field(cert, "version", "top level", int) != 1:
+    if field(cert, "version", "top level", int) != 1:
         fail("top level", "unsupported version")
-    _field(cert, "generator", "top level", dict)
-    sch = _field(cert, "scheme", "top level", dict)
-    name = _field(sch, "name", "scheme", str)
+    field(cert, "generator", "top level", dict)
+    sch = field(cert, "scheme", "top level", dict)
+    name = field(sch, "name", "scheme", str)
     p, num, den = _scheme(sch)
     d1 = sum(den[1], fmpq_poly([]))
     if d1.is_zero() or sum(num[1], fmpq_poly([])) != 2 * d1:
         fail("scheme", "λ(0) = num(1)/den(1) is not 2 identically")
     k = D.multiplicity(num)
-    tr = _field(cert, "transfer", "top level", dict)
-    cl = _field(cert, "claim", "top level", dict)
-    n = _field(cl, "order", "claim", int)
-    K = _field(cl, "smoothness", "claim", int)
-    if _field(tr, "root_order", "transfer", int) != k or _field(tr, "order", "transfer", int) != n \
+    tr = field(cert, "transfer", "top level", dict)
+    cl = field(cert, "claim", "top level", dict)
+    n = field(cl, "order", "claim", int)
+    K = field(cl, "smoothness", "claim", int)
+    if field(tr, "root_order", "transfer", int) != k or field(tr, "order", "transfer", int) != n \
             or not 1 <= n <= k or K < 0:
         fail("claim order", f"N = {n} must equal transfer.order and lie in [1, {k}] (identical root order)")
     g_l = num
@@ -146,31 +136,31 @@ def check_fourier_range(cert):
         if not r.is_zero():
             fail("transfer", f"(1+z)^{i + 1} does not divide the numerator identically")
     lam = (g_l[0] + n, g_l[1])
-    _same_laurent(_field(tr, "lambda_N", "transfer", dict), lam, p, "transfer lambda_N")
-    _same_laurent(_field(tr, "denominator", "transfer", dict), den, p, "transfer denominator")
+    _same_laurent(field(tr, "lambda_N", "transfer", dict), lam, p, "transfer lambda_N")
+    _same_laurent(field(tr, "denominator", "transfer", dict), den, p, "transfer denominator")
     g, h = _autocorr(lam[1]), _autocorr(den[1])
     lines.append(f"scheme {name!r} in {p}: λ(0) = 2 identically, root order {k}, λ_({n}) and denominator re-derived")
-    if _field(cert, "enclosure", "top level", str) != "taylor2-quotient-box":
+    if field(cert, "enclosure", "top level", str) != "taylor2-quotient-box":
         fail("enclosure", "unknown enclosure method")
-    bps, X, Dn = _covering(_field(cert, "covering", "top level", dict))
+    bps, X, Dn = _covering(field(cert, "covering", "top level", dict))
     M = len(bps) - 1
     nb = [_ranges([2 * x for x in X], [(X[i] + s * Dn, X[i + 1] + s * Dn) for i in range(M)]) for s in (0, 1)]
 
-    rng = _field(cl, "param_range", "claim", list)
+    rng = field(cl, "param_range", "claim", list)
     if len(rng) != 2:
         fail("claim param_range", "must be [LO, HI]")
     lo, hi = _rational(rng[0], "claim param_range"), _rational(rng[1], "claim param_range")
-    pieces = _field(cl, "pieces", "claim", list)
+    pieces = field(cl, "pieces", "claim", list)
     if not pieces:
         fail("claim pieces", "empty")
     end, proved, undecided = lo, [], []
     for j, pc in enumerate(pieces):
         w = f"claim pieces[{j}]"
-        a, b = _rational(_field(pc, "lower", w, str), w), _rational(_field(pc, "upper", w, str), w)
+        a, b = _rational(field(pc, "lower", w, str), w), _rational(field(pc, "upper", w, str), w)
         if a != end or not a < b:
             fail(w, f"pieces must be consecutive from {lo}: starts at {a}, previous end {end}")
         end = b
-        ok = _field(pc, "proved", w, bool)
+        ok = field(pc, "proved", w, bool)
         target = proved if ok else undecided
         if target and target[-1][1] == a:
             target[-1][1] = b
@@ -178,10 +168,10 @@ def check_fourier_range(cert):
             target.append([a, b])
         if not ok:
             continue
-        r = _field(pc, "steps", w, int)
+        r = field(pc, "steps", w, int)
         if not 1 <= r <= MAX_STEPS:
             fail(w, f"steps {r} out of range")
-        mbs = _field(pc, "max_bound", w, str)
+        mbs = field(pc, "max_bound", w, str)
         if not _BOUND.match(mbs):
             fail(w, f"not a decimal bound: {mbs!r}")
         mb = Fraction(mbs)
@@ -195,7 +185,7 @@ def check_fourier_range(cert):
     if end != hi:
         fail("claim pieces", f"the pieces end at {end}, not {hi}")
     txt = lambda L: [[str(a), str(b)] for a, b in L]
-    if _field(cl, "proved", "claim", list) != txt(proved) or _field(cl, "undecided", "claim", list) != txt(undecided):
+    if field(cl, "proved", "claim", list) != txt(proved) or field(cl, "undecided", "claim", list) != txt(undecided):
         fail("claim proved", "proved/undecided differ from the merged pieces")
     lines.append(f"{len(pieces)} pieces consecutive on [{lo}, {hi}]; every proved piece re-verified on {M} cells "
                  f"x the parameter ball (denominator > 0, Theorem 7 bound < 2^(-{K} r))")

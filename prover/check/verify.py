@@ -3,23 +3,14 @@ top level, scheme, DGL's matrices, claim, applicable t, spectral item P(l), cont
 isolated items, claim.region and claim.points.  The first failed step raises
 CheckFailure naming it."""
 
-from flint import fmpq, fmpq_poly
+from flint import fmpq_poly
 
 from . import derive as D
 from .cover import check_below_one, check_cover
-from .exact import (NEG, POS, Alg, alg_from_json, cmp_ext, cmp_q, count_roots, fail,
+from .exact import (NEG, POS, Alg, alg_from_json, cmp_ext, cmp_q, count_roots, fail, field,
                     no_root_between, parse_expr, poly, rational, schur_cohn, sgn)
 
 NONE = type(None)
-
-
-def field(obj, key, where, *types):
-    """``obj[key]``, present and of one of ``types`` exactly (so bool is not int)."""
-    if not isinstance(obj, dict) or key not in obj:
-        fail(where, f"missing field {key!r}")
-    if types and type(obj[key]) not in types:
-        fail(where, f"field {key!r} must be {'/'.join(t.__name__ for t in types)}, got {obj[key]!r}")
-    return obj[key]
 
 
 def strings(obj, key, where):
