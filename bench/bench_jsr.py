@@ -10,7 +10,8 @@ import time
 import numpy as np
 from flint import fmpq
 
-from prover.methods.jsr.decide import decide_gap, holder_bracket
+from prover.methods.jsr.decide import decide_gap
+from prover.methods.jsr.holder import bracket_at
 from prover.methods.jsr.matrices import family
 from prover.methods.jsr.polytope import pair_norms_at, prove_polytope
 from prover.methods.jsr.polytope_search import lp_norm, search_polytope
@@ -82,11 +83,11 @@ def holder():
                                        ("four-point", [], 1, fmpq(1, 16), "2")):
         s = load_scheme(name, sets).scheme
         t = time.perf_counter()
-        lo, up = holder_bracket(s.symbol, l, value)
+        piece = bracket_at(s, l, value)
         dt = time.perf_counter() - t
-        print(f"Hölder {name} l={l} at {value}: [{lo.regularity:.7f}, {up.regularity:.7f}] "
-              f"(lambda = {lo.lam}, {len(lo.candidate.vertices)} vertices; mu = {up.mu} from word {up.word}) "
-              f"in {dt:.2f} s; published {want}")
+        print(f"Hölder {name} l={l} at {value}: [{float(piece.lower):.7f}, {float(piece.upper):.7f}] "
+              f"(lambda = {piece.lam}, {len(piece.vertices)} vertices; mu = {piece.end.mu} from word {piece.end.word} "
+              f"of ΔD^{piece.end.top}S) in {dt:.2f} s; published {want}")
 
 
 if __name__ == "__main__":

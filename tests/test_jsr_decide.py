@@ -1,11 +1,13 @@
 """decide_gap and the Hölder brackets (JSR.md §2–4)."""
 
 import math
+from fractions import Fraction
 
 from flint import fmpq
 
 from prover.exact.algebraic import RealAlgebraic
-from prover.methods.jsr.decide import decide_gap, holder_bracket, product_lower_bound
+from prover.methods.jsr.decide import decide_gap, product_lower_bound
+from prover.methods.jsr.holder import bracket_at, upper_end
 from prover.methods.jsr.polytope import proves_at
 from prover.exact.lineset import LineSet
 from prover.input.spec import load_scheme
@@ -72,22 +74,34 @@ def test_decide_gap_is_deterministic(four_point):
 
 def test_holder_bracket_dd6():
     # P2 (Daubechies–Lagarias 1992; Rioul 1992): the Deslauriers–Dubuc 6-point scheme has Hölder
-    # regularity log2(64/9) ≈ 2.8300750; with l = 2 the bracket [l - log2 λ, l - log2 μ] contains it
-    # and is at most 1e-3 wide (the upper end needs stability: dd-6 is interpolatory)
+    # regularity log2(64/9) ≈ 2.8300750; with l = 2 the bracket contains it and is at most 1e-3 wide.
+    # The upper end (dd-6 is interpolatory, so stable) comes from ΔD^5 S, K = 6 the exact sum-rule order:
+    # ρ(T_0) = 9/2 there, 5 - log2(9/2) = log2(64/9)
     s = load_scheme("dd-6").scheme
-    lower, upper = holder_bracket(s.symbol, 2)
-    assert upper.mu == fmpq(9, 16) and upper.word == "0"
-    assert lower.bound <= lower.lam and lower.lam > fmpq(9, 16)
-    assert lower.regularity <= math.log2(64 / 9) <= upper.regularity
-    assert upper.regularity - lower.regularity <= 1e-3
+    piece = bracket_at(s, 2)
+    assert piece.end.top == 5 and piece.end.word == "0" and piece.end.mu == fmpq(9, 2)
+    assert piece.lam > fmpq(9, 16)
+    assert piece.lower <= math.log2(64 / 9) <= piece.upper
+    assert piece.upper - piece.lower <= Fraction(1, 1000)
 
 
 def test_holder_bracket_four_point_at_one_sixteenth(four_point):
-    # P2: the 4-point scheme at w = 1/16 has Hölder regularity 2 (Daubechies–Lagarias 1992); l = 1.
-    # T_0 has a defective double eigenvalue 1/2 (no extremal norm): the search starts from its Jordan chain
-    lower, upper = holder_bracket(four_point.symbol, 1, fmpq(1, 16))
-    assert upper.mu == fmpq(1, 2)
-    assert lower.regularity <= 2 <= upper.regularity and upper.regularity - lower.regularity <= 1e-3
+    # P2: the 4-point scheme at w = 1/16 (= dd-4) has Hölder regularity 2 (Daubechies–Lagarias 1992); l = 1.
+    # T_0 has a defective double eigenvalue 1/2 (no extremal norm): the search starts from its Jordan chain.
+    # At w = 1/16 the sum rules have order K = 4 (only there): the upper end uses ΔD^3 S, ρ(T_0) = 2
+    piece = bracket_at(four_point, 1, fmpq(1, 16))
+    assert piece.end.top == 3 and piece.end.mu == 2
+    assert piece.lower <= 2 <= piece.upper and piece.upper - piece.lower <= Fraction(1, 1000)
+
+
+def test_generation_eigenvalue_is_no_upper_end():
+    # issue 16: at l = 0 the matrices of ΔS of dd-4 carry the eigenvalue 1/2 of polynomial generation
+    # ((1+z)^3 is left in the symbol of ΔS): ρ(T_0) = 1/2 would "give" regularity <= 1, but the value is 2.
+    # The product bound of ΔS is only a JSR bound; the upper end is built from ΔD^3 S
+    s = load_scheme("dd-4").scheme
+    assert product_lower_bound(s.symbol, 0).mu == fmpq(1, 2)
+    end = upper_end(s, None)
+    assert end.top == 3 and end.upper == 2
 
 
 def test_product_bound_is_exact(four_point):

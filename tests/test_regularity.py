@@ -70,8 +70,31 @@ def test_lambda_too_small(dd6):
 
 def test_mu_too_large(dd6):
     c = copy.deepcopy(dd6)
-    c["evidence"][1]["mu"] = "5/8"  # rho(T_0) = 9/16 < 5/8
+    c["evidence"][1]["mu"] = "5"  # the upper end uses ΔD^5 S (K = 6): rho(T_0) = 9/2 < 5
     rejects(c, "does not hold")
+
+
+def test_the_upper_end_uses_the_full_sum_rule_order(dd6):
+    # issue 16: the product must be one of ΔD^(K-1) S, K = 6 the exact order of the sum rules of dd-6
+    # ((1+z)^6 divides its symbol, (1+z)^7 does not); ΔD^2 S's matrices also carry 1/2, 1/4, 1/8
+    assert dd6["evidence"][1]["smoothness"] == 5
+    c = copy.deepcopy(dd6)
+    c["evidence"][1]["smoothness"] = 2
+    rejects(c, "must be K - 1 = 5")
+
+
+def test_the_old_unsound_version_is_rejected_saying_why(dd6):
+    c = copy.deepcopy(dd6)
+    c["version"] = 2
+    rejects(c, "no longer accepted")
+
+
+def test_a_contradictory_bracket_is_rejected(dd6):
+    # a lower end above the upper end cannot come from a sound pair of bounds
+    c = copy.deepcopy(dd6)
+    c["claim"]["pieces"][0]["lower"] = "2.829929"
+    c["claim"]["pieces"][0]["upper"] = "2.829928"
+    rejects(c, "upper")
 
 
 def test_lower_raised(dd6):
@@ -158,3 +181,68 @@ def test_a_ternary_band_with_its_plot(tmp_path):
     assert code == 0, err
     j = json.loads(out)
     assert 2 < Fraction(j["lower"]) <= Fraction(j["upper"]) < 3 and png.stat().st_size > 10000
+
+
+# -- brackets at every l agree (issue 16: a sound upper end at any l) --------------------------------
+
+def _independent_upper(rules, m, value_word):
+    """``K − 1 − log_m ρ(P)^{1/k}`` for the product ``P`` of ``value_word`` of the matrices of the
+    full-order difference scheme, built here with sympy from the rules (eigenvalues by numpy) (not with prover's code):
+    an upper bound of the regularity of a stable scheme, equal to it when ``P`` is spectrum-maximising."""
+    import sympy as sp
+    z = sp.symbols("z")
+    n = len(rules[0])
+    alpha = sp.expand(sum(sp.Rational(c) * z ** (e - m * j + m * (n - 1)) for e, r in enumerate(rules)
+                          for j, c in enumerate(r)))
+    sigma = sum(z**k for k in range(m))
+    K = 0
+    while sp.rem(alpha, sigma, z) == 0:
+        alpha, K = sp.quo(alpha, sigma, z), K + 1
+    g = sp.Poly(sp.expand(alpha * m ** (K - 1)), z).all_coeffs()[::-1]
+    while g and g[0] == 0:
+        g = g[1:]
+    N = len(g) - 1
+    T = [sp.Matrix(N, N, lambda i, j: g[m * i - j + e] if 0 <= m * i - j + e <= N else 0) for e in range(m)]
+    P = sp.eye(N)
+    for c in value_word:
+        P = P * T[int(c)]
+    import numpy as np
+    rho = max(abs(np.linalg.eigvals(np.array(P.tolist(), dtype=float))))
+    return K - 1 - math.log(rho, m) / len(value_word)
+
+
+# (scheme, sets, the l to run, the value: published or computed independently)
+CONSISTENCY = [
+    # Daubechies-Lagarias 1992: the DD 4-point scheme (= 4-point at w = 1/16) has regularity 2
+    ("dd-4", [], (1,), 2.0),
+    ("four-point", ["w=1/16"], (1,), 2.0),
+    # Daubechies-Lagarias 1992, Rioul 1992: DD 6-point, log2(64/9)
+    ("dd-6", [], (2,), math.log2(64 / 9)),
+    # HIDS02 at mu = 1/11: log_3(11) (issue 18); at mu = 1/12: 2.1215... (issue 16), 2 + log_3(8/7)
+    ("ternary-four-point", ["mu=1/11"], (2,), math.log(11, 3)),
+    ("ternary-four-point", ["mu=1/12"], (1, 2), None),
+    # the quaternary DD cubic scheme: log_4(32/3) (issue 18)
+    ("quaternary-four-point", [], (1,), math.log(32 / 3, 4)),
+    ("four-point", ["w=1/10"], (1,), None),
+]
+
+
+@pytest.mark.parametrize("name,sets,ls,value", CONSISTENCY, ids=[f"{c[0]}{c[1]}" for c in CONSISTENCY])
+def test_brackets_at_every_l_contain_the_value(name, sets, ls, value):
+    spec = load_scheme(name, sets)
+    brackets = []
+    for l in ls:
+        c = cert_of(name, sets, l)
+        check_certificate(c)
+        lo, hi = bracket(c)
+        brackets.append((l, lo, hi))
+        ev = [e for e in c["evidence"] if e["kind"] == "holder-product"]
+        if value is None:  # the product the certificate names, recomputed independently
+            rules = [[str(c(0)) for c in r] for r in spec.scheme.rules()]  # constants: the sets fix the parameter
+            v = _independent_upper(rules, spec.scheme.arity, ev[0]["word"])
+            assert abs(v - float(hi)) < 1e-5, (l, v, hi)
+        else:
+            v = value
+        assert lo <= v + 1e-12 and (hi is None or v <= hi + 1e-12), (l, lo, hi, v)
+    assert max(b[1] for b in brackets) <= min(b[2] for b in brackets if b[2] is not None)
+

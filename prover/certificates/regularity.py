@@ -4,8 +4,10 @@ One claim: for smoothness ``l`` (``ΔDˡS`` exists identically) and each piece o
 parameter line (one piece without parameter), a certified lower end of the Hölder
 regularity valid on the whole piece, and an upper end at the piece's ``value``
 when the scheme is interpolatory (the stability hypothesis, JSR.md §4).  Evidence:
-per piece one ``holder-polytope`` (``ρ_l ≤ λ``) and one ``holder-product``
-(``ρ(P) ≥ μ^k``).  Version 2: ``scheme.arity`` (m-ary schemes, ``log_m``).
+per piece one ``holder-polytope`` (``ρ_l ≤ λ``) and, when it has an upper end, one
+``holder-product`` (``ρ(P) ≥ μ^k`` for the matrices of ``ΔD^{K−1} S`` at the value, ``K``
+the exact order of the sum rules there: :func:`prover.methods.jsr.holder.upper_end`).
+Version 3 (version 2 used ``ΔDˡS`` at the claim's ``l`` for the upper end: unsound).
 """
 
 from __future__ import annotations
@@ -16,12 +18,13 @@ from prover.methods.jsr.holder import DIGITS, HolderPiece
 __all__ = ["FORMAT", "VERSION", "THEOREM", "regularity_certificate"]
 
 FORMAT = "prover-regularity-certificate"
-VERSION = 2
+VERSION = 3
 THEOREM = ("Daubechies-Lagarias, SIAM J. Math. Anal. 23 (1992); Rioul, SIAM J. Math. Anal. 23 (1992); "
            "for arity m: Dyn-Levin, Acta Numerica 11 (2002): with rho_l < 1 the joint spectral radius of the m "
-           "matrices of ΔD^l S, the scheme is C^l and its Hölder regularity is at least min(l - log_m rho_l, l + 1), "
-           "and at most l - log_m rho_l when the integer shifts of the basic limit function are stable "
-           "(interpolatory schemes)")
+           "matrices of ΔD^l S, the scheme is C^l and its Hölder regularity is at least min(l - log_m rho_l, l + 1); "
+           "when the integer shifts of the basic limit function are stable (interpolatory schemes) it is at most "
+           "K - 1 - log_m rho(P)^(1/k) for every product P of k matrices of ΔD^(K-1) S, where K is the exact order "
+           "of the sum rules at the value (sigma_m^K divides alpha, sigma_m^(K+1) does not)")
 
 
 def _q(x) -> str | None:
@@ -39,7 +42,9 @@ def regularity_certificate(spec, l: int, pieces: list[HolderPiece], interpolator
                          "pairs": [{"matrix": i, "vertex": j, "bases": [list(map(int, b)) for b in rep.bases],
                                     "bernstein": None if rep.bernstein is None else [str(x) for x in rep.bernstein]}
                                    for (i, j), rep in sorted(p.bases.items())]})
-        evidence.append({"kind": "holder-product", "piece": k, "word": p.word, "mu": str(p.mu)})
+        if p.end is not None:
+            evidence.append({"kind": "holder-product", "piece": k, "smoothness": p.end.top, "word": p.end.word,
+                             "mu": str(p.end.mu)})
     return {
         "format": FORMAT, "version": VERSION,
         "scheme": dict(scheme_json(spec), arity=spec.scheme.arity),

@@ -115,6 +115,8 @@ def check_certificate(cert: dict) -> list[str]:
             fail("format", f"unknown certificate format {short(name)} (known: {', '.join(kinds.FORMATS)})")
         fmt = kinds.FORMATS[name]
         version = field(cert, "version", "top level", int)
+        if version in fmt.retired:
+            fail("version", f"version {version} of {name} is no longer accepted: {fmt.retired[version]}")
         if version != fmt.version:
             fail("version", f"unsupported version {version} of {name} (this checker reads version {fmt.version})")
         return fmt.walker(cert, version, fmt.kinds)

@@ -43,6 +43,7 @@ class Format(NamedTuple):
     version: int
     walker: Callable     # walker(cert, version, kinds) -> lines
     kinds: object
+    retired: dict = {}   # older version -> why it is no longer accepted
 
 
 DGL = Kinds(
@@ -71,6 +72,6 @@ FORMATS = {
     walk.FORMAT: Format(walk.VERSION, walk.check, DGL),
     fourier.FORMAT: Format(fourier.VERSION, fourier.check_fourier, None),
     fourier_range.FORMAT: Format(fourier_range.VERSION, fourier_range.check_fourier_range, None),
-    regularity.FORMAT: Format(regularity.VERSION, regularity.check_regularity, None),
+    regularity.FORMAT: Format(regularity.VERSION, regularity.check_regularity, None, regularity.RETIRED),
     properties.FORMAT: Format(properties.VERSION, properties.check_properties, None),
 }

@@ -9,11 +9,18 @@ Re-derives from ``scheme`` (arity m, ``scheme.arity``) the m matrices ``T_0, …
   ``b_m(c_k)`` of degree ``d`` (at least the matrices' degree) on ``[a, b]`` have
   ``Σ_k |b_m(c_k)| ≤ λ`` for every ``m`` (then ``Σ_k |c_k(w)| ≤ λ`` on ``[a, b]``, by
   convexity).  So ``‖T_i(w)‖_K ≤ λ`` and ``ρ_l ≤ λ`` there;
-* ``holder-product``: ``ρ(P(word)(value)) ≥ μ^k`` (Schur–Cohn on ``χ(μ^k x)``), so ``ρ_l ≥ μ`` at the value;
-* the decimals: ``lower ≤ min(l − log_m λ, l + 1)`` and ``upper ≥ l − log_m μ``, decided with arb
-  balls (a comparison a ball cannot decide rejects);
+* ``holder-product`` (only for a piece with an upper end): at the piece's value ``v`` the checker
+  computes the exact order ``K`` of the sum rules of ``α(z; v)`` (``σ_m^K | α``, ``σ_m^{K+1} ∤ α``),
+  builds the matrices of ``ΔD^{K−1} S`` at ``v`` and decides ``ρ(P(word)) ≥ μ^k`` (Schur–Cohn on
+  ``χ(μ^k x)``), so ``ρ_{K−1}(v) ≥ μ``.  The matrices of ``ΔD^l S`` for ``l < K − 1`` are not used:
+  they also carry the eigenvalues ``m^{−1}, …, m^{−(K−1−l)}`` of polynomial generation (the
+  factor ``σ_m^{K−1−l}`` left in their symbol), which say nothing about the smoothness;
+* the decimals: ``lower ≤ min(l − log_m λ, l + 1)`` and ``upper ≥ (K − 1) − log_m μ``, decided with arb
+  balls (a comparison a ball cannot decide rejects), and ``lower ≤ upper``;
 * ``upper`` is given only when the scheme is interpolatory (rule 0 is ``f_{mi} = f_{i+s}``),
   the stability hypothesis of the theorem, which the checker decides from the coefficients.
+
+Version 2 is retired: its upper end used the matrices of ``ΔD^l S`` at the claim's ``l``.
 """
 
 from math import comb
@@ -28,12 +35,16 @@ from prover.check.limits import MAX_PRODUCT_LENGTH
 from prover.check.polytope import representation, vertices_of
 from prover.check.scheme import check_scheme
 
-FORMAT, VERSION = "prover-regularity-certificate", 2
+FORMAT, VERSION = "prover-regularity-certificate", 3
+RETIRED = {2: "its upper end l - log_m mu came from a product of the matrices of ΔD^l S at the claim's l, which "
+              "also carry the eigenvalue 1/m of polynomial generation when sigma_m^(l+2) divides the symbol, so it "
+              "could be false (e.g. 1 for dd-4 at l = 0, whose regularity is 2); regenerate it with this version"}
 THEOREM = ("Daubechies-Lagarias, SIAM J. Math. Anal. 23 (1992); Rioul, SIAM J. Math. Anal. 23 (1992); "
            "for arity m: Dyn-Levin, Acta Numerica 11 (2002): with rho_l < 1 the joint spectral radius of the m "
-           "matrices of ΔD^l S, the scheme is C^l and its Hölder regularity is at least min(l - log_m rho_l, l + 1), "
-           "and at most l - log_m rho_l when the integer shifts of the basic limit function are stable "
-           "(interpolatory schemes)")
+           "matrices of ΔD^l S, the scheme is C^l and its Hölder regularity is at least min(l - log_m rho_l, l + 1); "
+           "when the integer shifts of the basic limit function are stable (interpolatory schemes) it is at most "
+           "K - 1 - log_m rho(P)^(1/k) for every product P of k matrices of ΔD^(K-1) S, where K is the exact order "
+           "of the sum rules at the value (sigma_m^K divides alpha, sigma_m^(K+1) does not)")
 _TOP = {"format", "version", "scheme", "claim", "evidence", "notes", "generator"}
 
 
@@ -88,19 +99,28 @@ def _polytope(item, where, T, piece, lam):
     return len(V)
 
 
-def _product(item, where, T, v, param):
-    only_fields(item, where, ("kind", "piece", "word", "mu"))
-    word = J.word_of(field(item, "word", where, str), f"{where}.word", len(T))
+def _product(item, where, alpha, m, v, param):
+    """Verify ``ρ(P(word)) ≥ μ^k`` for the matrices of ``ΔD^{K−1} S`` at ``v``, ``K`` the exact order
+    of the sum rules there; returns ``(K − 1, word, μ)``."""
+    only_fields(item, where, ("kind", "piece", "smoothness", "word", "mu"))
+    at_v = D.substitute(alpha, v) if param is not None else alpha
+    top = D.multiplicity(at_v, m) - 1
+    if integer(item, "smoothness", where, 0, "MAX_SMOOTHNESS") != top:
+        fail(f"{where}.smoothness", f"must be K - 1 = {top}: sigma_{m}^{top + 1} is the exact power dividing the "
+                                    f"symbol at {v if param is not None else 'the scheme'}")
+    word = J.word_of(field(item, "word", where, str), f"{where}.word", m)
     if len(word) > MAX_PRODUCT_LENGTH:
         fail(f"{where}.word", f"longer than the limit MAX_PRODUCT_LENGTH = {MAX_PRODUCT_LENGTH}")
     mu = rational(field(item, "mu", where, str), f"{where}.mu")
     if not mu > 0:
         fail(f"{where}.mu", "must be positive")
+    T = J.dl_matrices(D.difference_symbol(at_v, top, 1, m), where, m)
     chi = J.at(J.product(T, word), v).charpoly()
-    m = mu ** len(word)
-    if schur_cohn(fmpq_poly([x * m**k for k, x in enumerate(chi.coeffs())])):
-        fail(where, f"rho(P({word})) >= {mu}^{len(word)} does not hold at {v if param else 'the scheme'}")
-    return word, mu
+    k = mu ** len(word)
+    if schur_cohn(fmpq_poly([x * k**j for j, x in enumerate(chi.coeffs())])):
+        fail(where, f"rho(P({word})) >= {mu}^{len(word)} does not hold for ΔD^{top} S at "
+                    f"{v if param is not None else 'the scheme'}")
+    return top, word, mu
 
 
 def _decimal(s, where):
@@ -133,8 +153,21 @@ def check_regularity(cert, version=VERSION, kinds=None):
     if not pieces or (param is None and len(pieces) != 1):
         fail("claim.pieces", "one piece without a parameter, at least one with")
     items = field(cert, "evidence", "top level", list)
-    if len(items) != 2 * len(pieces):
-        fail("evidence", f"{len(items)} items for {len(pieces)} pieces (one holder-polytope and one holder-product each)")
+    uppers = [field(pc, "upper", f"claim.pieces[{k}]", str, NONE) if isinstance(pc, dict) else None
+              for k, pc in enumerate(pieces)]
+    for k, upper in enumerate(uppers):
+        if upper is not None and not interp:
+            fail(f"claim.pieces[{k}].upper", "an upper end needs the stability hypothesis (an interpolatory scheme)")
+    expected = [x for k in range(len(pieces))
+                for x in [(k, "holder-polytope")] + ([(k, "holder-product")] if uppers[k] is not None else [])]
+    if len(items) != len(expected):
+        fail("evidence", f"{len(items)} items for {len(pieces)} pieces (one holder-polytope per piece and one "
+                         f"holder-product per piece with an upper end: {len(expected)})")
+    for n, (item, (k, kind)) in enumerate(zip(items, expected)):
+        if field(item, "kind", f"evidence[{n}]", str) != kind or field(item, "piece", f"evidence[{n}]", int) != k:
+            fail(f"evidence[{n}]", f"must be the {kind!r} item of piece {k} (per piece: polytope, then the product "
+                                   "when the piece has an upper end)")
+    at = {(k, kind): (n, item) for n, (item, (k, kind)) in enumerate(zip(items, expected))}
     for k, pc in enumerate(pieces):
         w = f"claim.pieces[{k}]"
         only_fields(pc, w, ("lower_end", "upper_end", "value", "lower", "upper"))
@@ -149,30 +182,30 @@ def check_regularity(cert, version=VERSION, kinds=None):
             a, b, v = (rational(x, f"{w}.{e}") for x, e in zip(ends, ("lower_end", "upper_end", "value")))
             if not a < b or not a <= v <= b:
                 fail(w, f"needs lower_end < upper_end and the value in [{a}, {b}]")
-        poly_item, prod_item = items[2 * k], items[2 * k + 1]
-        for item, kind in ((poly_item, "holder-polytope"), (prod_item, "holder-product")):
-            if field(item, "kind", "evidence", str) != kind or field(item, "piece", "evidence", int) != k:
-                fail("evidence", f"item for piece {k} must be {kind!r} (in order: polytope, product per piece)")
-        lam = rational(field(poly_item, "lambda", f"evidence[{2 * k}]", str), f"evidence[{2 * k}].lambda")
+        n, poly_item = at[(k, "holder-polytope")]
+        lam = rational(field(poly_item, "lambda", f"evidence[{n}]", str), f"evidence[{n}].lambda")
         if not 0 < lam < 1:
-            fail(f"evidence[{2 * k}].lambda", f"{lam}: the theorem needs rho_{l} <= lambda < 1 (and lambda > 0)")
-        nv = _polytope(poly_item, f"evidence[{2 * k}] (holder-polytope)", T, (a, b), lam)
-        word, mu = _product(prod_item, f"evidence[{2 * k + 1}] (holder-product)", T, v, param)
+            fail(f"evidence[{n}].lambda", f"{lam}: the theorem needs rho_{l} <= lambda < 1 (and lambda > 0)")
+        nv = _polytope(poly_item, f"evidence[{n}] (holder-polytope)", T, (a, b), lam)
         lower = _decimal(field(pc, "lower", w, str), f"{w}.lower")
         with ctx.workprec(200):
             below = arb(lower) <= _log_ball(l, lam, m)
         if not (lower <= l + 1 and below):
             fail(f"{w}.lower", f"{pc['lower']} is not certainly below min({l} - log_{m}({lam}), {l + 1})")
-        upper = field(pc, "upper", w, str, NONE)
-        if upper is not None:
-            if not interp:
-                fail(f"{w}.upper", "an upper end needs the stability hypothesis (an interpolatory scheme)")
-            with ctx.workprec(200):
-                above = arb(_decimal(upper, f"{w}.upper")) >= _log_ball(l, mu, m)
-            if not above:
-                fail(f"{w}.upper", f"{upper} is not certainly above {l} - log_{m}({mu})")
         where = "the scheme" if param is None else f"{param} in [{a}, {b}]"
-        lines.append(f"regularity on {where}: rho_{l} <= {lam} ({nv} vertices) so >= {pc['lower']}"
-                     + (f"; rho(P({word})) >= {mu}^{len(word)} so <= {upper}" + ("" if param is None else f" at {v}")
-                        if upper is not None else ""))
+        line = f"regularity on {where}: rho_{l} <= {lam} ({nv} vertices) so >= {pc['lower']}"
+        upper = uppers[k]
+        if upper is not None:
+            n, prod_item = at[(k, "holder-product")]
+            top, word, mu = _product(prod_item, f"evidence[{n}] (holder-product)", alpha, m, v, param)
+            up = _decimal(upper, f"{w}.upper")
+            with ctx.workprec(200):
+                above = arb(up) >= _log_ball(top, mu, m)
+            if not above:
+                fail(f"{w}.upper", f"{upper} is not certainly above {top} - log_{m}({mu})")
+            if up < lower:
+                fail(f"{w}.upper", f"{upper} is below the lower end {pc['lower']}: a contradictory bracket")
+            line += (f"; rho(P({word})) >= {mu}^{len(word)} for ΔD^{top} S so <= {upper}"
+                     + ("" if param is None else f" at {v}"))
+        lines.append(line)
     return lines

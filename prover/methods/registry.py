@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 from prover.methods.dgl import contract, isolated, necessary
-from prover.methods.jsr import decide, products
+from prover.methods.jsr import decide, holder, products
 
 
 @dataclass(frozen=True)
@@ -138,13 +138,37 @@ REGISTRY: tuple[Entry, ...] = (
 )
 
 
+# The two bounds of ``prover regularity`` (``prover-regularity-certificate``; JSR.md §4, §5).  They are
+# not proof methods of C^l claims (nothing of ``decide`` runs them), so they have a table of their own.
+HOLDER: tuple[Entry, ...] = (
+    Entry("holder-polytope", "bound", "Hölder lower end",
+          "an invariant polytope norm with {norms_T} <= lambda < 1 for the matrices of ΔD^{l} S on the whole piece: "
+          "the scheme is C^{l} and its Hölder regularity is at least min({l} - log_{m} lambda, {l1})",
+          "\\rho_{{l}} \\le \\lambda < 1 \\Rightarrow \\text{regularity} \\ge \\min({l} - \\log_{m} \\lambda, {l1})",
+          "Daubechies-Lagarias, SIAM J. Math. Anal. 23 (1992); Rioul, SIAM J. Math. Anal. 23 (1992); "
+          "for arity m: Dyn-Levin, Acta Numerica 11 (2002)",
+          holder.band, "prover.check.regularity:check_regularity", "regularity"),
+    Entry("holder-product", "bound", "Hölder upper end",
+          "for an interpolatory scheme (stable integer shifts), with K the exact order of the sum rules at the "
+          "value ({sigma}^K divides alpha, {sigma}^(K+1) does not): rho(P) >= mu^k for a product P of k matrices "
+          "of ΔD^(K-1) S gives regularity <= K - 1 - log_{m} mu; the matrices of ΔD^j S for j < K - 1 also "
+          "carry the eigenvalues 1/{m}, ..., 1/{m}^(K-1-j) of polynomial generation and give no upper end",
+          "\\rho(P) \\ge \\mu^k,\\ P \\text{ a product of the matrices of } \\Delta D^{K-1} S "
+          "\\Rightarrow \\text{regularity} \\le K - 1 - \\log_{m} \\mu",
+          "Daubechies-Lagarias, SIAM J. Math. Anal. 23 (1992); Rioul, SIAM J. Math. Anal. 23 (1992): for a stable "
+          "basic limit function the Hölder regularity is K - 1 - log_m rho_(K-1), K the order of the sum rules; "
+          "for arity m: Dyn-Levin, Acta Numerica 11 (2002)",
+          holder.upper_end, "prover.check.regularity:check_regularity", "regularity"),
+)
+
+
 def entries(role: str | None = None) -> tuple[Entry, ...]:
     return tuple(e for e in REGISTRY if role is None or e.role == role)
 
 
 def entry(name: str) -> Entry:
-    """The entry named ``name`` (a condition name or a method's evidence kind)."""
-    for e in REGISTRY:
+    """The entry named ``name`` (a condition name, a method's evidence kind or a Hölder bound)."""
+    for e in REGISTRY + HOLDER:
         if e.name == name:
             return e
     raise KeyError(f"no proof method or necessary condition named {name!r}")

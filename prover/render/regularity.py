@@ -42,8 +42,9 @@ def regularity_markdown(cert: dict) -> str:
     lines += ["## Evidence", "",
               f"{len(polys)} invariant polytope(s) ($\\rho_{{{l}}} \\le \\lambda$: "
               + ", ".join(f"$\\lambda = {e['lambda']}$ with {len(e['vertices'])} vertices" for e in polys) + "); "
-              f"{len(prods)} product(s) ($\\rho(P) \\ge \\mu^k$: "
-              + ", ".join("$P = " + " ".join(f"T_{{{c}}}" for c in e["word"]) + f"$, $\\mu = {e['mu']}$"
-                          for e in prods) + ").", "",
+              f"{len(prods)} product(s) ($\\rho(P) \\ge \\mu^k$ for the matrices of $\\Delta D^{{K-1}} S$ at the "
+              "value, $K$ the exact order of the sum rules there: "
+              + ", ".join("$P = " + " ".join(f"T_{{{c}}}" for c in e["word"]) + f"$ of $\\Delta D^{{{e['smoothness']}}} S$, "
+                          f"$\\mu = {e['mu']}$" for e in prods) + ").", "",
               "## How to check", "", md_code("prover check <this file>.json"), ""]
     return "\n".join(lines)

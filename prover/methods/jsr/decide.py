@@ -29,10 +29,9 @@ the limit functions are ``C^l`` with ``l``-th derivative Hölder of exponent
 ``−log_m ρ_l`` (when ≤ 1; m the arity), so the regularity is ``≥ l − log_m λ`` for a
 polytope bound ``ρ_l ≤ λ`` (:func:`holder_lower_bound`; Daubechies–Lagarias,
 SIAM J. Math. Anal. 23 (1992); Rioul, same volume).  A product bound
-``ρ_l ≥ μ`` (:func:`product_lower_bound`) gives the upper end ``l − log_m μ``
-only under a stability hypothesis on the basic limit function (e.g. an
-interpolatory scheme, or linearly independent integer shifts); that
-hypothesis is not checked here.
+``ρ_l ≥ μ`` (:func:`product_lower_bound`) is only a lower bound of the JSR here: which
+``l`` gives an upper end of the regularity, and under which hypothesis, is stated
+and applied in :mod:`prover.methods.jsr.holder` (:func:`~prover.methods.jsr.holder.upper_end`).
 """
 
 from __future__ import annotations
@@ -369,17 +368,13 @@ class HolderBound:
 @dataclass
 class ProductBound:
     """``ρ(P(word)) ≥ mu^k`` at ``value`` (exact Schur–Cohn), ``k = len(word)``: so
-    ``JSR ≥ mu`` and, under the stability hypothesis, regularity ``≤ l − log_m mu``."""
+    ``JSR(T_0, …, T_{m−1}) ≥ mu`` for the matrices of ``ΔDˡS``."""
 
     l: int
     value: fmpq | None
     word: str
     mu: fmpq
     arity: int = 2
-
-    @property
-    def regularity(self) -> float:
-        return self.l - math.log(float(self.mu), self.arity)
 
 
 def holder_lower_bound(symbol: Laurent, l: int, value=None, *, delta: float = 1e-5, max_length: int = 10,
@@ -448,9 +443,3 @@ def product_lower_bound(symbol: Laurent, l: int, value=None, *, max_length: int 
         best = fmpq(0)
     return ProductBound(l, v, est.word, best, arity)
 
-
-def holder_bracket(symbol: Laurent, l: int, value=None, arity: int = 2, **kw) -> tuple[HolderBound | None, ProductBound]:
-    """``(lower, upper)`` bounds of the Hölder regularity: ``lower.regularity`` is
-    proved; ``upper.regularity`` needs the stability hypothesis (module docstring)."""
-    return (holder_lower_bound(symbol, l, value, arity=arity, **kw),
-            product_lower_bound(symbol, l, value, arity=arity))

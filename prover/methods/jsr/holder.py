@@ -14,12 +14,21 @@ m-adic dilation, JSR.md §5), so the Hölder regularity is at least
   ``c_k(w)`` is a polynomial, ``|c_k(w)| ≤ max_m |b_m(c_k)|`` for its Bernstein
   coefficients on ``[a, b]``, so ``λ = max Σ_k max_m |b_m(c_k)|`` bounds ``ρ_l`` on the
   whole piece.
-* **Upper end (proved under a hypothesis).**  A product with ``ρ(P) ≥ μ^k`` gives
-  ``ρ_l ≥ μ``; the regularity is then at most ``l − log_m μ`` when the integer shifts
-  of the basic limit function are stable (same references).  The hypothesis checked
-  here: the scheme is *interpolatory* (rule 0 is ``f_{mi} = f_{i+s}``), so the
-  basic limit function ``φ`` has ``φ(k) = δ_{k,0}`` and its shifts are linearly
-  independent.  Otherwise the upper end is not given.
+* **Upper end (proved under a hypothesis).**  Let ``K`` be the exact order of the sum
+  rules at the value (``σ_m^K | α``, ``σ_m^{K+1} ∤ α``).  When the integer shifts of the
+  basic limit function are stable, its Hölder regularity is exactly
+  ``K − 1 − log_m ρ_{K−1}`` (same references; Rioul 1992 for binary schemes), so a
+  product of the matrices of ``ΔD^{K−1} S`` with ``ρ(P) ≥ μ^k`` gives the upper end
+  ``K − 1 − log_m μ``.  The matrices of ``ΔDˡS`` for ``l < K − 1`` must not be used: their
+  symbol keeps the factor ``σ_m^{K−1−l}``, so they also carry the eigenvalues
+  ``m^{−1}, …, m^{−(K−1−l)}`` of polynomial generation (``ρ_l = max(ρ_{l+1}/m, 1/m)``),
+  and a product reaching ``1/m`` bounds nothing (for dd-4 at ``l = 0`` it would "prove"
+  regularity ≤ 1; the value is 2).  ``K`` is computed at the value, so it may exceed
+  the identical order (the 4-point scheme: ``K = 4`` at ``ω = 1/16`` only).  The
+  hypothesis checked here: the scheme is *interpolatory* (rule 0 is
+  ``f_{mi} = f_{i+s}``), so the basic limit function ``φ`` (continuous, since the lower
+  end proves ``Cˡ``) has ``φ(k) = δ_{k,0}`` and its shifts are linearly independent.
+  Otherwise the upper end is not given.
 
 Decimals are rounded outward (arb, then exact rationals); which polytopes and
 products to try is decided in floating point.
@@ -34,6 +43,7 @@ from math import comb
 
 from flint import arb, ctx, fmpq, fmpq_poly
 
+from prover.algebra.derive import one_plus_z_multiplicity
 from prover.algebra.scheme import Scheme
 from prover.errors import SchemeError
 from prover.methods.jsr.decide import holder_lower_bound, product_lower_bound
@@ -41,7 +51,8 @@ from prover.methods.jsr.matrices import family
 from prover.methods.jsr.polytope import BasisCache, column, representation_polys
 from prover.methods.jsr.polytope_search import estimate_jsr, search_polytope
 
-__all__ = ["HolderPiece", "interpolatory", "bracket_at", "band", "DIGITS", "regularity_lower", "regularity_upper"]
+__all__ = ["HolderPiece", "UpperEnd", "interpolatory", "upper_end", "bracket_at", "band", "DIGITS",
+           "regularity_lower", "regularity_upper"]
 
 DIGITS = 6  # decimals of the printed bracket (rounded outward)
 
@@ -99,11 +110,40 @@ def regularity_upper(l: int, mu: fmpq, m: int = 2) -> Fraction:
     return Fraction(l - e) if e is not None else _round(_log_bound(l, mu, m), up=True)
 
 
+@dataclass(frozen=True)
+class UpperEnd:
+    """``ρ(P(word)) ≥ mu^{|word|}`` for the matrices of ``ΔD^{top} S`` at the value, ``top = K − 1``
+    with ``K`` the exact order of the sum rules there: the regularity is at most ``upper``."""
+
+    top: int
+    word: str
+    mu: fmpq
+    upper: Fraction
+
+
+def upper_end(scheme: Scheme, value: fmpq | None) -> UpperEnd | None:
+    """The upper end at ``value`` (None: a scheme without parameter), or None when the scheme
+    is not interpolatory, ``ΔD^{K−1} S`` has no matrices or no product bound was found."""
+    if not interpolatory(scheme):
+        return None
+    at_value = scheme if value is None else scheme.at(value)
+    top = one_plus_z_multiplicity(at_value) - 1
+    if top < 0:
+        return None
+    try:
+        product = product_lower_bound(at_value.symbol, top, None, arity=scheme.arity)
+    except SchemeError:  # a one-coefficient ΔD^{K−1} S (the linear B-spline): no matrices
+        return None
+    if not product.mu > 0:
+        return None
+    return UpperEnd(top, product.word, product.mu, regularity_upper(top, product.mu, scheme.arity))
+
+
 @dataclass
 class HolderPiece:
     """A certified bracket on the parameter piece ``[a, b]`` (both None: at a value or for a
     scheme without parameter): ``ρ_l ≤ lam`` on the piece by the polytope (``vertices``,
-    ``bases``), and at ``value`` (the piece's midpoint) ``ρ(P(word)) ≥ mu^{|word|}``."""
+    ``bases``), and at ``value`` (the piece's midpoint) the upper end ``end`` (or None)."""
 
     a: fmpq | None
     b: fmpq | None
@@ -111,10 +151,12 @@ class HolderPiece:
     lam: fmpq
     vertices: list
     bases: dict
-    word: str
-    mu: fmpq
+    end: UpperEnd | None
     lower: Fraction
-    upper: Fraction | None
+
+    @property
+    def upper(self) -> Fraction | None:
+        return None if self.end is None else self.end.upper
 
 
 def bernstein_coefficients(p: fmpq_poly, a: fmpq, b: fmpq, d: int) -> list[fmpq]:
@@ -163,16 +205,17 @@ def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fra
     """A certified bracket at ``value`` (None: a scheme without parameter), narrowed until its
     width is at most ``tolerance`` (when the upper end exists) or ``tries`` are used."""
     m = scheme.arity
-    interp = interpolatory(scheme)
-    product = product_lower_bound(scheme.symbol, l, value, arity=m)
-    upper = regularity_upper(l, product.mu, m) if interp and product.mu > 0 else None
+    end = upper_end(scheme, value)
+    upper = None if end is None else end.upper
     delta, best = 1e-4, None
     for _ in range(tries):
-        hb = holder_lower_bound(scheme.symbol, l, value, delta=delta, arity=m)
+        try:
+            hb = holder_lower_bound(scheme.symbol, l, value, delta=delta, arity=m)
+        except (ValueError, ArithmeticError):  # the float search found no spanning polytope
+            hb = None
         if hb is not None and hb.lam < 1:
             lower = regularity_lower(l, hb.lam, m)
-            best = HolderPiece(None, None, value, hb.lam, hb.candidate.vertices, hb.candidate.bases,
-                               product.word, product.mu, lower, upper)
+            best = HolderPiece(None, None, value, hb.lam, hb.candidate.vertices, hb.candidate.bases, end, lower)
             if upper is None or upper - lower <= tolerance:
                 break
         delta /= 30
@@ -186,14 +229,11 @@ def band(scheme: Scheme, l: int, lo: Fraction, hi: Fraction, pieces: int = 8,
     closes (the JSR reaches 1, or the search fails) are left out."""
     m = scheme.arity
     fam = family(scheme.symbol, l, m)
-    interp = interpolatory(scheme)
     out = []
     for k in range(pieces):
         a = fmpq(lo.numerator, lo.denominator) + (fmpq(hi.numerator, hi.denominator) - fmpq(lo.numerator, lo.denominator)) * fmpq(k, pieces)
         b = fmpq(lo.numerator, lo.denominator) + (fmpq(hi.numerator, hi.denominator) - fmpq(lo.numerator, lo.denominator)) * fmpq(k + 1, pieces)
         mid = (a + b) / 2
-        product = product_lower_bound(scheme.symbol, l, mid, arity=m)
-        upper = regularity_upper(l, product.mu, m) if interp and product.mu > 0 else None
         cand = None
         for eta in (0.05, 0.25):  # λ = ρ̂ + eta (1 − ρ̂), ρ̂ the largest estimate over the piece
             try:
@@ -210,8 +250,8 @@ def band(scheme: Scheme, l: int, lo: Fraction, hi: Fraction, pieces: int = 8,
             continue
         if not lam < 1:  # the theorem needs rho_l < 1 on the piece
             continue
-        out.append(HolderPiece(a, b, mid, lam, cand.vertices, cand.bases, product.word, product.mu,
-                               regularity_lower(l, lam, m), upper))
+        out.append(HolderPiece(a, b, mid, lam, cand.vertices, cand.bases, upper_end(scheme, mid),
+                               regularity_lower(l, lam, m)))
     return out
 
 
