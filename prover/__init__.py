@@ -22,33 +22,49 @@ Errors:       :class:`ProverError`, :class:`InputError`, :class:`SchemeError`, :
 
 __version__ = "0.1.0"
 
+# Nothing heavy is imported here: ``import prover`` (and so ``prover --version``) loads only the
+# errors; every other public name is imported from its module on first use (``__getattr__``).
+
 import importlib  # noqa: E402
+import types  # noqa: E402
 
-from prover.errors import CheckFailure, InputError, ProverError, SchemeError  # noqa: E402
-from prover.algebra.scheme import Laurent, Scheme  # noqa: E402
-from prover.exact.algebraic import RealAlgebraic, real_roots  # noqa: E402
-from prover.algebra.derive import (charpoly, consistency, control_matrices, derived_scheme,  # noqa: E402
-                                   divisibility, step_rows)
-from prover.methods.dgl.contract import contractivity_region  # noqa: E402
-from prover.methods.dgl.spectral import spectral_region  # noqa: E402
-from prover.methods.dgl.smoothness import analyse_smoothness  # noqa: E402
-from prover.input.spec import SchemeSpec, load_scheme, parse_expression  # noqa: E402
-from prover.certificates.dgl import build_certificate, dumps  # noqa: E402
-from prover.algebra.matrices import PaperMatrices, paper_matrices  # noqa: E402
-from prover.algebra.stencils import LimitStencil, RatFunc, limit_stencil  # noqa: E402
-from prover.workflows.display import Certificate, certify  # noqa: E402
+from prover.errors import CheckFailure, InputError, ProverError, SchemeError, Undecided  # noqa: E402
 
-
+_API = ("certify", "decide", "regularity", "report", "render", "Certificate", "Regularity", "Report",
+        "Rendered")
+_LAZY = {
+    **dict.fromkeys(("Scheme", "Laurent"), "prover.algebra.scheme"),
+    **dict.fromkeys(("RealAlgebraic", "real_roots"), "prover.exact.algebraic"),
+    **dict.fromkeys(("charpoly", "consistency", "control_matrices", "derived_scheme", "divisibility",
+                     "step_rows"), "prover.algebra.derive"),
+    "contractivity_region": "prover.methods.dgl.contract",
+    "spectral_region": "prover.methods.dgl.spectral",
+    "analyse_smoothness": "prover.methods.dgl.smoothness",
+    **dict.fromkeys(("SchemeSpec", "load_scheme", "parse_expression"), "prover.input.spec"),
+    **dict.fromkeys(("build_certificate", "dumps"), "prover.certificates.dgl"),
+    **dict.fromkeys(("PaperMatrices", "paper_matrices"), "prover.algebra.matrices"),
+    **dict.fromkeys(("LimitStencil", "RatFunc", "limit_stencil"), "prover.algebra.stencils"),
+    **dict.fromkeys(_API, "prover.api"),
+}
 _FOURIER = {"transfer_function": "prover.methods.kobbelt.transfer", "TransferFunction": "prover.methods.kobbelt.transfer",
             "analyse_fourier": "prover.methods.kobbelt.criteria", "FourierAnalysis": "prover.methods.kobbelt.criteria",
             "fourier_certificate": "prover.certificates.fourier"}
+_LAZY.update(_FOURIER)
 
 
 def __getattr__(name):
-    """Lazy exports of the K98 Fourier modules (they import numpy)."""
-    if name in _FOURIER:
-        return getattr(importlib.import_module(_FOURIER[name]), name)
+    """The public names, imported from their modules on first use (numpy, scipy, sympy, jinja2
+    are loaded only by the modules that need them)."""
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        if name != "render":  # cached; ``render`` is the property of _Package below
+            globals()[name] = value
+        return value
     raise AttributeError(f"module 'prover' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))
 
 
 def check_certificate(cert):
@@ -58,14 +74,40 @@ def check_certificate(cert):
     return _check(cert)
 
 
+class _Package(types.ModuleType):
+    """The ``prover`` module: ``prover.render`` stays the API function :func:`prover.api.render`
+    after the subpackage ``prover/render/`` is imported (the import system then sets the
+    attribute ``render`` of its parent to the subpackage; that is ignored here).  The
+    subpackage is reached by ``from prover.render import ...`` or
+    ``importlib.import_module("prover.render")``, never by ``import prover.render as X``."""
+
+    @property
+    def render(self):
+        override = self.__dict__.get("_render_override")
+        return override if override is not None else __getattr__("render")
+
+    @render.setter
+    def render(self, value):
+        if not isinstance(value, types.ModuleType):  # e.g. monkeypatch.setattr(prover, "render", ...)
+            self.__dict__["_render_override"] = value
+
+    @render.deleter
+    def render(self):
+        self.__dict__.pop("_render_override", None)
+
+
 __all__ = [
-    "ProverError", "InputError", "SchemeError", "CheckFailure",
+    "ProverError", "InputError", "SchemeError", "CheckFailure", "Undecided",
     "Scheme", "Laurent", "RealAlgebraic", "real_roots",
     "charpoly", "consistency", "control_matrices", "derived_scheme", "divisibility", "step_rows",
     "contractivity_region", "spectral_region", "analyse_smoothness",
     "SchemeSpec", "load_scheme", "parse_expression",
     "build_certificate", "dumps", "check_certificate",
     "PaperMatrices", "paper_matrices", "LimitStencil", "RatFunc", "limit_stencil",
-    "Certificate", "certify",
+    *_API,
     *_FOURIER,
 ]
+
+import sys  # noqa: E402
+
+sys.modules[__name__].__class__ = _Package

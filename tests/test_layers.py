@@ -1,9 +1,12 @@
 """The package's layering, checked statically (ast) on every ``prover/**/*.py``.
 
-Layers (README, "Architecture"): prover/cli → prover/workflows → prover/render, prover/certificates,
-prover/methods → prover/algebra → prover/exact → prover/input; prover/check is the
-self-contained trusted checker.  "Module-level" imports are those executed when the
-module is imported (not inside a function body); matplotlib is the one lazy import.
+Layers (docs/design.md, "Layers"): prover/api and prover/cli → prover/workflows → prover/render,
+prover/certificates, prover/methods → prover/algebra → prover/exact → prover/input; prover/check
+is the self-contained trusted checker.  "Module-level" imports are those executed when the
+module is imported (not inside a function body).  Imports inside functions are allowed only
+in the dispatch modules (``prover/__init__.py``, prover/api.py, prover/cli/commands.py: the
+light paths ``import prover``, ``prover --version``, ``--help`` import no workflow) and for
+the heavy libraries (numpy, scipy, sympy, jinja2, matplotlib), loaded where they are used.
 """
 
 from __future__ import annotations
@@ -195,11 +198,44 @@ def test_no_private_name_is_imported_across_modules():
     assert _private_imports() == {}
 
 
+DISPATCH = ("prover", "prover.api", "prover.cli.commands")   # import what a call needs, when it is made
+HEAVY = ("numpy", "scipy", "sympy", "jinja2", "matplotlib")
+
+
+def _function_level(m: str) -> set[str]:
+    return _imports(m, False) - _imports(m, True)
+
+
+def test_imports_inside_functions_only_in_the_dispatch_modules_or_of_heavy_libraries():
+    lazy = {}
+    for m in MODULES:
+        inner = {i for i in _function_level(m) if not any(_under(i, h) for h in HEAVY)}
+        if inner and m not in DISPATCH:
+            lazy[m] = sorted(inner)
+    assert lazy == {}
+
+
+def test_the_dispatch_modules_import_the_commands_on_call():
+    # the scan sees the function-level imports of the dispatch modules (so the rule above can fail)
+    assert {"prover.workflows.certify", "prover.workflows.report"} <= _function_level("prover.cli.commands")
+    assert {"prover.workflows.decide", "prover.workflows.render"} <= _function_level("prover.api")
+    assert "scipy.optimize" in _function_level("prover.methods.jsr.polytope_search")
+    assert not any(_under(i, "prover.workflows") for i in _imports("prover.cli.commands", True)
+                   if i != "prover.workflows.reproduce" and i != "prover.workflows.fourier")  # typing only
+
+
 def test_the_kobbelt_modules_import_at_module_top():
     # only matplotlib may be imported inside a function (prover/render/plotting.py)
     lazy = {}
     for m in _modules_under(*KOBBELT, "prover.render.plotting"):
-        inner = {i for i in _imports(m, False) - _imports(m, True) if not _under(i, "matplotlib")}
+        inner = {i for i in _function_level(m) if not _under(i, "matplotlib")}
         if inner:
             lazy[m] = sorted(inner)
     assert lazy == {}
+
+
+def test_only_the_package_imports_the_api():
+    # prover/api.py is a top layer beside the command line: ``prover/__init__.py`` exports it
+    outside = [m for m in MODULES if m not in ("prover", "prover.api")]
+    assert _offenders(outside, ("prover.api",)) == {}
+    assert _offenders(["prover.api"], ("prover.cli",)) == {}

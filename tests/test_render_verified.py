@@ -12,12 +12,13 @@ from __future__ import annotations
 import copy
 import glob
 import json
+import importlib
 import os
 from pathlib import Path
 
 import pytest
 
-import prover.render as render
+render = importlib.import_module("prover.render")  # the subpackage (prover.render is the API function)
 from prover.cli.main import main
 from prover.errors import CheckFailure
 from prover.methods import registry

@@ -10,23 +10,18 @@ with ``--quiet``) and process pools (``--jobs``) are set up here.
 from __future__ import annotations
 
 import contextlib
-from concurrent.futures import ProcessPoolExecutor
+from typing import TYPE_CHECKING
 
 from prover.cli.parser import build_parser, join_negative_values
 from prover.cli.progress import Progress
 from prover.errors import Undecided
-from prover.render.kobbelt_text import (analysis_json, analysis_text, corridor_json, corridor_text, range_json,
-                                        range_text)
-from prover.render.show import show_text
-from prover.render.stencils_text import limit_json, limit_text
-from prover.render.text import (certify_json, certify_text, decide_json, decide_text, integrate_json, integrate_text,
-                                integrate_toml, json_text, numeric_json, numeric_markdown, refine_json, refine_text,
-                                regularity_json, regularity_text, report_text, rows_json, rows_markdown)
-from prover.workflows import (bracket, certify, check, decide, integrate, limit, refine, regularity, render, report,
-                              reproduce, show, sweep)
-from prover.workflows.corridor import CorridorOptions, run_corridor
-from prover.workflows.fourier import FourierOptions, run_fourier
-from prover.workflows.reproduce import CommandRun
+
+# The workflows and renderers (numpy, scipy, sympy, jinja2, matplotlib behind them) are imported
+# inside the command functions, so ``prover --help``, ``--version`` and a usage error load none
+# of them (tests/test_imports.py).
+if TYPE_CHECKING:
+    from prover.workflows.fourier import FourierOptions
+    from prover.workflows.reproduce import CommandRun
 
 __all__ = ["COMMANDS", "run_argv", "run_args"]
 
@@ -43,6 +38,8 @@ def _executor(jobs: int):
     if jobs <= 1:
         yield None
         return
+    from concurrent.futures import ProcessPoolExecutor
+
     with ProcessPoolExecutor(max_workers=jobs) as pool:
         yield pool
 
@@ -54,12 +51,20 @@ def _sets(args) -> tuple[str, ...]:
 # -- DGL commands ------------------------------------------------------------------
 
 def cmd_show(args, interactive: bool) -> CommandRun:
+    from prover.render.show import show_text
+    from prover.workflows import show
+    from prover.workflows.reproduce import CommandRun
+
     opts = show.ShowOptions(args.scheme, _sets(args), args.smoothness, args.matrices)
     spec = show.run_show(opts)
     return CommandRun("show", 0, show_text(spec, opts.smoothness, matrices=opts.matrices), spec)
 
 
 def cmd_integrate(args, interactive: bool) -> CommandRun:
+    from prover.render.text import integrate_json, integrate_text, integrate_toml, json_text
+    from prover.workflows import integrate
+    from prover.workflows.reproduce import CommandRun
+
     res = integrate.run_integrate(integrate.IntegrateOptions(args.scheme, _sets(args)))
     if args.json:
         text = json_text(integrate_json(res.integrated), indent=None, sort_keys=False)
@@ -71,12 +76,21 @@ def cmd_integrate(args, interactive: bool) -> CommandRun:
 
 
 def cmd_limit(args, interactive: bool) -> CommandRun:
+    from prover.render.stencils_text import limit_json, limit_text
+    from prover.render.text import json_text
+    from prover.workflows import limit
+    from prover.workflows.reproduce import CommandRun
+
     stencil = limit.run_limit(limit.LimitOptions(args.scheme, _sets(args), args.derivative))
     text = json_text(limit_json(stencil), sort_keys=False) if args.json else limit_text(stencil)
     return CommandRun("limit", 0, text, stencil)
 
 
 def cmd_certify(args, interactive: bool) -> CommandRun:
+    from prover.render.text import certify_json, certify_text, json_text
+    from prover.workflows import certify
+    from prover.workflows.reproduce import CommandRun
+
     max_steps = args.max_steps is not None
     opts = certify.CertifyOptions(args.scheme, args.smoothness, args.max_steps if max_steps else args.steps,
                                   max_steps=max_steps, diff=args.diff, sets=_sets(args),
@@ -91,6 +105,10 @@ def cmd_certify(args, interactive: bool) -> CommandRun:
 
 
 def cmd_decide(args, interactive: bool) -> CommandRun:
+    from prover.render.text import decide_json, decide_text, json_text
+    from prover.workflows import decide
+    from prover.workflows.reproduce import CommandRun
+
     opts = decide.DecideOptions(args.scheme, args.smoothness, sets=_sets(args), param_range=args.param_range,
                                 gap=args.gap, max_length=args.max_length, steps=args.steps, out=args.out,
                                 time_limit=args.time_limit)
@@ -102,6 +120,10 @@ def cmd_decide(args, interactive: bool) -> CommandRun:
 
 
 def cmd_regularity(args, interactive: bool) -> CommandRun:
+    from prover.render.text import json_text, regularity_json, regularity_text
+    from prover.workflows import regularity
+    from prover.workflows.reproduce import CommandRun
+
     res = regularity.run_regularity(regularity.RegularityOptions(
         args.scheme, _sets(args), args.smoothness, args.tolerance, args.param_range, args.points, args.out, args.plot))
     if args.json:
@@ -110,6 +132,10 @@ def cmd_regularity(args, interactive: bool) -> CommandRun:
 
 
 def cmd_report(args, interactive: bool) -> CommandRun:
+    from prover.render.text import report_text
+    from prover.workflows import report
+    from prover.workflows.reproduce import CommandRun
+
     opts = report.ReportOptions(args.scheme, _sets(args), args.param_range, args.max_smoothness, args.gap,
                                 args.max_length, args.steps, args.time_limit, args.out)
     with _progress(args, None, "polytopes", interactive) as bar:
@@ -118,6 +144,10 @@ def cmd_report(args, interactive: bool) -> CommandRun:
 
 
 def cmd_sweep(args, interactive: bool) -> CommandRun:
+    from prover.render.text import json_text, numeric_json, numeric_markdown, rows_json, rows_markdown
+    from prover.workflows import sweep
+    from prover.workflows.reproduce import CommandRun
+
     opts = sweep.SweepOptions(args.scheme, args.smoothness, sweep.parse_range(args.steps, "--steps"),
                               None if args.diff is None else sweep.parse_range(args.diff, "--diff"),
                               _sets(args), args.param_range, args.out, args.plot, args.numeric, args.points,
@@ -144,6 +174,10 @@ def cmd_sweep(args, interactive: bool) -> CommandRun:
 
 
 def cmd_bracket(args, interactive: bool) -> CommandRun:
+    from prover.render.text import json_text, numeric_json, numeric_markdown
+    from prover.workflows import bracket
+    from prover.workflows.reproduce import CommandRun
+
     opts = bracket.BracketOptions(args.scheme, args.smoothness, _sets(args), args.param_range, args.points,
                                   args.steps, args.length, args.plot)
     spec = bracket.load(opts)
@@ -159,6 +193,10 @@ def cmd_bracket(args, interactive: bool) -> CommandRun:
 
 
 def cmd_refine(args, interactive: bool) -> CommandRun:
+    from prover.render.text import json_text, refine_json, refine_text
+    from prover.workflows import refine
+    from prover.workflows.reproduce import CommandRun
+
     opts = refine.RefineOptions(args.scheme, args.levels, _sets(args), args.polygon, args.demo, args.closed,
                                 args.plot)
     res = refine.run_refine(opts)
@@ -172,6 +210,9 @@ def cmd_refine(args, interactive: bool) -> CommandRun:
 
 
 def cmd_check(args, interactive: bool) -> CommandRun:
+    from prover.workflows import check
+    from prover.workflows.reproduce import CommandRun
+
     verdicts = check.check_files(args.certificate)
     lines, err = [], []
     for v in verdicts:
@@ -188,12 +229,18 @@ def cmd_check(args, interactive: bool) -> CommandRun:
 
 
 def cmd_render(args, interactive: bool) -> CommandRun:
+    from prover.workflows import render
+    from prover.workflows.reproduce import CommandRun
+
     formats = render.FORMATS if args.format in (None, "both") else (args.format,)
     paths = render.render_file(render.RenderOptions(args.certificate, formats, args.format in render.FORMATS, args.out))
     return CommandRun("render", 0, "".join(f"{p}\n" for p in paths), paths)
 
 
 def cmd_reproduce(args, interactive: bool) -> CommandRun:
+    from prover.workflows import reproduce
+    from prover.workflows.reproduce import CommandRun
+
     opts = reproduce.ReproduceOptions(args.paper, args.out, args.time_limit)
     with _progress(args, reproduce.checks_total(opts.paper), "checks", interactive) as bar:
         res = reproduce.run_reproduce(opts, run_argv, tick=bar.step)
@@ -211,12 +258,19 @@ def cmd_reproduce(args, interactive: bool) -> CommandRun:
 
 def fourier_options(args) -> FourierOptions:
     """The typed options of ``prover fourier``."""
+    from prover.workflows.fourier import FourierOptions
+
     return FourierOptions(args.scheme, _sets(args), steps=args.steps, order=args.order, cells=args.cells,
                           tolerance=args.tolerance, out=args.out, param_range=args.param_range,
                           smoothness=args.smoothness, max_steps=args.max_steps, time_limit=args.time_limit)
 
 
 def cmd_fourier(args, interactive: bool) -> CommandRun:
+    from prover.render.kobbelt_text import analysis_json, analysis_text, range_json, range_text
+    from prover.render.text import json_text
+    from prover.workflows.fourier import run_fourier
+    from prover.workflows.reproduce import CommandRun
+
     options = fourier_options(args)
     if options.ranged:
         with _progress(args, None, "parameter pieces", interactive) as bar:
@@ -245,6 +299,11 @@ def cmd_fourier(args, interactive: bool) -> CommandRun:
 
 
 def cmd_corridor(args, interactive: bool) -> CommandRun:
+    from prover.render.kobbelt_text import corridor_json, corridor_text
+    from prover.render.text import json_text
+    from prover.workflows.corridor import CorridorOptions, run_corridor
+    from prover.workflows.reproduce import CommandRun
+
     run = run_corridor(CorridorOptions(args.scheme, args.k, args.l, _sets(args), args.plot))
     if args.json:
         return CommandRun("corridor", 0, json_text(corridor_json(run.result, run.plot)), run)

@@ -14,8 +14,6 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-import sympy
-
 from prover.check import derive
 from prover.check.grammar import parse_expr
 from prover.render.doc import Doc
@@ -84,6 +82,8 @@ def _factor_charpoly(chi: list[list[Fraction]], parametric: bool):
     coefficient ascending in the parameter) over Q, every factor monic in lambda and given
     in the same form as ``chi``; sorted by degree, then by coefficients.  None if sympy
     cannot factor it into factors monic up to a rational constant (presentation only)."""
+    import sympy  # imported by the renderings that factor (not by ``import prover``)
+
     try:
         lam, p = sympy.symbols("lambda_ p_", real=True)
         expr = sum(sum(sympy.Rational(c.numerator, c.denominator) * p**i for i, c in enumerate(cs)) * lam**k

@@ -6,7 +6,6 @@ sympy only factors the characteristic polynomials for display; nothing is decide
 
 from __future__ import annotations
 
-import sympy
 from flint import fmpq_poly
 
 from prover.algebra.derive import (charpoly, consistency, control_matrices, derived_scheme, divisibility,
@@ -47,6 +46,8 @@ def rules_text(s: Scheme) -> list[str]:
 
 
 def _sympy_poly(chi: list[fmpq_poly], param: str | None):
+    import sympy  # only for the factored display
+
     lam = sympy.Symbol("λ")
     w = sympy.Symbol(param or "w")
     expr = 0

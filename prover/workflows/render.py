@@ -23,7 +23,7 @@ from prover.render.fourier import render_fourier_markdown
 from prover.render.regularity import regularity_markdown
 from prover.render.properties import render_properties
 
-__all__ = ["RenderOptions", "render_file", "FORMATS"]
+__all__ = ["RenderOptions", "render_file", "render_certificate", "FORMATS"]
 
 FORMATS = ("md", "tex")
 
@@ -54,28 +54,34 @@ class RenderOptions:
 def _read(path: str) -> dict:
     try:
         with open(path, encoding="utf-8") as fh:
-            cert = json.load(fh)
+            return json.load(fh)
     except (OSError, UnicodeDecodeError, ValueError) as exc:
         raise InputError(f"cannot read certificate {path}: {getattr(exc, 'strerror', None) or exc}") from None
-    if not isinstance(cert, dict) or cert.get("format") not in _RENDERERS:
+
+
+def render_certificate(cert, formats=FORMATS, explicit: bool = False, name: str = "the certificate") -> dict[str, str]:
+    """Check ``cert`` (a dict) and render the requested ``formats`` that its format has:
+    ``{format: text}``.  ``explicit``: a requested format it does not have is an error;
+    ``name`` names the certificate in the one-line errors."""
+    kind = cert.get("format") if isinstance(cert, dict) else None
+    if not isinstance(kind, str) or kind not in _RENDERERS:
         known = ", ".join(_RENDERERS)
-        raise InputError(f"{path} is not a certificate that prover render lays out ({known})")
-    return cert
+        raise InputError(f"{name} is not a certificate that prover render lays out ({known})")
+    has, render = _RENDERERS[kind]
+    missing = [f for f in formats if f not in has]
+    if missing and explicit:
+        raise InputError(f"{name}: a {kind} has no {'/'.join(missing)} rendering (it has: {', '.join(has)})")
+    formats = tuple(f for f in formats if f in has)
+    texts = render(cert, formats)
+    return {f: texts[f] for f in formats}
 
 
 def render_file(options: RenderOptions) -> list[str]:
     """Check the certificate, render the requested formats it has, write them; returns the paths."""
     path = options.certificate
-    cert = _read(path)
-    has, render = _RENDERERS[cert["format"]]
-    missing = [f for f in options.formats if f not in has]
-    if missing and options.explicit:
-        raise InputError(f"{path}: a {cert['format']} has no {'/'.join(missing)} rendering "
-                         f"(it has: {', '.join(has)})")
-    formats = tuple(f for f in options.formats if f in has)
-    texts = render(cert, formats)
+    texts = render_certificate(_read(path), options.formats, options.explicit, path)
     out = options.out if options.out is not None else (os.path.dirname(path) or ".")
     stem = os.path.basename(path)
     stem = stem[:-5] if stem.endswith(".json") else stem
-    write_certificate_files(out, stem, {f".{f}": texts[f] for f in formats})
-    return [os.path.join(out, f"{stem}.{f}") for f in formats]
+    write_certificate_files(out, stem, {f".{f}": texts[f] for f in texts})
+    return [os.path.join(out, f"{stem}.{f}") for f in texts]

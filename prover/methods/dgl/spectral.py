@@ -16,7 +16,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import sympy
 from flint import fmpq, fmpq_poly
 
 from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
@@ -55,6 +54,8 @@ def critical_polynomials(chi: list[fmpq_poly]) -> list[fmpq_poly]:
     n = len(chi) - 1
     if n == 0:
         return [at_one, at_minus_one]
+    import sympy  # only here (sympy's import takes a noticeable part of a second)
+
     lam, w = sympy.symbols("lam w")
     f = sympy.Poly(sum(_to_sympy(c, w) * lam**k for k, c in enumerate(chi)), lam)
     g = sympy.Poly(sum(_to_sympy(c, w) * lam**k for k, c in enumerate(reversed(chi))), lam)
@@ -64,6 +65,8 @@ def critical_polynomials(chi: list[fmpq_poly]) -> list[fmpq_poly]:
 
 
 def _to_sympy(c: fmpq_poly, w):
+    import sympy
+
     return sum(sympy.Rational(int(x.p), int(x.q)) * w**k for k, x in enumerate(c.coeffs()))
 
 

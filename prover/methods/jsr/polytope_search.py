@@ -41,7 +41,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from flint import fmpq
-from scipy.optimize import linprog
 
 from prover.algebra.scheme import Laurent
 
@@ -98,6 +97,8 @@ def lp_norm(V: np.ndarray, x: np.ndarray, *, basic: bool = False):
     solution is re-solved on its support (least squares), so the value is
     accurate far below HiGHS's feasibility tolerance (the margins near an end
     of a proved range are ~1e-7 and smaller)."""
+    from scipy.optimize import linprog  # only here: scipy is imported by the commands that search polytopes
+
     n = V.shape[1]
     res = None
     for method in (("highs-ds", "highs-ipm") if basic else ("highs", "highs-ipm")):
