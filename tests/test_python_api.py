@@ -8,6 +8,7 @@ from __future__ import annotations
 import doctest
 import importlib
 import pathlib
+import pickle
 import re
 import subprocess
 import sys
@@ -106,3 +107,12 @@ def test_sets_as_a_dict_or_strings_give_the_same_certificate():
     a = prover.certify("corner-cutting", 1, 1, sets={"a": "1/2+b"})
     b = prover.certify("corner-cutting", 1, 1, sets=["a=1/2+b"])
     assert a == b and [iv["lower"]["isolating"] for iv in a["claim"]["region"]] == [["0", "0"]]  # DGL88 (5.9): 0 < b
+
+
+def test_a_certificate_pickles_with_its_documents():
+    c = prover.certify("four-point", 0, 1)
+    again = pickle.loads(pickle.dumps(c))
+    assert again == c and again.documents == c.documents and again.path is None
+    r = prover.regularity("dd-4")
+    assert r._repr_markdown_().startswith("# Hölder regularity of dd-4")
+    assert r.certificate.proved is None and r.certificate.kind == "prover-regularity-certificate"

@@ -72,6 +72,8 @@ def render_certificate(cert, formats=FORMATS, explicit: bool = False, name: str 
     if missing and explicit:
         raise InputError(f"{name}: a {kind} has no {'/'.join(missing)} rendering (it has: {', '.join(has)})")
     formats = tuple(f for f in formats if f in has)
+    if not formats:
+        return {}
     texts = render(cert, formats)
     return {f: texts[f] for f in formats}
 
