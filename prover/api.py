@@ -39,6 +39,7 @@ import base64
 import contextlib
 import dataclasses
 import json
+import math
 import os
 import re
 import tempfile
@@ -154,13 +155,12 @@ def _read_bytes(path: str) -> bytes:
 
 def _down(q: Fraction, digits: int = 6) -> str:
     """``q`` rounded down to ``digits`` decimals (a lower end is never shown larger)."""
-    n = (q * 10 ** digits).__floor__()
-    return _decimal(n, digits)
+    return _decimal(math.floor(q * 10 ** digits), digits)
 
 
 def _up(q: Fraction, digits: int = 6) -> str:
-    n = (q * 10 ** digits).__ceil__()
-    return _decimal(n, digits)
+    """``q`` rounded up (an upper end is never shown smaller)."""
+    return _decimal(math.ceil(q * 10 ** digits), digits)
 
 
 def _decimal(n: int, digits: int) -> str:
