@@ -108,6 +108,22 @@ def test_unknown_kind_and_format_by_name(demo):
         check_certificate(dict(demo, format="foo"))
 
 
+@pytest.mark.parametrize("fmt, shown", [({"a": [1]}, "a JSON object, not a string"),
+                                        (["prover-certificate"], "a JSON array, not a string"), (3, "3")])
+def test_non_string_format_rejected_in_one_line(demo, tmp_path, capsys, fmt, shown):
+    # issue 17: a dict format ended in "TypeError: unhashable type: 'dict'"
+    path = tmp_path / "c.json"
+    path.write_text(json.dumps(dict(demo, format=fmt)))
+    assert main(["check", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.strip().splitlines() == [f"prover: error: {path} is not a certificate of a known format "
+                                        "(prover-certificate, prover-fourier-certificate, prover-fourier-range-certificate, "
+                                        "prover-regularity-certificate, prover-properties-certificate); "
+                                        f"format is {shown}"]
+    with pytest.raises(CheckFailure, match="format"):
+        check_certificate(dict(demo, format=fmt))
+
+
 # ---------------------------------------------------------------------- scheme identity
 FAKE_FOUR_POINT = ('name = "four-point"\nparams = ["w"]\neven = ["0", "1", "0", "0"]\n'
                    'odd = ["-w", "1/2+2*w", "1/2", "-w"]\n')

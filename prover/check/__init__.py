@@ -155,7 +155,10 @@ def read_certificate(path):
 def check_file(path) -> list[str]:
     """Read a certificate JSON file and verify it."""
     cert = read_certificate(path)
-    if cert.get("format") not in kinds.FORMATS and not isinstance(cert, _Duplicate):
+    name = cert.get("format")
+    if not (isinstance(name, str) and name in kinds.FORMATS) and not isinstance(cert, _Duplicate):
+        shown = short(name) if name is None or isinstance(name, (str, int, float, bool)) else \
+            f"a JSON {'object' if isinstance(name, dict) else 'array'}, not a string"
         raise InputError(f"{path} is not a certificate of a known format ({', '.join(kinds.FORMATS)}); "
-                         f"format is {short(cert.get('format'))}")
+                         f"format is {shown}")
     return check_certificate(cert)
