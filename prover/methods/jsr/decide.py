@@ -50,9 +50,10 @@ from prover.exact.region import Interval
 from prover.algebra.scheme import Laurent
 from prover.methods.dgl.spectral import all_roots_in_unit_disk
 
-from prover.methods.jsr.matrices import family, word_product_at
+from prover.methods.jsr.matrices import family, word_product_at, word_product_float
 from prover.methods.jsr.polytope import PolytopeEvidence, PolytopeProof, norm_bound_at, prove_polytope
-from prover.methods.jsr.polytope_search import CandidatePolytope, as_rational, estimate_jsr, search_polytope
+from prover.methods.jsr.polytope_search import (CandidatePolytope, as_rational, estimate_jsr, search_polytope,
+                                                spectral_radius)
 from prover.methods.jsr.products import Refutation, as_endpoint, refute_by_products
 
 
@@ -423,30 +424,56 @@ def spectral_radius_at_least(chi: fmpq_poly, m: fmpq) -> bool:
 
 def product_lower_bound(symbol: Laurent, l: int, value=None, *, max_length: int = 10,
                         arity: int = 2) -> ProductBound:
-    """The largest verified rational ``μ`` with ``ρ(P)^{1/k} ≥ μ`` for the best float
-    product ``P`` up to ``max_length``: candidates are simple rationals at or just
-    below the float estimate (continued-fraction convergents, then dyadic
-    roundings down), each decided exactly.  ``arity``: the scheme's m (m matrices)."""
+    """The largest verified rational ``μ`` with ``ρ(P)^{1/k} ≥ μ`` for the best product
+    ``P`` up to ``max_length``, in a canonical form decided exactly: for each word the float
+    estimate ties (:func:`estimate_jsr`), ``μ`` is the larger of the simple rationals just
+    at or below its float estimate (continued-fraction convergents with denominator
+    ``≤ 2^12``, e.g. ``1/3`` for a ternary B-spline) that pass, and the exact
+    ``⌊ρ(P)^{1/k} 2^40⌋ / 2^40`` (found by exact bisection from the float guess); the word
+    with the largest ``μ`` wins (ties: the first in Lyndon order).  So the certificate's word
+    and ``μ`` do not depend on the last bits of the floats.  ``arity``: the scheme's m."""
     fam = family(symbol, l, arity)
     v = as_rational(value)
-    est = estimate_jsr(fam.floats(0.0 if v is None else float(v)), max_length)
-    P = word_product_at(fam.at(fmpq(0) if v is None else v), est.word)
-    chi = P.charpoly()
-    k = len(est.word)
-    candidates = []
-    for den in (2**e for e in range(2, 41, 2)):
-        f = Fraction(est.rho).limit_denominator(den)
-        candidates.append(fmpq(f.numerator, f.denominator))
-    for bits in (20, 30, 40, 50):
-        candidates.append(fmpq(int(math.floor(est.rho * 2**bits)) - 1, 2**bits))
-    best = None
-    for mu in sorted(set(candidates), reverse=True):
-        if mu > 0 and (best is None or mu > best) and spectral_radius_at_least(chi, mu**k):
-            best = mu
-            break
-    if best is None:
-        best = fmpq(0)
-    return ProductBound(l, v, est.word, best, arity)
+    mats_f = fam.floats(0.0 if v is None else float(v))
+    est = estimate_jsr(mats_f, max_length)
+    at = fam.at(fmpq(0) if v is None else v)
+    best_word, best = est.word, fmpq(0)
+    for word in est.ties or (est.word,):
+        rho = spectral_radius(word_product_float(mats_f, word)) ** (1.0 / len(word))
+        mu = word_lower_bound(word_product_at(at, word).charpoly(), len(word), rho)
+        if mu > best:
+            best_word, best = word, mu
+    return ProductBound(l, v, best_word, best, arity)
+
+
+def word_lower_bound(chi: fmpq_poly, k: int, guess: float, bits: int = 40) -> fmpq:
+    """The canonical ``μ ≤ ρ^{1/k}`` (``ρ`` the spectral radius of the roots of ``chi``) of
+    :func:`product_lower_bound`: the largest of ``⌊ρ^{1/k} 2^bits⌋ / 2^bits`` and the passing
+    convergents (denominator ``≤ 2^12``) of the float ``guess``; 0 when ``ρ = 0``.  Each
+    comparison is Schur–Cohn (exact); the float only says where to start."""
+    def holds(mu: fmpq) -> bool:
+        return mu <= 0 or spectral_radius_at_least(chi, mu**k)
+
+    step = fmpq(1, 2**bits)
+    lo = fmpq(max(int(math.floor(guess * 2**bits)), 0), 2**bits)
+    width = step
+    while not holds(lo):  # exponential search downwards, then upwards, on the grid 2^-bits
+        lo = max(lo - width, fmpq(0))
+        width *= 2
+    hi, width = lo + step, step
+    while holds(hi):
+        lo, hi = hi, hi + width
+        width *= 2
+    while hi - lo > step:  # holds(lo), not holds(hi), both on the grid
+        mid = fmpq(((lo + hi) / 2 * 2**bits).floor(), 2**bits)
+        lo, hi = (mid, hi) if holds(mid) else (lo, mid)
+    best = lo
+    for den in (2**e for e in range(2, 13, 2)):
+        f = Fraction(guess).limit_denominator(den)
+        c = fmpq(f.numerator, f.denominator)
+        if c > best and holds(c):
+            best = c
+    return best
 
 
 def holder_bracket(symbol: Laurent, l: int, value=None, arity: int = 2, **kw) -> tuple[HolderBound | None, ProductBound]:

@@ -29,9 +29,21 @@ anything is decided exactly by :mod:`prover.methods.jsr.polytope` (and re-verifi
    of ``v_j`` (with the rounded ``V``) is supported, completed to ``N``
    linearly independent vertices.
 
-Deterministic on a given platform: no randomness, fixed orders, HiGHS dual
-simplex (numpy/BLAS and HiGHS builds may differ across platforms; the proofs
-do not depend on them).
+**Canonical form (exact rules, so that certificates are the same bytes on every
+machine).**  Eigenvectors have no defined sign (nor, when complex, phase), and
+LAPACK orders equal-modulus eigenvalues as it likes: the start vectors are
+scaled so that their largest coordinate (complex: rotated real) is positive and
+then sorted before the search.  After rounding, every vertex is multiplied by
+the sign that makes its first nonzero coordinate positive (``absco(V)`` is
+symmetric, so the polytope is the same), duplicates and zero vectors are
+removed and the vertices sorted by their exact rational tuples
+(:func:`canonical_vertices`).  The bases are then chosen from these rational
+vertices: the LP (fed the correctly rounded floats of exact images) only
+proposes a support; its independence, the completion to ``N`` vertices
+(largest exact distance to the span so far, ties to the lowest index) and the
+acceptance of a cached basis (``Σ|c| ≤ bound`` exactly) are decided in exact
+arithmetic.  What is left to floats is the orbit itself, far above the
+rounding grid.
 """
 
 from __future__ import annotations
@@ -40,13 +52,13 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from flint import fmpq
+from flint import fmpq, fmpq_mat
 from scipy.optimize import linprog
 
 from prover.algebra.scheme import Laurent
 
 from prover.methods.jsr.matrices import MatrixFamily, alphabet, family, float_matrix, word_product_float
-from prover.methods.jsr.polytope import Representation
+from prover.methods.jsr.polytope import BasisCache, Representation, column
 from prover.methods.jsr.products import lyndon_words
 
 INSIDE_TOL = 1e-9
@@ -59,8 +71,8 @@ margin 1 − λ ≫ this)."""
 @dataclass(frozen=True)
 class JsrEstimate:
     """``rho = ρ(P(word))^{1/len(word)}``, the largest over the Lyndon words tried
-    (floats); ``ties`` are the words (at most four, ``word`` first) within a
-    relative 1e-9 of it."""
+    (floats); ``ties`` are the words within a relative 1e-9 of it (at most four, the
+    first in the order of :func:`lyndon_words`, ``word`` among them)."""
 
     rho: float
     word: str
@@ -84,8 +96,10 @@ def estimate_jsr(mats: tuple[np.ndarray, ...], max_length: int = 10) -> JsrEstim
     for r, w in scored:
         if r > best[0] * (1 + 1e-12):
             best = (r, w)
-    ties = [best[1]] + [w for r, w in scored if w != best[1] and r >= best[0] * (1 - 1e-9)]
-    return JsrEstimate(best[0], best[1], tuple(ties[:4]))
+    ties = [w for r, w in scored if r >= best[0] * (1 - 1e-9)][:4]  # Lyndon order, not the float ranking
+    if best[1] not in ties:
+        ties[-1] = best[1]
+    return JsrEstimate(best[0], best[1], tuple(ties))
 
 
 # -- 2. the Guglielmi–Protasov search ------------------------------------------------
@@ -133,12 +147,36 @@ def leading_vectors(m: np.ndarray, target: float | None = None) -> list[np.ndarr
     for k in np.argsort(-np.abs(vals), kind="stable"):
         if abs(vals[k]) < top * (1 - 1e-9):
             break
-        v = vecs[:, k]
+        v = _canonical_phase(vecs[:, k])
         for part in ((v.real,) if abs(vals[k].imag) <= 1e-12 * max(top, 1e-300) else (v.real, v.imag)):
             if np.max(np.abs(part)) > 1e-12 and not _in_span(out, part):
                 out.append(part / np.max(np.abs(part)))
     if target is not None and target > top > 0:
         out += _jordan_chain(m, vals, top, target, out)
+    return out
+
+
+def _canonical_phase(v: np.ndarray) -> np.ndarray:
+    """``v`` times the unit scalar making its first coordinate of (nearly) largest modulus
+    real and positive: an eigenvector's sign (complex: phase) is not defined by LAPACK."""
+    a = np.abs(v)
+    if not a.size or a.max() == 0:
+        return v
+    k = int(np.argmax(a >= a.max() * (1 - 1e-6)))
+    return v * (np.conj(v[k]) / a[k])
+
+
+def canonical_start(vectors: list[np.ndarray]) -> list[np.ndarray]:
+    """The start vectors in a canonical form (floats): each with its first coordinate of
+    (nearly) largest modulus positive, sorted by their coordinates rounded to ``2^-20``,
+    then those in the span of the ones before dropped; so neither the signs nor the
+    order LAPACK gives change the search."""
+    signed = [np.asarray(_canonical_phase(np.asarray(x, dtype=float)), dtype=float) for x in vectors]
+    signed.sort(key=lambda x: tuple(np.round(x * 2**20).astype(int).tolist()))
+    out: list[np.ndarray] = []
+    for x in signed:
+        if np.max(np.abs(x)) > 0 and not _in_span(out, x):
+            out.append(x)
     return out
 
 
@@ -304,61 +342,145 @@ def round_vertices(V: np.ndarray, bits: int) -> list[list[fmpq]]:
     return [[fmpq(int(round(x * d)), d) for x in row] for row in V]
 
 
-def lp_basis(A: np.ndarray, x: np.ndarray) -> list[int]:
-    """The support of a basic optimal solution of ``min Σ|c|, Ac = x`` completed to
-    ``N`` independent columns."""
-    _, c = lp_norm(A, x, basic=True)
-    n = A.shape[0]
-    support = [] if c is None else [int(k) for k in np.argsort(-np.abs(c), kind="stable") if abs(c[k]) > 1e-13][:n]
-    return sorted(_complete_basis(A, support))
+def canonical_vertices(vertices: list[list[fmpq]]) -> list[list[fmpq]]:
+    """The rounded vertices in canonical form (exact): each times the sign that makes its
+    first nonzero coordinate positive (``absco(V) = absco(±V)``), zero vectors and
+    duplicates removed, sorted by the rational tuples."""
+    out = set()
+    for v in vertices:
+        first = next((x for x in v if x != 0), None)
+        if first is not None:
+            out.add(tuple(v) if first > 0 else tuple(-x for x in v))
+    return [list(v) for v in sorted(out)]
 
 
-def choose_bases(V: np.ndarray, controls: list[tuple[np.ndarray, np.ndarray]], bound: float = 1.0,
+def dyadic_above(x: float, bits: int = 40) -> fmpq:
+    """The least multiple of ``2^-bits`` that is ``≥ x`` (a short exact bound)."""
+    return fmpq(int(math.ceil(x * 2**bits)), 2**bits)
+
+
+def lp_support(A: np.ndarray, x: np.ndarray) -> list[int]:
+    """The support (increasing) of a basic optimal solution of ``min Σ|c|, Ac = x`` as
+    HiGHS returns it (floats; empty if the LP fails)."""
+    n = A.shape[1]
+    res = None
+    for method in ("highs-ds", "highs-ipm"):
+        res = linprog(np.ones(2 * n), A_eq=np.hstack([A, -A]), b_eq=x, bounds=(0, None), method=method)
+        if res.status != 4:  # 4: numerical difficulties
+            break
+    if res.status != 0:
+        return []
+    c = res.x[:n] - res.x[n:]
+    return [k for k in range(n) if abs(c[k]) > 1e-13]
+
+
+def exact_sum(c: fmpq_mat) -> fmpq:
+    return sum((abs(c[r, 0]) for r in range(c.nrows())), fmpq(0))
+
+
+class ExactBases:
+    """Bases of the rational vertices, every choice exact: the independence of an LP
+    support and its completion (:meth:`complete`), and the acceptance of a recent basis
+    (:meth:`recent_fit`).  Float inverses only skip bases far above the bound."""
+
+    CACHE = 48
+    MAX_CONDITION = 10**6  # exact ∞-condition number of a cached basis
+
+    def __init__(self, vertices: list[list[fmpq]]):
+        self.vertices = vertices
+        self.n, self.N = len(vertices), len(vertices[0])
+        self.V = vertex_floats(vertices)
+        self.W = fmpq_mat(self.N, self.n, [vertices[j][r] for r in range(self.N) for j in range(self.n)])
+        self.norms = [sum((x * x for x in v), fmpq(0)) for v in vertices]
+        self.exact = BasisCache(vertices)
+        self.recent: list[tuple[tuple[int, ...], np.ndarray]] = []
+
+    def independent(self, support: list[int]) -> list[int]:
+        """``support`` (in increasing order) without the vertices in the span of the ones
+        kept before it (exact rank)."""
+        chosen: list[int] = []
+        for k in support:
+            m = fmpq_mat(self.N, len(chosen) + 1, [self.vertices[c][r] for r in range(self.N) for c in chosen + [k]])
+            if m.rank() == len(chosen) + 1:
+                chosen.append(k)
+        return chosen
+
+    def complete(self, chosen: list[int]) -> tuple[int, ...]:
+        """``chosen`` (independent) completed to ``N`` vertices, each time by the vertex
+        farthest from the span so far (exact squared distance; ties: lowest index)."""
+        chosen = list(chosen)
+        while len(chosen) < self.N:
+            if chosen:
+                A = fmpq_mat(self.N, len(chosen), [self.vertices[c][r] for r in range(self.N) for c in chosen])
+                At = A.transpose()
+                G, P = At * A, At * self.W
+                Y = G.inv() * P
+                dist = [self.norms[k] - sum((P[r, k] * Y[r, k] for r in range(len(chosen))), fmpq(0))
+                        for k in range(self.n)]
+            else:
+                dist = list(self.norms)
+            best = max(range(self.n), key=lambda k: (dist[k], -k))
+            if dist[best] <= 0:
+                raise ValueError("the vertices do not span R^N")
+            chosen.append(best)
+        return tuple(sorted(chosen))
+
+    def recent_fit(self, x: fmpq_mat, xf: np.ndarray, bound: fmpq) -> tuple[int, ...] | None:
+        """The first recent basis ``S`` with ``Σ|V_S⁻¹ x| ≤ bound`` exactly (moved to the
+        front), else None."""
+        skip = float(bound) * (1 + 1e-6)  # float error of the sum ≪ 1e-6 for condition ≤ 10^6
+        for k, (basis, inv) in enumerate(self.recent):
+            if np.sum(np.abs(inv @ xf)) > skip:
+                continue
+            if exact_sum(self.exact.inverse(basis) * x) <= bound:
+                if k:
+                    self.recent.insert(0, self.recent.pop(k))
+                return basis
+        return None
+
+    def remember(self, basis: tuple[int, ...]) -> None:
+        if any(b == basis for b, _ in self.recent):
+            return
+        inv = self.exact.inverse(basis)
+        vs = [self.vertices[k] for k in basis]
+        norm = max(sum((abs(x) for x in row), fmpq(0)) for row in zip(*vs))
+        inv_norm = max(sum((abs(inv[r, c]) for c in range(self.N)), fmpq(0)) for r in range(self.N))
+        if norm * inv_norm > self.MAX_CONDITION:
+            return
+        self.recent.insert(0, (basis, np.linalg.inv(self.V[:, list(basis)])))
+        del self.recent[self.CACHE:]
+
+
+def vertex_floats(vertices: list[list[fmpq]]) -> np.ndarray:
+    """The ``N × n`` float matrix of the vertices (columns; correctly rounded)."""
+    return np.array([[float(v[r]) for v in vertices] for r in range(len(vertices[0]))])
+
+
+def choose_bases(vertices: list[list[fmpq]], controls: list[tuple[fmpq_mat, ...]], bound: fmpq,
                  bernstein: tuple[fmpq, fmpq] | None = None) -> dict[tuple[int, int], Representation]:
-    """For every ``(i, j)`` and every matrix pair of ``controls`` (one value, or the
-    Bernstein coefficients on ``bernstein = (a, b)``): a basis in which
-    ``T_i v_j`` has ``Σ|c| ≤ bound`` if a cached one does (see :class:`Gauge`),
-    else the LP basis (floats)."""
-    A = V.T
-    gauge = Gauge([v for v in V])
+    """For every ``(i, j)`` and every matrix tuple of ``controls`` (exact: the matrices at
+    one value, or their Bernstein coefficients on ``bernstein = (a, b)``): the first recent
+    basis in which ``T_i v_j`` has ``Σ|c| ≤ bound`` (exactly), else the LP's support made
+    independent and completed exactly (:class:`ExactBases`).  The LP sees the correctly
+    rounded floats of the exact image, so the proposal does not depend on BLAS."""
+    eb = ExactBases(vertices)
     out = {}
     for i in range(len(controls[0])):
-        for j in range(V.shape[0]):
+        for j in range(eb.n):
             bases = []
             for m in controls:
-                x = m[i] @ V[j]
-                b = gauge.cached(x, bound)
+                x = m[i] * column(vertices[j])
+                xf = np.array([float(x[r, 0]) for r in range(eb.N)])
+                b = eb.recent_fit(x, xf, bound)
                 if b is None:
-                    b = tuple(lp_basis(A, x))
-                    gauge.remember(b)
+                    b = eb.complete(eb.independent(lp_support(eb.V, xf)))
+                    eb.remember(b)
                 bases.append(b)
             if bernstein is None or len(set(bases)) == 1:  # one basis serves every w
                 out[(i, j)] = Representation(None, (bases[0],))
             else:
                 out[(i, j)] = Representation(bernstein, tuple(bases))
     return out
-
-
-def _complete_basis(A: np.ndarray, support: list[int]) -> list[int]:
-    """``support`` made independent, then completed greedily (largest smallest
-    singular value) to ``N`` columns."""
-    n, count = A.shape
-    chosen: list[int] = []
-    for k in support:
-        if np.linalg.matrix_rank(A[:, chosen + [k]], tol=1e-10) == len(chosen) + 1:
-            chosen.append(k)
-    while len(chosen) < n:
-        best, best_s = None, -1.0
-        for k in range(count):
-            if k in chosen:
-                continue
-            s = np.linalg.svd(A[:, chosen + [k]], compute_uv=False)[-1]
-            if s > best_s * (1 + 1e-12):
-                best, best_s = k, s
-        if best is None or best_s < 1e-12:
-            raise ValueError("the vertices do not span R^N")
-        chosen.append(best)
-    return chosen
 
 
 def as_rational(x) -> fmpq | None:
@@ -407,18 +529,17 @@ def search_polytope(symbol: Laurent, l: int, value=None, *, interval=None, eta: 
         lam = est.rho + eta * (1 - est.rho) if est.rho < 1 else est.rho * (1 + 1e-3)
     if give_up_at is not None and lam >= give_up_at:  # nothing to prove below it: do not search
         return CandidatePolytope(built_at, lam, est, [], {}, False, {"skipped": True, "vertices": 0})
-    start: list[np.ndarray] = []
-    for mats, e in zip(probes, estimates):
-        for w in e.ties or (e.word,):
-            for x in leading_vectors(word_product_float(mats, w), lam ** len(w)):
-                if not _in_span(start, x):
-                    start.append(x)
+    start = canonical_start([x for mats, e in zip(probes, estimates) for w in e.ties or (e.word,)
+                             for x in leading_vectors(word_product_float(mats, w), lam ** len(w))])
     fp = invariant_polytope(tuple(m for ms in controls for m in ms), start, lam, max_vertices)
     if bits is None:
         margins = [x for x in (1 - lam, lam - est.rho) if x > 0]
         bits = max(32, int(math.ceil(-math.log2(min(margins)))) + 24) if margins else 32
-    verts = round_vertices(fp.vertices, bits)
-    Vr = np.array([[float(x) for x in row] for row in verts])
-    bases = choose_bases(Vr, controls, lam * (1 + INSIDE_TOL), bern)
+    verts = canonical_vertices(round_vertices(fp.vertices, bits))
+    if bern is not None:
+        exact_controls = [tuple(exact[e][m] for e in range(fam.count)) for m in range(fam.degree + 1)]
+    else:
+        exact_controls = [fam.at(fmpq(0) if v is None else v)]
+    bases = choose_bases(verts, exact_controls, dyadic_above(lam * (1 + INSIDE_TOL)), bern) if verts else {}
     return CandidatePolytope(built_at, lam, est, verts, bases, fp.closed,
                              {"steps": fp.steps, "bits": bits, "vertices": len(verts), "lps": fp.lps})
