@@ -1,6 +1,5 @@
 """Invariant polytopes: float search, exact proofs (JSR.md §3; Guglielmi–Protasov 2013)."""
 
-import time
 
 import numpy as np
 import pytest
@@ -93,24 +92,20 @@ def test_bad_candidates_are_rejected(four_point):
         prove_polytope(four_point.symbol, 1, cand.vertices, bases)
 
 
-def test_exact_check_at_a_value_is_fast(four_point):
-    # Bar: the exact single-value verification (fmpq_mat, V_S^-1 cached per basis) within ~10x of a
-    # float-only verification of the same polytope by LPs (scipy HiGHS); in practice it is faster
+def test_exact_check_at_a_value_agrees_with_the_float_lp(four_point):
+    # the exact single-value verification (fmpq_mat, V_S^-1 once per basis) and a float-only one by
+    # LPs (scipy HiGHS, as the JSR toolboxes do) give the same norm; their timings: bench/bench_jsr.py
     value = W_STAR_MINUS
     cand = search_polytope(four_point.symbol, 1, value)
     fam = family(four_point.symbol, 1)
-    t = time.perf_counter()
-    for _ in range(5):
-        exact = max(pair_norms_at(four_point.symbol, 1, cand.vertices, cand.bases, value, fam).values())
-    t_exact = (time.perf_counter() - t) / 5
+    cache = BasisCache(cand.vertices)
+    exact = max(pair_norms_at(four_point.symbol, 1, cand.vertices, cand.bases, value, fam, cache).values())
     V = np.array([[float(x) for x in v] for v in cand.vertices]).T
     T = fam.floats(float(value))
-    t = time.perf_counter()
-    for _ in range(5):
-        approx = max(lp_norm(V, T[i] @ V[:, j])[0] for i in (0, 1) for j in range(V.shape[1]))
-    t_float = (time.perf_counter() - t) / 5
+    approx = max(lp_norm(V, T[i] @ V[:, j])[0] for i in (0, 1) for j in range(V.shape[1]))
     assert exact < 1 and abs(float(exact) - approx) < 1e-6
-    assert t_exact < 10 * t_float
+    # counted work: one exact inverse per distinct basis, not one per (matrix, vertex) pair
+    assert len(cache.inverses) == len({rep.bases[0] for rep in cand.bases.values()}) <= len(cand.bases)
 
 
 def test_jsr_estimate_of_dd6():

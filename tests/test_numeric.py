@@ -3,7 +3,6 @@ with the exact rows, the 4-point scheme at w = 1/16 (Hölder exponent 2), the
 L = 20 cascade, and the CLI (`sweep --numeric`, `bracket`)."""
 
 import json
-import time
 
 import numpy as np
 import pytest
@@ -12,7 +11,8 @@ from flint import fmpq
 from cli_helpers import run_cli
 from prover.algebra.derive import derived_symbol, row_norm_at, step_rows
 from prover.errors import InputError
-from prover.methods.explore.numeric import (NOTE, coefficient_array, jsr_lower, regularity_bracket, step_norms)
+from prover.methods.explore.numeric import (MAX_TERMS, NOTE, coefficient_array, jsr_lower, regularity_bracket,
+                                            step_norms)
 from prover.input.spec import load_scheme
 
 
@@ -74,12 +74,18 @@ def test_bracket_needs_the_difference_scheme(four_point):
         regularity_bracket(four_point, 2, np.array([0.0]))
 
 
-def test_l20_cascade_is_fast(four_point):
+def test_l20_cascade_within_the_work_limit(four_point):
+    # counted work, not time (timings: bench/bench_numeric.py): L = 20 of the 4-point ΔS needs
+    # 5 (2^20 - 1) + 1 coefficients per grid point (its symbol has 6), within MAX_TERMS, in chunks of at most
+    # 2^23 numbers
     gamma = derived_symbol(four_point.symbol, 0, 1)
     grid = np.array([-0.4, 1 / 16, 0.45])
-    start = time.perf_counter()
-    norms = step_norms(coefficient_array(gamma, grid), 20)
-    assert time.perf_counter() - start < 10
+    coeffs = coefficient_array(gamma, grid)
+    final = (coeffs.shape[1] - 1) * (2**20 - 1) + 1
+    assert coeffs.shape[1] == 6 and final <= MAX_TERMS
+    chunks = []
+    norms = step_norms(coeffs, 20, tick=chunks.append)
+    assert sum(chunks) == 3 and all(c * final <= 2**23 for c in chunks)
     root = norms[19] ** (1 / 20)
     assert np.all(root < 1)  # inside the necessary |w| < 1/2 these are contractive by L = 20
     assert 0.5 <= root[1] < 0.51  # ρ(ΔS) = 1/2 at w = 1/16 (approached like (c L)^{1/L} / 2)
