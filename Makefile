@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test install artifacts clean
+.PHONY: demo test test-quick install artifacts clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -20,8 +20,15 @@ demo: $(STAMP)
 	$(BIN)/prover certify four-point --smoothness 0 --steps 2 --out certificates/demo
 	$(BIN)/prover check certificates/demo/four-point-C0-L2.json
 
+# In parallel (pytest-xdist, one worker per core; a test file stays on one worker, so its
+# module fixtures are built once).  test-quick leaves out the tests marked slow.
+PYTEST := $(BIN)/python -m pytest -n auto --dist loadfile
+
 test: $(STAMP)
-	$(BIN)/python -m pytest
+	$(PYTEST)
+
+test-quick: $(STAMP)
+	$(PYTEST) -m "not slow"
 
 # Regenerate every committed artifact (certificates/, reports/); CI checks they are current.
 artifacts: $(STAMP)

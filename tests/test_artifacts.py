@@ -8,6 +8,8 @@ import pytest
 from prover.check import check_file
 from prover.cli.main import main
 
+pytestmark = pytest.mark.slow  # reproductions and every committed certificate: make test-quick leaves them out
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 COMMITTED = sorted((ROOT / "certificates").rglob("*.json"))
 

@@ -292,6 +292,7 @@ def _verdict(c):
         assert "\n" not in msg and len(msg) < 2000, msg
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("base", ["demo", "covered", "fourier", "range"])
 def test_fuzz_mutated_certificates_get_a_clean_verdict(certs, base):
     cert = certs[base]

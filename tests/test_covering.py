@@ -107,6 +107,7 @@ def test_four_point_with_the_cover_on_every_operator(l, prange):
     check_certificate(json.loads(dumps(build_certificate(spec, fast))))
 
 
+@pytest.mark.slow
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(s=parameterised_scheme(), l=st.integers(0, 1), steps=st.integers(1, 3))
 def test_random_schemes_with_the_cover_are_accepted_and_agree(s, l, steps):

@@ -57,6 +57,7 @@ def test_registry_covers_published_md():
     assert [(c["printed_continuous"], c["printed_discrete"]) for c in k1] == [(c, d) for _, _, c, d in TABLE1]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("k,r,cont,disc", TABLE1, ids=[f"k{k}-r{r}" for k, r, _, _ in TABLE1])
 def test_table1_row(run, k, r, cont, disc):
     # K98 Table 1, k = <k>, r = <r>: each certified value within 0.002 of the print, or the print refuted
@@ -76,6 +77,7 @@ def test_table1_row(run, k, r, cont, disc):
     assert lines[-1].startswith(f"claim C^k for every k < {d['value']}")
 
 
+@pytest.mark.slow
 def test_every_check_ok_and_accepted(run):
     results = run[1]
     status = {r.id: r.status for r in results}
@@ -88,6 +90,7 @@ def test_every_check_ok_and_accepted(run):
                 assert any(line.startswith("claim C^") for line in check_file(p))
 
 
+@pytest.mark.slow
 def test_report_side_by_side(run):
     md = (run[0] / "reports" / "k98.md").read_text()
     assert md.count("| 4 | `dd-8` | 8 |") == 5 and md.count("**printed value too large**") == 2
@@ -96,6 +99,7 @@ def test_report_side_by_side(run):
     assert tex.isascii() and "\\begin{longtable}" in tex
 
 
+@pytest.mark.slow
 def test_k98_reproduction_is_current(run):
     # `prover reproduce k98` regenerates certificates/k98/ and reports/k98.* exactly
     out = run[0]
@@ -116,6 +120,7 @@ def test_k98_reproduction_is_current(run):
         assert (out / "reports" / name).read_text() == (ROOT / "reports" / name).read_text(), name
 
 
+@pytest.mark.slow
 def test_k98_report_compiles(run, tmp_path):
     import subprocess
     if shutil.which("pdflatex") is None:

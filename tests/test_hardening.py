@@ -146,6 +146,7 @@ def test_look_alike_and_reserved_names(tmp_path):
         one_line_error(*run_cli(["show", g]), needle)
 
 
+@pytest.mark.slow
 def test_ascii_terminal(tmp_path):
     env = {"PYTHONIOENCODING": "ascii"}
     code, out, err = run_cli_subprocess(["certify", "four-point", "--smoothness", "0", "--steps", "2",

@@ -2,6 +2,8 @@
 
 import math
 
+import pytest
+
 from flint import fmpq
 
 from prover.exact.algebraic import RealAlgebraic
@@ -27,6 +29,7 @@ def tiles(d, lower, upper):
             and refuted.intersect(undecided).is_empty())
 
 
+@pytest.mark.slow
 def test_four_point_c1_gap(four_point):
     # P1: the 4-point scheme is C^1 exactly for 0 < w < w*.  Products up to length 6 refute [w*, 1/4)
     # (T_0 T_1); polytopes prove up to within 1e-3 of w*; the gap left is shorter than 1e-3.
@@ -51,6 +54,7 @@ def test_four_point_c1_gap(four_point):
         assert proves_at(four_point.symbol, 1, pi.candidate.vertices, pi.candidate.bases, mid)
 
 
+@pytest.mark.slow
 def test_four_point_c0_gap(four_point):
     # DGL88 (5.16): C^0 is refuted for |w| >= 1/2 (single-matrix spectral condition); the polytopes
     # prove C^0 up to within 1e-3 of -1/2 and of 1/2
@@ -63,6 +67,7 @@ def test_four_point_c0_gap(four_point):
     assert all(float(p.upper) - float(p.lower) < 1e-3 for p in d.undecided)
 
 
+@pytest.mark.slow
 def test_decide_gap_is_deterministic(four_point):
     runs = [decide_gap(four_point.symbol, 1, fmpq(0), fmpq(1, 4), fmpq(1, 50)) for _ in range(2)]
     a, b = ([(pi.interval.lower.decimal(25), pi.interval.upper.decimal(25), pi.candidate.vertices)

@@ -6,6 +6,7 @@ regions, isolated values).
 """
 
 
+import pytest
 from flint import fmpq, fmpq_poly
 from hypothesis import HealthCheck, given, settings, strategies as st
 
@@ -39,6 +40,7 @@ def parameterised_scheme(draw):
     return Scheme("random", "w", alpha)
 
 
+@pytest.mark.slow
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(s=parameterised_scheme(), l=st.integers(0, 1), steps=st.integers(1, 2), max_steps=st.booleans())
 def test_random_certificates_are_accepted(s, l, steps, max_steps):

@@ -71,6 +71,7 @@ def weissman(tmp_path_factory):
     return res, out
 
 
+@pytest.mark.slow
 def test_weissman_files(weissman):
     res, out = weissman
     names = sorted(os.listdir(out))
@@ -86,6 +87,7 @@ def test_weissman_files(weissman):
             assert (out / (name[:-5] + ".tex")).exists() or "-regularity-" in name
 
 
+@pytest.mark.slow
 def test_weissman_plots(weissman):
     res, out = weissman
     assert len(res.plots) >= 2
@@ -93,12 +95,14 @@ def test_weissman_plots(weissman):
         nontrivial_png(p)
 
 
+@pytest.mark.slow
 def test_weissman_latex_compiles_within_the_page_bound(weissman):
     _, out = weissman
     pages = compile_in_place(out / "weissman-six-point-report.tex")
     assert 1 <= pages <= MAX_PAGES
 
 
+@pytest.mark.slow
 def test_weissman_results(weissman):
     res, out = weissman
     c = {d.analysis.smoothness: json.loads(Path(d.path).read_text()) for d in res.decisions}
@@ -129,6 +133,7 @@ def test_weissman_results(weissman):
         assert commit not in "".join(p.read_text() for p in out.iterdir() if p.suffix in (".json", ".tex", ".md"))
 
 
+@pytest.mark.slow
 def test_weissman_links_resolve(weissman):
     _, out = weissman
     md = (out / "weissman-six-point-report.md").read_text()
@@ -136,6 +141,7 @@ def test_weissman_links_resolve(weissman):
         assert (out / target).exists(), target
 
 
+@pytest.mark.slow
 def test_deterministic(tmp_path):
     a, b = tmp_path / "a", tmp_path / "b"
     for d in (a, b):
@@ -200,6 +206,7 @@ def test_no_certified_band(tmp_path, monkeypatch):
     assert res.regularity is None and len(res.certificates) == 3
 
 
+@pytest.mark.slow
 def test_refuses_a_rejected_certificate(tmp_path, monkeypatch):
     # A certificate the checker rejects (here: a properties certificate with a wrong τ) stops the report:
     # exit 1, nothing written into --out.
@@ -220,6 +227,7 @@ def test_refuses_a_rejected_certificate(tmp_path, monkeypatch):
     assert code == 1 and stderr.count("\n") == 1 and not out.exists()
 
 
+@pytest.mark.slow
 def test_a_ternary_report(tmp_path):
     # HIDS02 (published.md P4) over -1/10 < mu < 1/5: C^0 and C^1 on the whole range, C^2 exactly on
     # (1/15, 1/9) (the quoted range, ends refuted); generation/reproduction by Conti-Hormann for
@@ -238,6 +246,7 @@ def test_a_ternary_report(tmp_path):
         nontrivial_png(p)
 
 
+@pytest.mark.slow
 def test_a_quaternary_report_without_parameter(tmp_path):
     # the 4-ary Deslauriers-Dubuc cubic scheme (catalog quaternary-four-point): C^1, not C^2; its
     # numerical bracket uses 4^L <= 2^14 (L = 7), and every certificate is accepted

@@ -42,6 +42,7 @@ def test_no_untypeset_math_in_the_reports(path):
     assert not re.search(r"(?<!\\)_", text)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("path", REPORTS, ids=lambda p: p.name)
 def test_the_reports_typeset_formulas(path):
     tex = path.read_text(encoding="utf-8")

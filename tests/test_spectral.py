@@ -1,5 +1,6 @@
 """The spectral condition P(l) (DGL88 Corollary 3.3) and its exact Schur–Cohn test."""
 
+import pytest
 from flint import fmpq, fmpq_poly
 
 from prover.input.spec import load_scheme
@@ -13,6 +14,7 @@ def test_schur_cohn_known_polynomials():
     assert all_roots_in_unit_disk(fmpq_poly([fmpq(1, 4), 0, 1]))        # ±i/2
 
 
+@pytest.mark.slow
 def test_high_degree_stays_fast():
     # The Schur transform squares coefficient sizes unless normalised: dd-20's
     # control matrices (38 x 38) once took 18 GB. Deslauriers–Dubuc 20-point is C^2.
