@@ -162,6 +162,7 @@ def _crafted(certs, base, mutate):
     return text if isinstance(text, str) else json.dumps(cert)
 
 
+@pytest.mark.slow
 def test_crafted_certificates_in_one_process(certs, tmp_path):
     # one `python -m prover check` over all of them: no abort (the FLINT one was exit 134), no
     # traceback, one verdict line each
@@ -185,6 +186,7 @@ def test_crafted_certificate_is_rejected_naming_the_limit(certs, tmp_path, capsy
     assert limit in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_dev_zero_and_a_huge_file(tmp_path):
     # the file is read up to MAX_CERTIFICATE_BYTES and no further
     from prover.check.limits import MAX_CERTIFICATE_BYTES
@@ -195,6 +197,7 @@ def test_dev_zero_and_a_huge_file(tmp_path):
     assert p.returncode == 1 and p.stdout.count("MAX_CERTIFICATE_BYTES") == 2 and "Traceback" not in p.stderr
 
 
+@pytest.mark.slow
 def test_several_files_each_get_a_verdict_and_the_worst_code(certs, tmp_path, capsys):
     good, bad, junk = tmp_path / "good.json", tmp_path / "bad.json", tmp_path / "junk.json"
     good.write_text(dumps(certs["demo"]))
@@ -309,6 +312,7 @@ def test_fuzz_mutated_certificates_get_a_clean_verdict(certs, base):
     run()
 
 
+@pytest.mark.slow
 def test_fuzz_a_few_as_files_through_the_cli(certs, tmp_path):
     # mutants as text: duplicate keys, truncation, bad UTF-8; exit 0/1/2, one line, no traceback
     text = dumps(certs["demo"])

@@ -297,6 +297,7 @@ def test_matrices_used_by_the_spectral_condition_are_labelled(certs, tmp_path):
     compile_tex(tex, tmp_path)
 
 
+@pytest.mark.slow
 def test_long_minimal_polynomials_fit_the_margin(tmp_path):
     """L = 12 (DGL88's 4-point scheme): endpoints of degree 12 (e.g. 16777216x^12 + ... - 4095)
     stay inside the margin of the LaTeX document (no Overfull hbox wider than 20pt)."""
