@@ -71,8 +71,9 @@ margin 1 − λ ≫ this)."""
 @dataclass(frozen=True)
 class JsrEstimate:
     """``rho = ρ(P(word))^{1/len(word)}``, the largest over the Lyndon words tried
-    (floats); ``ties`` are the words within a relative 1e-9 of it (at most four, the
-    first in the order of :func:`lyndon_words`, ``word`` among them)."""
+    (floats); ``ties`` are the words within a relative 1e-9 of it (at most four), by their
+    estimate rounded to ``2^-30`` and then in the order of :func:`lyndon_words`; ``word`` is
+    the first, so exact ties (e.g. a word and its mirror image) are not ordered by float noise."""
 
     rho: float
     word: str
@@ -86,8 +87,7 @@ def spectral_radius(m: np.ndarray) -> float:
 def estimate_jsr(mats: tuple[np.ndarray, ...], max_length: int = 10) -> JsrEstimate:
     """The best product ``ρ(P)^{1/k}`` over Lyndon words up to ``max_length`` over the
     ``m = len(mats)`` letters, shortened to the largest length ``k`` with ``m^k <= 2^max_length``
-    (the binary budget) (floats; the first, i.e. shortest, word wins ties within a relative
-    1e-12)."""
+    (the binary budget) (floats)."""
     m = len(mats)
     length = max(k for k in range(1, max_length + 1) if m**k <= 2**max_length)  # binary: max_length
     scored = [(spectral_radius(word_product_float(mats, w)) ** (1.0 / len(w)), w)
@@ -96,10 +96,12 @@ def estimate_jsr(mats: tuple[np.ndarray, ...], max_length: int = 10) -> JsrEstim
     for r, w in scored:
         if r > best[0] * (1 + 1e-12):
             best = (r, w)
-    ties = [w for r, w in scored if r >= best[0] * (1 - 1e-9)][:4]  # Lyndon order, not the float ranking
-    if best[1] not in ties:
-        ties[-1] = best[1]
-    return JsrEstimate(best[0], best[1], tuple(ties))
+    # the ties by their estimate on a 2^-30 grid (float noise does not reorder exact ties), then in
+    # Lyndon order; the first is the word
+    near = [(i, r, w) for i, (r, w) in enumerate(scored) if r >= best[0] * (1 - 1e-9)]
+    near.sort(key=lambda irw: (-round(irw[1] * 2**30), irw[0]))
+    ties = tuple(w for _, _, w in near[:4])
+    return JsrEstimate(best[0], ties[0], ties)
 
 
 # -- 2. the Guglielmi–Protasov search ------------------------------------------------
@@ -166,17 +168,21 @@ def _canonical_phase(v: np.ndarray) -> np.ndarray:
     return v * (np.conj(v[k]) / a[k])
 
 
-def canonical_start(vectors: list[np.ndarray]) -> list[np.ndarray]:
-    """The start vectors in a canonical form (floats): each with its first coordinate of
-    (nearly) largest modulus positive, sorted by their coordinates rounded to ``2^-20``,
-    then those in the span of the ones before dropped; so neither the signs nor the
-    order LAPACK gives change the search."""
-    signed = [np.asarray(_canonical_phase(np.asarray(x, dtype=float)), dtype=float) for x in vectors]
-    signed.sort(key=lambda x: tuple(np.round(x * 2**20).astype(int).tolist()))
+def canonical_start(groups: list[list[np.ndarray]]) -> list[np.ndarray]:
+    """The start vectors in a canonical form (floats): the groups (one per product, in the
+    given order) each with its vectors scaled so that their first coordinate of (nearly)
+    largest modulus is positive and sorted by ∞-norm (largest first) and then by their
+    coordinates, all rounded to ``2^-20``; vectors in the span of the ones before are dropped.
+    So neither the signs nor the order LAPACK gives change the search."""
+    def key(x):
+        return (-round(float(np.max(np.abs(x))) * 2**20), tuple(np.round(x * 2**20).astype(int).tolist()))
+
     out: list[np.ndarray] = []
-    for x in signed:
-        if np.max(np.abs(x)) > 0 and not _in_span(out, x):
-            out.append(x)
+    for group in groups:
+        signed = [np.asarray(_canonical_phase(np.asarray(x, dtype=float)), dtype=float) for x in group]
+        for x in sorted(signed, key=key):
+            if np.max(np.abs(x)) > 0 and not _in_span(out, x):
+                out.append(x)
     return out
 
 
@@ -529,8 +535,8 @@ def search_polytope(symbol: Laurent, l: int, value=None, *, interval=None, eta: 
         lam = est.rho + eta * (1 - est.rho) if est.rho < 1 else est.rho * (1 + 1e-3)
     if give_up_at is not None and lam >= give_up_at:  # nothing to prove below it: do not search
         return CandidatePolytope(built_at, lam, est, [], {}, False, {"skipped": True, "vertices": 0})
-    start = canonical_start([x for mats, e in zip(probes, estimates) for w in e.ties or (e.word,)
-                             for x in leading_vectors(word_product_float(mats, w), lam ** len(w))])
+    start = canonical_start([leading_vectors(word_product_float(mats, w), lam ** len(w))
+                             for mats, e in zip(probes, estimates) for w in e.ties or (e.word,)])
     fp = invariant_polytope(tuple(m for ms in controls for m in ms), start, lam, max_vertices)
     if bits is None:
         margins = [x for x in (1 - lam, lam - est.rho) if x > 0]
