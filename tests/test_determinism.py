@@ -72,3 +72,25 @@ def test_canonical_vertices():
                               [q(-1, 4), q(3)]])
     # first nonzero coordinate positive, duplicates and the zero vector gone, sorted by the rationals
     assert got == [[q(0), q(1, 2)], [q(1, 4), q(-3)], [q(1), q(0)]]
+
+
+def test_fourier_witness_does_not_depend_on_float_noise(monkeypatch):
+    # K98 criterion (18): the witness u0 of the continuous lower bound is an argmax of float
+    # log-products; |λ(u)| = |λ(1-u)| makes exact ties, which the last bits of a vectorised cos
+    # used to break (dd-6, N = 6, r = 2 took 0.7005 rather than its mirror 0.2995).  Relative
+    # noise of 1e-13 (far above those last bits) must leave the witness where it was.
+    from prover.input.spec import load_scheme
+    from prover.methods.kobbelt import recursion
+    from prover.methods.kobbelt.transfer import TransferFunction, transfer_function
+
+    tf = transfer_function(load_scheme("dd-6").scheme, 6)
+    est, u0 = recursion.estimate_continuous(tf, 2)
+    assert u0 < 1 - u0  # the first of the mirror pair
+    plain = TransferFunction.abs_float
+
+    def noisy(self, x):
+        y = plain(self, x)
+        return y * (1 + 1e-13 * np.cos(1e3 * np.asarray(x, dtype=float)))
+
+    monkeypatch.setattr(TransferFunction, "abs_float", noisy)
+    assert recursion.estimate_continuous(tf, 2)[1] == u0

@@ -142,6 +142,24 @@ def _log_product(tf: TransferFunction, u: np.ndarray, r: int) -> np.ndarray:
 
 _ORBIT_GRIDS = tuple(2**k - 1 for k in range(10, 17))
 
+TIE = 1e-9
+"""Log-products within this of the largest count as ties, won by the first candidate (the
+smallest point, the earlier grid): the witness is then the same on every machine, whatever
+the last bits of the vectorised cos and log2 (exact ties are common: ``u`` and ``1 - u``)."""
+
+
+def _near_max(vals: np.ndarray) -> list[int]:
+    """The indices whose value is within :data:`TIE` of the largest (NaN ignored; [0] if none)."""
+    with np.errstate(invalid="ignore"):
+        top = np.nanmax(vals) if np.any(~np.isnan(vals)) else np.nan
+        out = [int(j) for j in np.flatnonzero(vals >= top - TIE)] if not np.isnan(top) else []
+    return out or [0]
+
+
+def _first_near_max(vals: np.ndarray) -> int:
+    """The first index whose value is within :data:`TIE` of the largest."""
+    return _near_max(vals)[0]
+
 
 def estimate_continuous(tf: TransferFunction, r: int) -> tuple[float, Fraction]:
     """``C_r`` from ``P_r`` on the grids ``k/G``, ``G = 2^K - 1`` (K = 10..16), then refined
@@ -153,7 +171,7 @@ def estimate_continuous(tf: TransferFunction, r: int) -> tuple[float, Fraction]:
     """
     simple = sorted({Fraction(j, d) for d in range(1, 17) for j in range(d)})
     vals = _log_product(tf, np.array([float(t) for t in simple]), r)
-    i = int(np.argmax(vals))
+    i = _first_near_max(vals)
     best_val, u0 = float(vals[i]), simple[i]
     for G in _ORBIT_GRIDS:
         with np.errstate(divide="ignore"):
@@ -162,15 +180,15 @@ def estimate_continuous(tf: TransferFunction, r: int) -> tuple[float, Fraction]:
         P = np.zeros(G)
         for _ in range(r):  # P_t(k/G) = |λ(k/G)| P_{t-1}(2k mod G / G)
             P = la + P[(2 * k) % G]
-        i = int(np.argmax(P))
-        if P[i] > best_val:
+        i = _first_near_max(P)
+        if P[i] > best_val + TIE:
             best_val, u0 = float(P[i]), Fraction(i, G)
     width = Fraction(1, 2**12)
     for _ in range(4):  # local refinement: 4097 samples in [u0 - width, u0 + width]
         ts = [(u0 + width * Fraction(i - 2048, 2048)) % 1 for i in range(4097)]
         vals = _log_product(tf, np.array([float(t) for t in ts]), r)
-        i = int(np.argmax(vals))
-        if vals[i] > best_val:
+        i = min(_near_max(vals), key=lambda j: ts[j])
+        if vals[i] > best_val + TIE:
             u0, best_val = ts[i], float(vals[i])
         width /= 64
     return float(-best_val / r), u0
