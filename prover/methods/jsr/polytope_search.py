@@ -33,7 +33,8 @@ anything is decided exactly by :mod:`prover.methods.jsr.polytope` (and re-verifi
 machine).**  Eigenvectors have no defined sign (nor, when complex, phase), and
 LAPACK orders equal-modulus eigenvalues as it likes: the start vectors are
 scaled so that their largest coordinate (complex: rotated real) is positive and
-then sorted before the search.  After rounding, every vertex is multiplied by
+sorted, within the group of each product, before the search
+(:func:`canonical_start`).  After rounding, every vertex is multiplied by
 the sign that makes its first nonzero coordinate positive (``absco(V)`` is
 symmetric, so the polytope is the same), duplicates and zero vectors are
 removed and the vertices sorted by their exact rational tuples
