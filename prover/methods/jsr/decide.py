@@ -430,7 +430,7 @@ def product_lower_bound(symbol: Laurent, l: int, value=None, *, max_length: int 
     at or below its float estimate (continued-fraction convergents with denominator
     ``≤ 2^12``, e.g. ``1/3`` for a ternary B-spline) that pass, and the exact
     ``⌊ρ(P)^{1/k} 2^40⌋ / 2^40`` (found by exact bisection from the float guess); the word
-    with the largest ``μ`` wins (ties: the first in Lyndon order).  So the certificate's word
+    with the largest ``μ`` wins (ties: the first of ``ties``).  So the certificate's word
     and ``μ`` do not depend on the last bits of the floats.  ``arity``: the scheme's m."""
     fam = family(symbol, l, arity)
     v = as_rational(value)
