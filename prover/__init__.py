@@ -1,5 +1,11 @@
-"""prover: exact proofs of convergence and smoothness ranges of binary
-subdivision schemes, with independently checkable certificates.
+"""prover: exact proofs of convergence and smoothness ranges of binary and
+m-ary subdivision schemes with at most one free parameter, with independently
+checkable certificates.  The commands (``prover --help``): ``certify`` (the
+C^k region by the L-step norm criterion), ``decide`` (the two-sided C^k
+answer: norms, refuting products, invariant polytopes), ``regularity``
+(certified Hölder brackets), ``report`` (a paper-ready report on a scheme),
+``render`` (a checked certificate as Markdown/LaTeX), ``check`` (the
+independent checker), ``fourier``, ``corridor``, ``reproduce`` and more.
 
 Public API
 ----------

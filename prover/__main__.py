@@ -2,6 +2,6 @@
 
 import sys
 
-from prover.cli.main import main
+from prover.cli import main
 
 sys.exit(main())

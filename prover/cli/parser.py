@@ -9,6 +9,7 @@ never writes what ``check`` refuses) and say what a larger value would cost.
 from __future__ import annotations
 
 import argparse
+import difflib
 from fractions import Fraction
 
 from prover import __version__
@@ -22,16 +23,22 @@ from prover.workflows.common import at_most, check_steps, finite_seconds
 __all__ = ["build_parser", "join_negative_values", "MAX_JOBS"]
 
 DESCRIPTION = """\
-Exact proofs of convergence (C^0) and C^l smoothness ranges of binary
-subdivision schemes with a parameter, after Dyn, Gregory & Levin (1988):
-the L-step infinity-norm criterion (Theorem 3.4) on the difference schemes
-Δ^t D^l S, with the spectral condition of Corollary 3.3 for t >= 2.
-Kobbelt's Fourier criteria (1998, Theorem 7 and (18)) are certified with
-rigorous interval enclosures (`prover fourier`, `prover corridor`).
-Every claim is decided exactly (or rigorously, never by a bare float) and
-written as a certificate that `prover check` re-verifies independently.
+Exact proofs of convergence (C^0) and C^l smoothness ranges of subdivision
+schemes (binary and m-ary, with at most one free parameter), after Dyn,
+Gregory & Levin (1988): the L-step infinity-norm criterion (Theorem 3.4) on
+the difference schemes Δ^t D^l S, with the spectral condition of Corollary
+3.3 for t >= 2 (`prover certify`); the two-sided answer with products that
+refute and invariant polytopes that prove (`prover decide`); certified
+Hölder regularity brackets (`prover regularity`); a paper-ready report on a
+scheme (`prover report`).  Kobbelt's Fourier criteria (1998, Theorem 7 and
+(18)) are certified with rigorous interval enclosures (`prover fourier`,
+`prover corridor`).  Every claim is decided exactly (or rigorously, never by
+a bare float) and written as a certificate that `prover check` re-verifies
+independently; `prover render` lays a checked certificate out as Markdown
+and LaTeX.
 Examples: `prover certify four-point --smoothness 0 --steps 2`,
-`prover reproduce dgl88`, `prover fourier dd-8 --steps 20`."""
+`prover decide four-point --smoothness 1`, `prover regularity dd-4`,
+`prover report four-point --param-range=-1/10,1/5`, `prover reproduce dgl88`."""
 
 SCHEME_HELP = ("a catalog name (" + ", ".join(catalog_names()) + "; N a number) or a TOML scheme file")
 JOBS_HELP = ("worker processes for the rows proved by rational covers (default 1: none); the certificate "
@@ -46,6 +53,29 @@ MAX_JOBS = 256
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # one line, exit 2 (argparse prints usage otherwise)
         raise InputError(message)
+
+    def parse_known_args(self, args=None, namespace=None):
+        _unknown_options(self, args)
+        return super().parse_known_args(args, namespace)
+
+
+def _unknown_options(parser: argparse.ArgumentParser, args) -> None:
+    """An option this parser does not know (nor abbreviates) is one line naming it, with the
+    closest known option (difflib), before argparse reports a missing required one instead."""
+    if args is None:
+        return
+    known = [s for s in parser._option_string_actions if s.startswith("--")]
+    nested = parser._subparsers is not None  # the top level: the command's own options come after it
+    for tok in args:
+        if tok == "--" or (nested and not tok.startswith("-")):
+            return
+        if not tok.startswith("--"):
+            continue
+        name = tok.split("=", 1)[0]
+        if name in known or (parser.allow_abbrev and any(k.startswith(name) for k in known)):
+            continue
+        close = difflib.get_close_matches(name, known, n=1)
+        raise InputError(f"unknown option {name}" + (f" (did you mean {close[0]}?)" if close else ""))
 
 
 def _typed(parse):
@@ -113,11 +143,14 @@ def _param_range(text: str) -> tuple[Fraction, Fraction]:
     return lo, hi
 
 
-def _tolerance(text: str) -> Fraction:
-    tol = parse_rational(text, "--tolerance")
-    if tol <= 0:
-        raise InputError(f"--tolerance must be positive, got {text!r}")
-    return tol
+def _positive_rational(name: str):
+    """argparse type: a positive rational, the errors naming the option ``name``."""
+    def parse(text: str) -> Fraction:
+        value = parse_rational(text, name)
+        if value <= 0:
+            raise InputError(f"{name} must be positive, got {text!r}")
+        return value
+    return _typed(parse)
 
 
 def _add_set(p) -> None:
@@ -204,7 +237,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_set(dec)
     dec.add_argument("--param-range", type=_typed(_param_range), metavar="LO,HI",
                      help="decide inside the open interval (LO, HI) (default: the whole line)")
-    dec.add_argument("--gap", type=_typed(_tolerance), default=Fraction(1, 1000), metavar="G",
+    dec.add_argument("--gap", type=_positive_rational("--gap"), default=Fraction(1, 1000), metavar="G",
                      help="refine until every undecided piece is shorter than G (default 1/1000)")
     dec.add_argument("--max-length", type=_positive_int("--max-length"), default=None, metavar="K",
                      help="refute by products of length <= K (Lyndon words; default 6, for an m-ary scheme "
@@ -230,7 +263,7 @@ def build_parser() -> argparse.ArgumentParser:
     reg.add_argument("--smoothness", type=_nonneg_int("--smoothness"), metavar="L",
                      help="the l of ΔD^l S (default: chosen from a float estimate of the joint spectral radius, "
                           "at most the largest l with sigma_m^(l+1) | alpha identically; (1+z) when binary)")
-    reg.add_argument("--tolerance", type=_typed(_tolerance), default=Fraction(1, 1000), metavar="T",
+    reg.add_argument("--tolerance", type=_positive_rational("--tolerance"), default=Fraction(1, 1000), metavar="T",
                      help="narrow the bracket to width T at a value (default 1/1000)")
     reg.add_argument("--param-range", type=_typed(_param_range), metavar="LO,HI", help="a band over (LO, HI)")
     reg.add_argument("--points", type=_positive_int("--points"), default=9, metavar="N",
@@ -255,7 +288,7 @@ def build_parser() -> argparse.ArgumentParser:
                      help="the open parameter interval of the report (needed when the scheme has a free parameter)")
     rpt.add_argument("--max-smoothness", type=_int_in("--max-smoothness", 0, MAX_SMOOTHNESS, "MAX_SMOOTHNESS"),
                      default=2, metavar="K", help="decide C^0, ..., C^K (default 2)")
-    rpt.add_argument("--gap", type=_typed(_tolerance), default=Fraction(1, 1000), metavar="G",
+    rpt.add_argument("--gap", type=_positive_rational("--gap"), default=Fraction(1, 1000), metavar="G",
                      help="refine each C^k answer until every undecided piece is shorter than G (default 1/1000)")
     rpt.add_argument("--max-length", type=_int_in("--max-length", 1, MAX_PRODUCT_LENGTH, "MAX_PRODUCT_LENGTH",
                                                   lambda v: f" (2^{v} products)"),
@@ -282,7 +315,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_set(fou)
     fou.add_argument("--cells", type=_int_in("--cells", 1, MAX_FOURIER_CELLS, "MAX_FOURIER_CELLS"), metavar="M",
                      help="use M uniform cells (default: refine from 1024 until --tolerance is met)")
-    fou.add_argument("--tolerance", type=_typed(_tolerance), default=Fraction(1, 1000), metavar="T",
+    fou.add_argument("--tolerance", type=_positive_rational("--tolerance"), default=Fraction(1, 1000), metavar="T",
                      help="target width of the certified enclosures (default 1/1000)")
     fou.add_argument("--out", default="certificates", metavar="DIR",
                      help="directory for the .json and .md certificate (default: certificates)")

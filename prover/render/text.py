@@ -16,7 +16,9 @@ import math
 
 import numpy as np
 
-from prover.algebra.scheme import Scheme
+from flint import fmpq_poly
+
+from prover.algebra.scheme import Scheme, poly_str
 from prover.certificates.common import rules_json
 from prover.certificates.dgl import endpoint_json, piece_json, refuted_json, region_json
 from prover.exact.algebraic import algebraic_text
@@ -103,6 +105,27 @@ def _proved_lines(a, p) -> list[str]:
     return lines
 
 
+def _consistency_hint(scheme: Scheme, a) -> list[str]:
+    """When consistency is refuted: the rule sums, each of which must be 1 (DGL88 (2.21)); a sum
+    such as 17/16 is most likely a typo in one coefficient."""
+    if not any(r.condition == "consistency" for r in a.refuted):
+        return []
+    sums = [poly_str(sum(rule, fmpq_poly()), scheme.param) for rule in scheme.rules()]
+    return [f"  hint: the rules sum to {' and '.join(sums) if len(sums) == 2 else ', '.join(sums)} "
+            "(each must be 1, DGL88 (2.21)): likely a typo in a coefficient"]
+
+
+def verdict_text(a) -> str:
+    """The answer for a scheme without parameter: ``proved``, ``refuted (consistency fails,
+    DGL88 …)`` or ``undecided``."""
+    if a.region or a.points:
+        return "proved"
+    if a.refuted:
+        r = a.refuted[0]
+        return f"refuted ({r.condition} fails, {registry.entry(r.condition).theorem})"
+    return "undecided"
+
+
 def certify_text(spec, analysis, path: str, stopped: str | None = None) -> str:
     """The ``prover certify`` report: proved, refuted (each piece with its failing condition),
     undecided, the contribution of every (t, L), and the certificate's path.  ``stopped``: why
@@ -115,10 +138,7 @@ def certify_text(spec, analysis, path: str, stopped: str | None = None) -> str:
     if stopped:
         lines.append(f"  stopped early: {stopped}")
     if p is None:
-        verdict = ("proved" if a.region else
-                   f"refuted ({a.refuted[0].condition} fails, {registry.entry(a.refuted[0].condition).theorem})" if a.refuted
-                   else "undecided")
-        lines.append(f"  verdict: {verdict}")
+        lines.append(f"  verdict: {verdict_text(a)}")
     else:
         lines += _proved_lines(a, p)
         merged = refuted_pieces(a)
@@ -126,6 +146,7 @@ def certify_text(spec, analysis, path: str, stopped: str | None = None) -> str:
         for r in a.refuted:
             lines.append(f"    {piece_text(r.piece, p)}: {r.condition} fails ({registry.entry(r.condition).theorem})")
         lines.append(f"  undecided: {pieces_text(a.undecided, p) if a.undecided else 'nowhere'}")
+    lines += _consistency_hint(spec.scheme, a)
     lines.append("  contributions:")
     for c in a.contributions:
         lines.append(f"    t = {c.t}, L = {c.steps}: {region_text(c.region, p)}")
@@ -204,11 +225,15 @@ def decide_text(res) -> str:
         lines.append(f"  within {a.param_range[0]} < {p} < {a.param_range[1]}")
     if res.stopped:
         lines.append(f"  stopped early: {res.stopped}")
-    lines += _proved_lines(a, p)
-    lines.append(f"  refuted: {pieces_text(refuted_pieces(a), p) if a.refuted else 'nowhere'}")
-    for r in a.refuted:
-        lines.append(f"    {piece_text(r.piece, p)}: {r.condition} fails ({registry.entry(r.condition).theorem})")
-    lines.append(f"  undecided: {pieces_text(a.undecided, p) if a.undecided else 'nowhere'}")
+    if p is None:
+        lines.append(f"  verdict: {verdict_text(a)}")
+    else:
+        lines += _proved_lines(a, p)
+        lines.append(f"  refuted: {pieces_text(refuted_pieces(a), p) if a.refuted else 'nowhere'}")
+        for r in a.refuted:
+            lines.append(f"    {piece_text(r.piece, p)}: {r.condition} fails ({registry.entry(r.condition).theorem})")
+        lines.append(f"  undecided: {pieces_text(a.undecided, p) if a.undecided else 'nowhere'}")
+    lines += _consistency_hint(res.spec.scheme, a)
     longest = _longest(a.undecided)
     if longest is not None:
         lines.append(f"    longest undecided piece ≈ {longest:.3g}")
@@ -256,6 +281,9 @@ def report_text(res) -> str:
     lines = [f"{res.spec.scheme.name}: report written to {res.report} (+ .tex)"]
     for d in res.decisions:
         a = d.analysis
+        if p is None:
+            lines.append(f"  C^{a.smoothness}: {verdict_text(a)}")
+            continue
         lines.append(f"  C^{a.smoothness}: proved {proved_text(a.region, a.points, p)}; "
                      f"refuted {pieces_text(refuted_pieces(a), p) if a.refuted else 'nowhere'}; "
                      f"undecided {pieces_text(a.undecided, p) if a.undecided else 'nowhere'}")

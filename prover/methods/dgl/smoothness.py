@@ -74,7 +74,8 @@ class SmoothnessAnalysis:
         sigma = sigma_text(m)
         if self.conditions.status != "identically":
             return (f"the conditions for C^{self.smoothness} (alpha(1) = {m} and {sigma}^{self.smoothness + 1} | alpha, "
-                    f"DGL (2.21), (4.22)) {self.conditions.describe(p)}")
+                    f"DGL (2.21), (4.22)) "
+                    f"{self.conditions.describe(p).replace('holds', 'hold', 1)}")
         if not self.applicable:
             return f"no difference order t = {self.diff} is available ({sigma}^{self.smoothness + (self.diff or 1)} does not divide the symbol)"
         return "no L-step operator tried has infinity norm < 1 anywhere (DGL Theorem 3.4)"
