@@ -166,7 +166,8 @@ def test_latex_four_point_content_and_compiles(certs, tmp_path):
     tex = render_latex(certs["fp"])
     assert "\\documentclass" in tex and tex.rstrip().endswith("\\end{document}")
     assert "-\\frac{3}{8} < w < \\frac{-1 + \\sqrt{17}}{8}" in tex
-    assert "$\\Delta^{2}$four-point" in tex
+    assert "$\\Delta^{2}$four-point" not in tex  # the operator is named once, as math: no "(Δ²four-point)"
+    assert "$\\Delta^{2} S$" in tex
     assert "\\begin{longtable}" in tex
     compile_tex(tex, tmp_path)
 
@@ -340,7 +341,9 @@ def test_matrices_missing_or_malformed(certs):
 
 def test_escaping_markdown(certs):
     md = render_markdown(certs["escape"])
-    assert md.startswith("# a\\_b &amp; c % d \\# \\$: $C^{0}$")
+    # a file scheme is titled by its digest; its name is only a quoted, unverified label
+    assert re.match(r"# File scheme sha256:[0-9a-f]{12}…: \$C\^\{0\}\$", md)
+    assert "the file labels it “a\\_b &amp; c % d \\# \\$”: free text, not verified" in md
     assert ESCAPE_NAME not in md
     assert "`prover check a_b_c_d-C0-L2.json`" in md
 
@@ -349,7 +352,7 @@ def test_escaping_latex_compiles(certs, tmp_path):
     tex = render_latex(certs["escape"])
     assert "a\\_b \\& c \\% d \\# \\$" in tex
     assert ESCAPE_NAME not in tex
-    assert "$\\Delta$a\\_b \\& c \\% d \\# \\$" in tex  # the derived scheme's name
+    assert "$\\Delta$a\\_b" not in tex  # no derived name built from the free-text label
     compile_tex(tex, tmp_path)
 
 
@@ -433,8 +436,8 @@ def test_max_steps_and_numbers_without_closed_form(certs, tmp_path):
     md = render_markdown(cert)
     assert md.startswith("# four-point: $C^{0}$, $L \\le 3$")
     # the upper end is a root of a cubic: named and defined after the conclusion
-    assert "$$\\frac{3 - \\sqrt{37}}{8} \\lt w \\lt \\rho_{1}$$" in md
-    assert "- $\\rho_{1}$: the real root of $4x^{3} + 4x^{2} - 1$ in $[0, 1]$, ≈ 0.41964337760708057" in md
+    assert "$$\\frac{3 - \\sqrt{37}}{8} \\lt w \\lt \\xi_{1}$$" in md
+    assert "- $\\xi_{1}$: the real root of $4x^{3} + 4x^{2} - 1$ in $[0, 1]$, ≈ 0.41964337760708057" in md
     for t in (1, 2):
         for L in (1, 2, 3):
             assert f"### Contribution $t = {t}$, $L = {L}$" in md
@@ -445,7 +448,7 @@ def test_smoothness_one(certs, tmp_path):
     cert = certs["c1"]
     md = render_markdown(cert)
     assert "$$0 \\lt w \\lt \\frac{-1 + \\sqrt{5}}{8}$$" in md
-    assert "$\\Delta D S$ (ΔDfour-point)" in md
+    assert "(ΔDfour-point)" not in md and "$\\Delta D S$" in md  # no derived name glued to the scheme's
     assert "$\\gamma(z) = 2 z^{2} \\alpha(z) / (1+z)^{2}$" in md
     assert "Theorem 4.1" in md
     compile_tex(render_latex(cert), tmp_path)

@@ -148,7 +148,9 @@ def test_a_file_scheme_shows_its_digest_never_a_catalog_entry():
     cert["scheme"]["source"] = "file:schemes/mine.toml"
     cert["scheme"]["digest"] = "sha256:" + "0123456789abcdef" * 4
     md = markdown_document(cert)  # layout only: the digest field is the checker's to verify (format v3)
-    assert "- source: file scheme four-point (`sha256:" + "0123456789abcdef" * 4 + "`)" in md
+    assert ("- source: file scheme with the digest `sha256:" + "0123456789abcdef" * 4 + "` of its coefficient lists"
+            " (the file labels it “four-point”: free text, not verified)") in md
+    assert md.startswith("# File scheme sha256:0123456789ab…: $C^{0}$")
     assert "catalog" not in md and "mine.toml" not in md
     tex = render.document.latex_document(cert)
     assert "\\texttt{sha256:0123456789abcdef\\allowbreak{}0123456789abcdef" in tex

@@ -7,8 +7,8 @@ minimal polynomials and isolating intervals, statements and theorems from the
 registry, the scheme's identity from its source; see :mod:`.numbers`,
 :mod:`.identity`).  A rejected certificate raises the checker's
 :class:`~prover.errors.CheckFailure`.  Rendering is deterministic: the same
-dict gives the same text (no dates; the ``generator`` version recorded in the
-certificate is printed in the footer).
+dict gives the same text (no dates; the certificate's ``generator`` field,
+which the checker cannot verify, is not shown).
 
 The documents are jinja2 templates in ``templates/`` (environment in
 :mod:`.jinja`, one section template pair per registry section in

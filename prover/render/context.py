@@ -12,8 +12,6 @@ the symbols of numbers without a closed form are numbered as they first appear.
 
 from __future__ import annotations
 
-import re
-
 from prover.render.conclusion import conclusion_view, necessary_view, theorems_view
 from prover.methods import registry
 from prover.render.doc import Doc
@@ -26,8 +24,6 @@ from prover.render.style import Style
 
 __all__ = ["build_context"]
 
-_VERSION = re.compile(r"[0-9][0-9A-Za-z.+-]{0,40}")  # the generator's version (not verified): shown only if it is one
-
 
 def build_context(cert: dict, style: Style) -> dict:
     """Everything the templates need, typeset for ``style``."""
@@ -39,7 +35,6 @@ def build_context(cert: dict, style: Style) -> dict:
     conditions = conditions_view(doc)
     ev = evidence_views(doc)
     matrices = matrices_view(doc)
-    gen = cert.get("generator") or {}
     return {
         "title": title,
         "var": st.m(doc.var) if doc.var else None,
@@ -62,9 +57,6 @@ def build_context(cert: dict, style: Style) -> dict:
         "necessary": necessary_view(doc),
         "check": checked_with(cert, st, f"{file_stem(cert)}.json"),
         "stem": file_stem(cert),
-        # Only prover's own version: library versions stay in the JSON's generator field,
-        # so the rendered files do not change when a dependency is upgraded.
-        "generator": st.text(f"prover {gen['prover']}") if _VERSION.fullmatch(str(gen.get("prover", ""))) else None,
         "format": st.text(f"{cert.get('format', '?')} version {cert.get('version', '?')}"),
         "brief": False,  # prover.render.document: True leaves out the matrices and the evidence
     }

@@ -38,7 +38,8 @@ class Doc:
         self.arity = arity if isinstance(arity, int) and not isinstance(arity, bool) and arity >= 2 else 2
         self.prange = self.claim.get("param_range")
         self.identity = scheme_identity(scheme)
-        self.nums = Numbers(st, self.var, self.prange, "\\xi" if self.param in ("rho", "ρ") else "\\rho")
+        # numbers without a closed form are xi_1, xi_2, ...: rho names spectral radii (rho(P), rho_l)
+        self.nums = Numbers(st, self.var, self.prange, "\\eta" if self.param in ("xi", "ξ") else "\\xi")
 
     def evidence(self, kind: str) -> list[dict]:
         return [e for e in self.cert.get("evidence", []) if e.get("kind") == kind]

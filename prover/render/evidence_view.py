@@ -15,7 +15,6 @@ from prover.errors import CheckFailure
 from prover.methods import registry
 from prover.render.doc import Doc
 from prover.render.expr import poly_latex, rational_latex
-from prover.render.identity import derived_name
 from prover.render.numbers import find_breakpoint
 
 __all__ = ["MAX_DETAILED_ROWS", "VIEWS", "evidence_views"]
@@ -200,7 +199,6 @@ def contractivity_view(doc: Doc, items: list[dict]) -> list[dict]:
             "anchor": f"t{t}-l{L}",
             "operator": st.m(doc.operator(t)),
             "gamma": st.m("\\gamma(z) = " + doc.gamma(t)),
-            "name": st.text(derived_name(doc.identity.name, doc.l, t)) if d else None,
             "rules": doc.scheme_rules(d, "g") if d else None,
             "region": nums.region_items(region),
             "holds": bool(region),

@@ -1,14 +1,35 @@
 """Markdown views of the Fourier certificates (``prover fourier`` writes them beside the JSON):
 one ``r`` (:func:`render_fourier_markdown`) and a parameter interval (:func:`range_markdown`).
 
-Presentation only: everything shown is read from the certificate dict.
+Presentation only: everything shown is read from the certificate dict; its decimals are
+re-derived (read exactly, rounded outward, plain notation) before they are shown.
 """
 
 from __future__ import annotations
 
+from prover.render.identity import scheme_identity, source_words
+from prover.render.numbers import bound_decimal
 from prover.render.provenance import package_text
 from prover.render.style import MARKDOWN
 from prover.render.texts import md_text
+
+
+def lo(text) -> str:
+    """A verified lower bound, re-derived for display (12 significant digits, rounded down)."""
+    return bound_decimal(text, "down", significant=12)
+
+
+def up(text) -> str:
+    """A verified upper bound, re-derived for display (12 significant digits, rounded up)."""
+    return bound_decimal(text, "up", significant=12)
+
+
+def est(text) -> str:
+    """A float estimate (labelled numerical), 6 significant digits."""
+    try:
+        return bound_decimal(text, "nearest", significant=6)
+    except Exception:  # an estimate is free text (not verified): shown as "?" if it is no number
+        return "?"
 
 
 def render_fourier_markdown(cert: dict) -> str:
@@ -18,10 +39,11 @@ def render_fourier_markdown(cert: dict) -> str:
     runs = cert["covering"]["runs"]
     cover = ", ".join(f"{x['cells']} cells on [{x['lower']}, {x['upper']}]" for x in runs)
     subs = ", ".join(f"{k} = {v}" for k, v in s["substitutions"])
+    ident = scheme_identity(s)
     lines = [
-        f"# Fourier certificate: {md_text(s['name'])}, N = {n}, r = {r}",
+        f"# Fourier certificate: {md_text(ident.name)}, N = {n}, r = {r}",
         "",
-        f"Scheme `{s['name']}` ({md_text(s['source'])}{', ' + md_text(subs) if subs else ''}): "
+        f"Scheme: {md_text(source_words(ident))}{', ' + md_text(subs) if subs else ''}: "
         + (f"implicit rule (K98 (2)) `[{', '.join(s['implicit'])}]` from beta_{s['implicit_offset']}."
          if "implicit" in s else
          f"even rule `[{', '.join(s['even'])}]`, odd rule `[{', '.join(s['odd'])}]`."),
@@ -38,13 +60,13 @@ def render_fourier_markdown(cert: dict) -> str:
         "",
         "| criterion | proves C^k for k < | exact value in | bound | numerical estimate |",
         "|---|---|---|---|---|",
-        f"| Theorem 7 (discrete) | {d['value']} | [{d['value']}, {d['value_upper']}] | "
-        f"max 2^(-r) T\\_r ≤ {d['max_bound']} | {cert['numerical']['discrete']} |",
-        f"| (18) (continuous) | {c['value']} | [{c['value']}, {c['value_upper']}] | "
-        f"sup \\|Π L(2^(-s) y)\\| ≤ {c['sup_bound']} | {cert['numerical']['continuous']} |",
+        f"| Theorem 7 (discrete) | {lo(d['value'])} | [{lo(d['value'])}, {up(d['value_upper'])}] | "
+        f"max 2^(-r) T\\_r ≤ {up(d['max_bound'])} | {est(cert['numerical']['discrete'])} |",
+        f"| (18) (continuous) | {lo(c['value'])} | [{lo(c['value'])}, {up(c['value_upper'])}] | "
+        f"sup \\|Π L(2^(-s) y)\\| ≤ {up(c['sup_bound'])} | {est(cert['numerical']['continuous'])} |",
         "",
-        f"Lower ends: max 2^(-r) T\\_r ≥ {d['max_lower']} (cell recursion with infima); "
-        f"sup \\|Π L\\| ≥ {c['sup_lower']} at the witness u = {c['witness']}.",
+        f"Lower ends: max 2^(-r) T\\_r ≥ {lo(d['max_lower'])} (cell recursion with infima); "
+        f"sup \\|Π L\\| ≥ {lo(c['sup_lower'])} at the witness u = {c['witness']}.",
         "",
         "**How to check:** `prover check` on this certificate's JSON file " + package_text(cert, MARKDOWN)
         + " re-derives λ\\_(N) from the scheme, re-evaluates every enclosure on the covering and recomputes both "
@@ -60,11 +82,12 @@ def range_markdown(cert: dict) -> str:
     p = sch["params"][0]
     rule = (f"implicit rule (K98 (2)) `[{', '.join(sch['implicit'])}]` from beta_{sch['implicit_offset']}"
             if "implicit" in sch else f"even rule `[{', '.join(sch['even'])}]`, odd rule `[{', '.join(sch['odd'])}]`")
+    ident = scheme_identity(sch)
     lines = [
-        f"# Fourier range certificate: {sch['name']}, C^{cl['smoothness']} for {p} in "
+        f"# Fourier range certificate: {md_text(ident.name)}, C^{cl['smoothness']} for {p} in "
         f"[{cl['param_range'][0]}, {cl['param_range'][1]}]",
         "",
-        f"Scheme `{sch['name']}` ({sch['source']}): {rule}.",
+        f"Scheme: {md_text(source_words(ident))}: {rule}.",
         "",
         f"K98 Theorem 7 with N = {cl['order']}: on every proved piece, max_x 2^(-r) T\\_r(x; {p}) ≤ max_bound "
         f"< 2^(-{cl['smoothness']} r) for every {p} in the piece (interval boxes cell × piece, "
@@ -75,7 +98,7 @@ def range_markdown(cert: dict) -> str:
     ]
     for x in cl["pieces"]:
         lines.append(f"| [{x['lower']}, {x['upper']}] | {'yes' if x['proved'] else 'undecided'} | "
-                     f"{x['steps'] or ''} | {x['max_bound'] or ''} |")
+                     f"{x['steps'] or ''} | {up(x['max_bound']) if x['max_bound'] else ''} |")
     lines += ["", f"Proved: {', '.join(f'[{a}, {b}]' for a, b in cl['proved']) or 'nothing'}; "
               f"undecided: {', '.join(f'[{a}, {b}]' for a, b in cl['undecided']) or 'nowhere'}.",
               "", "**How to check:** `prover check` on this certificate's JSON file "

@@ -15,7 +15,7 @@ claim interval a contribution lies) are exact.
 from __future__ import annotations
 
 import re
-from decimal import Decimal, InvalidOperation
+from decimal import ROUND_CEILING, ROUND_FLOOR, ROUND_HALF_EVEN, Decimal, InvalidOperation
 from fractions import Fraction
 
 from flint import fmpq, fmpz_poly
@@ -25,7 +25,7 @@ from prover.exact.algebraic import RealAlgebraic, canonical_interval
 from prover.render.expr import poly_latex, rational_latex
 from prover.render.style import Style
 
-__all__ = ["algebraic", "decimal_of", "short_decimal", "Numbers", "merge_pieces", "is_point", "same_number"]
+__all__ = ["algebraic", "decimal_of", "short_decimal", "bound_decimal", "Numbers", "merge_pieces", "is_point", "same_number"]
 
 _CACHE: dict = {}  # (minpoly, lo, hi) -> RealAlgebraic
 _DECIMALS: dict = {}  # (minpoly, lo, hi) -> 17 digits
@@ -86,6 +86,34 @@ def short_decimal(text, digits: int = 6) -> str:
     if "." in out:
         out = out.rstrip("0").rstrip(".")
     return out if exp is None else f"{out}e{int(exp)}"
+
+
+_ROUNDING = {"down": ROUND_FLOOR, "up": ROUND_CEILING, "nearest": ROUND_HALF_EVEN}
+
+
+def bound_decimal(text, side: str, places: int | None = None, significant: int | None = None) -> str:
+    """A decimal of a certificate (a bound the checker verified, e.g. ``"158356e-5"``), re-derived
+    for display: read exactly, rounded outward (``side`` ``"down"`` for a lower bound, ``"up"`` for an
+    upper bound, ``"nearest"`` for an estimate) to ``places`` digits after the point (kept, e.g.
+    ``2.000000``) or to ``significant`` digits (trailing zeros dropped), and written in plain
+    fixed-point notation: the file's own spelling is never shown."""
+    try:
+        d = Decimal(str(text).strip())
+    except InvalidOperation:
+        raise CheckFailure(f"render: {str(text)[:40]!r} is not a decimal") from None
+    if not d.is_finite():
+        raise CheckFailure(f"render: {str(text)[:40]!r} is not a finite decimal")
+    rounding = _ROUNDING[side]
+    if places is not None:
+        q = d.quantize(Decimal(1).scaleb(-places), rounding=rounding)
+        out = format(q, "f")
+    else:
+        exp = (d.adjusted() if d else 0) - ((significant or 6) - 1)
+        q = d.quantize(Decimal(1).scaleb(exp), rounding=rounding)
+        out = format(q, "f")
+        if "." in out:
+            out = out.rstrip("0").rstrip(".")
+    return out[1:] if re.fullmatch(r"-0(\.0+)?", out) else out  # never "-0.000000"
 
 
 def _rational_short(q) -> str:

@@ -1,9 +1,11 @@
 """Which program wrote a document, and with which program to check it.
 
 * :func:`checked_with` — the "How to check" sentence of every certificate and report
-  names the command and the package that provides it, ``subdivision-prover`` with the
-  version recorded in the certificate's ``generator`` field (shown only if it looks like
-  a version: the field is provenance, not verified).
+  names the command and the package that provides it, ``subdivision-prover``, without a
+  version.  The certificate's ``generator`` field (which program wrote it, with which
+  libraries) is not verified by the checker (nothing could verify it: any writer can put
+  any string there), so no rendered document shows it: shown = verified
+  (docs/certificate-format.md, "Provenance").
 * :func:`git_commit` — the commit of the source tree, read with ``git rev-parse HEAD``
   only when the package runs from a git checkout (a ``.git`` beside the ``prover``
   package).  It is **never written into a file**: certificates (JSON, .md, .tex) and
@@ -19,29 +21,20 @@ import re
 import subprocess
 from importlib import metadata
 
-__all__ = ["PACKAGE", "package_version", "package_text", "checked_with", "git_commit", "provenance_line"]
+__all__ = ["PACKAGE", "package_text", "checked_with", "git_commit", "provenance_line"]
 
 PACKAGE = "subdivision-prover"
-_VERSION = re.compile(r"[0-9][0-9A-Za-z.+-]{0,40}")
 _COMMIT = re.compile(r"[0-9a-f]{40}")
 
 
-def package_version(cert: dict) -> str | None:
-    """The prover version recorded in the certificate's ``generator`` (None unless it is one)."""
-    v = str((cert.get("generator") or {}).get("prover", ""))
-    return v if _VERSION.fullmatch(v) else None
-
-
 def package_text(cert: dict, st) -> str:
-    """``(the command of the Python package subdivision-prover V, pip install subdivision-prover==V)``."""
-    v = package_version(cert)
-    pkg = PACKAGE + (f" {v}" if v else "")
-    install = f"pip install {PACKAGE}" + (f"=={v}" if v else "")
-    return "(the command of the Python package " + st.text(pkg) + ", " + st.code(install) + ")"
+    """``(the command of the Python package subdivision-prover, pip install subdivision-prover)``;
+    ``cert`` is not read: its ``generator`` version is not verified (module docstring)."""
+    return "(the command of the Python package " + st.text(PACKAGE) + ", " + st.code(f"pip install {PACKAGE}") + ")"
 
 
 def checked_with(cert: dict, st, files: str) -> str:
-    """``prover check FILES`` (package subdivision-prover, version V), typeset for ``st``."""
+    """``prover check FILES`` (the package subdivision-prover), typeset for ``st``."""
     return st.code(f"prover check {files}") + " " + package_text(cert, st)
 
 

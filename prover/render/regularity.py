@@ -1,49 +1,134 @@
-"""Markdown of a ``prover-regularity-certificate``, laid out only after the checker accepts it."""
+"""Markdown and LaTeX of a ``prover-regularity-certificate``, laid out only after the checker
+accepts it (``templates/regularity.{md,tex}.j2``).
+
+Shown = verified: the scheme's name and rules come from :mod:`.scheme_view` (a file scheme by its
+digest, its free-text name only as a quoted label); the theorem is the checker's own statement
+(``claim.theorem`` must equal it), quoted verbatim; the bounds are the checker's: at least
+``min(l − log_m λ, l + 1)`` with ``ρ_l ≤ λ`` (an invariant polytope) and, for interpolatory schemes,
+at most ``l − log_m μ`` with ``ρ(P) ≥ μ^k`` (a product of ``k`` matrices), both shown in closed
+form (``log_2(64/9)``) beside the certified decimals, which are re-derived from the file (read
+exactly, rounded outward to six digits) and never shown as written.
+"""
 
 from __future__ import annotations
 
+from fractions import Fraction
+
 from prover.check import check_certificate
-from prover.render.texts import md_code, md_text
+from prover.render.doc import Doc
+from prover.render.expr import rational_latex
+from prover.render.jinja import ENV, tidy
+from prover.render.numbers import bound_decimal
+from prover.render.provenance import checked_with, package_text
+from prover.render.scheme_view import file_scheme_line, scheme_view
+from prover.render.style import LATEX, MARKDOWN
 
-__all__ = ["regularity_markdown"]
+__all__ = ["regularity_markdown", "regularity_latex", "regularity_documents", "log_closed_form"]
 
 
-def regularity_markdown(cert: dict) -> str:
+def _power_of(n: int, m: int) -> int | None:
+    """``e`` with ``n = m^e`` (``n >= 1``), else None."""
+    e = 0
+    while n > 1 and n % m == 0:
+        n, e = n // m, e + 1
+    return e if n == 1 else None
+
+
+def log_closed_form(l: int, x: Fraction, m: int) -> tuple[str, str]:
+    """``l − log_m x`` exactly, as (LaTeX, plain text): ``log_m(m^l / x)``, an integer when that is a
+    power of m (``2 − log_2(9/16) = log_2(64/9)``; ``1 − log_2(1/2) = 2``)."""
+    q = Fraction(m) ** l / x
+    if q.denominator == 1 and _power_of(q.numerator, m) is not None:
+        e = str(_power_of(q.numerator, m))
+        return e, e
+    if q.numerator == 1 and _power_of(q.denominator, m) is not None:
+        e = str(-_power_of(q.denominator, m))
+        return e, e
+    return f"\\log_{{{m}}} {rational_latex(q)}", f"log_{m}({q})"
+
+
+def _evidence(cert: dict, k: int, kind: str) -> dict:
+    return next((e for e in cert.get("evidence") or [] if e.get("kind") == kind and e.get("piece") == k), {})
+
+
+def _word(word: str) -> str:
+    return " ".join(f"T_{{{c}}}" for c in word)
+
+
+def _pieces(doc: Doc) -> list[dict]:
+    st, cert, l, m = doc.st, doc.cert, doc.l, doc.arity
+    var = doc.var or "x"
+    out = []
+    for k, p in enumerate(cert["claim"]["pieces"]):
+        poly, prod = _evidence(cert, k, "holder-polytope"), _evidence(cert, k, "holder-product")
+        lam = Fraction(poly["lambda"]) if poly.get("lambda") else None
+        mu = Fraction(prod["mu"]) if prod.get("mu") else None
+        lower = bound_decimal(p["lower"], "down", places=6)
+        upper = None if p.get("upper") is None else bound_decimal(p["upper"], "up", places=6)
+        low_form = log_closed_form(l, lam, m)[0] if lam else None
+        up_form = log_closed_form(l, mu, m)[0] if (mu and upper is not None) else None
+        where = at = None
+        if p.get("lower_end") is not None:
+            where = st.m(f"{rational_latex(p['lower_end'])} \\le {var} \\le {rational_latex(p['upper_end'])}")
+            at = st.m(f"{var} = {rational_latex(p['value'])}")
+        out.append({
+            "where": where, "at": at,
+            "lower": st.m(lower), "upper": st.m(upper) if upper is not None else None,
+            "lower_form": st.m(f"\\min\\left({low_form}, {l + 1}\\right) \\ge {lower}") if low_form else None,
+            "upper_form": st.m(f"{up_form} \\le {upper}") if up_form else None,
+            "bracket": st.m(f"[{lower}, {upper}]" if upper is not None else f"[{lower}, \\infty)"),
+            "exact_bracket": (st.m(f"\\left[\\min\\left({low_form}, {l + 1}\\right), {up_form}\\right]")
+                              if low_form and up_form else None),
+            "lambda": st.m(f"\\rho_{{{l}}} \\le \\lambda = {rational_latex(lam)}") if lam else None,
+            "vertices": len(poly.get("vertices") or []),
+            "product": (st.m(f"P = {_word(prod['word'])}") if prod.get("word") else None),
+            "mu": (st.m(("\\rho(P) \\ge \\mu" if len(prod["word"]) == 1 else f"\\rho(P) \\ge \\mu^{{{len(prod['word'])}}}")
+                        + f",\\ \\mu = {rational_latex(mu)}")
+                   if mu and prod.get("word") else None),
+        })
+    return out
+
+
+def regularity_context(cert: dict, st, stem: str | None = None) -> dict:
+    doc = Doc(cert, st)
+    cl = cert["claim"]
+    l, m = doc.l, doc.arity
+    ident = doc.identity
+    theorem = str(cl.get("theorem", ""))
+    return {
+        "heading": st.text(ident.heading),
+        "file": file_scheme_line(doc),
+        "check": (checked_with(cert, st, f"{stem}.json") if stem else
+                  st.code("prover check") + " " + package_text(cert, st) + " on this certificate's JSON file"),
+        "scheme": scheme_view(doc),
+        "ar": doc.arity_view(),
+        "var": st.m(doc.var) if doc.var else None,
+        "l": l,
+        # the checker's own statement, verbatim (claim.theorem must equal it)
+        "theorem": st.code(theorem) if st.kind == "md" else st.text(theorem),
+        "matrices": st.m(", ".join(f"T_{{{e}}}" for e in range(m))) + " of " + st.m(doc.dls(delta=True)),
+        "interpolatory": bool(cl.get("interpolatory")),
+        "parametric": doc.param is not None,
+        "pieces": _pieces(doc),
+        "format": st.text(f"{cert.get('format', '?')} version {cert.get('version', '?')}"),
+    }
+
+
+def regularity_documents(cert: dict, formats=("md", "tex"), stem: str | None = None) -> dict[str, str]:
+    """``{format: text}``; the certificate is checked first (a rejected one raises CheckFailure).
+    ``stem``: the file name (without ``.json``) the "How to check" line names."""
     check_certificate(cert)
-    cl, sch = cert["claim"], cert["scheme"]
-    l = cl["smoothness"]
-    src = sch["source"]
-    who = f"catalog scheme {src[len('catalog:'):]}" if src.startswith("catalog:") else \
-        f"file scheme {sch['name']} ({sch.get('digest', 'no digest')})"
-    subs = ", ".join(f"{k} = {v}" for k, v in sch.get("substitutions") or [])
-    lines = [f"# Hölder regularity of {md_text(sch['name'])}", "",
-             f"Scheme: {md_text(who)}" + (f", with {md_text(subs)}" if subs else "") + ".", "",
-             f"Theorem used: {md_text(cl['theorem'])}.", "",
-             f"Smoothness $l = {l}$: the matrices $T_0, T_1$ of $\\Delta D^{{{l}}} S$.  "
-             + ("The scheme is interpolatory (one rule keeps the old points), so the integer shifts of its basic "
-                "limit function are stable and the upper end holds." if cl["interpolatory"] else
-                "The scheme is not interpolatory: the stability hypothesis is not verified, no upper end is given."),
-             ""]
-    param = (sch.get("params") or [None])[0]
-    if param is None:
-        p = cl["pieces"][0]
-        up = p["upper"]
-        bracket = f"[{p['lower']}, {up}]" if up else f"[{p['lower']}, \\infty)"
-        lines += [f"**Certified:** the Hölder regularity lies in ${bracket}$.", ""]
-    else:
-        lines += ["| piece | regularity ≥ (whole piece) | at | regularity ≤ (at the value) |", "|---|---|---|---|"]
-        for p in cl["pieces"]:
-            lines.append(f"| [{p['lower_end']}, {p['upper_end']}] | {p['lower']} | {p['value']} | "
-                         f"{p['upper'] if p['upper'] else '—'} |")
-        lines.append("")
-    ev = cert["evidence"]
-    polys = [e for e in ev if e["kind"] == "holder-polytope"]
-    prods = [e for e in ev if e["kind"] == "holder-product"]
-    lines += ["## Evidence", "",
-              f"{len(polys)} invariant polytope(s) ($\\rho_{{{l}}} \\le \\lambda$: "
-              + ", ".join(f"$\\lambda = {e['lambda']}$ with {len(e['vertices'])} vertices" for e in polys) + "); "
-              f"{len(prods)} product(s) ($\\rho(P) \\ge \\mu^k$: "
-              + ", ".join("$P = " + " ".join(f"T_{{{c}}}" for c in e["word"]) + f"$, $\\mu = {e['mu']}$"
-                          for e in prods) + ").", "",
-              "## How to check", "", md_code("prover check <this file>.json"), ""]
-    return "\n".join(lines)
+    out = {}
+    for f in formats:
+        st = MARKDOWN if f == "md" else LATEX
+        text = tidy(ENV.get_template(f"regularity.{f}.j2").render(**regularity_context(cert, st, stem)))
+        out[f] = text if f == "md" else "".join(ch if ch.isascii() else f"[U+{ord(ch):04X}]" for ch in text)
+    return out
+
+
+def regularity_markdown(cert: dict, stem: str | None = None) -> str:
+    return regularity_documents(cert, ("md",), stem)["md"]
+
+
+def regularity_latex(cert: dict, stem: str | None = None) -> str:
+    return regularity_documents(cert, ("tex",), stem)["tex"]

@@ -23,9 +23,9 @@ from prover.render.conclusion import conclusion_view
 from prover.render.doc import Doc
 from prover.render.expr import rational_latex
 from prover.render.jinja import ENV, tidy
-from prover.render.numbers import Numbers
+from prover.render.numbers import Numbers, bound_decimal
 from prover.render.properties import properties_view
-from prover.render.provenance import PACKAGE, checked_with, package_version
+from prover.render.provenance import checked_with
 from prover.render.scheme_view import condition_status, scheme_view
 from prover.render.style import LATEX, MARKDOWN
 
@@ -58,7 +58,7 @@ class LimitCurve:
 class ReportData:
     """What the workflow hands the renderer: the checked certificates and the numerical pictures."""
 
-    spec_name: str
+    spec_name: str                       # the verified name: catalog name or "file scheme sha256:…" (render.identity)
     options: object                      # the workflow's ReportOptions (param_range, gap, ...)
     certificates: list[dict]             # every certificate of the report, each accepted by the checker
     files: list[str]                     # their file names, in the same order
@@ -102,7 +102,9 @@ class ReportData:
         for p in cert["claim"]["pieces"]:
             piece = {k: None if p.get(k) is None else Fraction(p[k])
                      for k in ("lower_end", "upper_end", "value", "lower", "upper")}
-            piece.update(lower_text=p["lower"], upper_text=p.get("upper"))  # the certified decimals as written
+            # the certified decimals re-derived for display (never the file's spelling, e.g. "158356e-5")
+            piece.update(lower_text=bound_decimal(p["lower"], "down", places=6),
+                         upper_text=None if p.get("upper") is None else bound_decimal(p["upper"], "up", places=6))
             out.append(piece)
         return out
 
@@ -259,7 +261,6 @@ def report_context(data: ReportData, st) -> dict:
     s = dgl[0]["scheme"]
     pv = properties_view(props, st, nums)
     consistency = condition_status(first, dgl[0]["conditions"]["consistency"])["text"]
-    version = package_version(dgl[0])
     table = [{"file": _code(st, name), "link": name[:-5] + ".md", "what": _what(st, cert, i == data.regularity_index),
               "steps": steps} for i, (name, cert, steps) in enumerate(zip(data.files, certs, data.verdicts))]
     b = data.bracket
@@ -267,9 +268,9 @@ def report_context(data: ReportData, st) -> dict:
                                                      else f"\\Delta D^{{{b.smoothness}}} S")
     return {
         "name": st.text(data.spec_name),
+        "heading": st.text(first.identity.heading),
         "command": _code(st, _command(data)),
         "check": checked_with(dgl[0], st, "*.json"),
-        "generator": st.text(f"{PACKAGE} {version}") if version else None,
         "scheme": scheme,
         "var": st.m(first.var) if first.var else None,
         "range": (st.m(f"{rational_latex(data.options.param_range[0])} < {first.var} < "

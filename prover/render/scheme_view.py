@@ -7,7 +7,7 @@ from __future__ import annotations
 from prover.methods import registry
 from prover.render.doc import Doc, power
 
-__all__ = ["title_view", "scheme_view", "conditions_view", "condition_status"]
+__all__ = ["title_view", "scheme_view", "conditions_view", "condition_status", "file_scheme_line"]
 
 
 def title_view(doc: Doc) -> dict:
@@ -22,11 +22,26 @@ def title_view(doc: Doc) -> dict:
     diff = c.get("diff")
     return {
         "name": st.text(doc.identity.name),
+        "heading": st.text(doc.identity.heading),
+        "file": file_scheme_line(doc),
         "claim": st.m(f"C^{{{doc.l}}}"),
         "steps": st.m(steps),
         "steps_words": st.text(steps_words),
         "diff": None if diff is None else st.m(f"t = {diff}"),
     }
+
+
+def file_scheme_line(doc: Doc) -> str | None:
+    """For a file scheme, the line under the title: its rules and its free-text label, quoted
+    as unverified (module :mod:`prover.render.identity`); None for a catalog scheme."""
+    ident, st = doc.identity, doc.st
+    if ident.kind == "catalog":
+        return None
+    rules = doc.scheme_rules(doc.cert.get("scheme", {}))
+    shown = [rules["even"], rules["odd"]] if rules["binary"] else [r["inline"] for r in rules["lines"]]
+    label = ident.label_words()
+    return ("A scheme read from a file, named here by the digest of its coefficient lists: " + ", ".join(shown)
+            + ("; " + st.text(label) if label else "") + ".")
 
 
 def _digest(st, digest: str) -> str:
@@ -48,10 +63,13 @@ def scheme_view(doc: Doc) -> dict:
     if ident.kind == "catalog":
         source = "catalog scheme " + st.code(ident.name)
     else:
-        source = "file scheme " + st.text(ident.name) + " (" + (_digest(st, ident.digest) if ident.digest
-                                                                 else "no digest of the file recorded") + ")"
+        source = ("file scheme with the digest " + _digest(st, ident.digest) + " of its coefficient lists"
+                  if ident.digest else "file scheme (no digest of its coefficient lists recorded)")
+        if ident.label:
+            source += " (" + st.text(ident.label_words()) + ")"
     return {
         "name": st.text(ident.name),
+        "heading": st.text(ident.heading),
         "source": source,
         "param": st.m(doc.var) if doc.var else None,
         "declared": [st.m(doc.name_math(p)) for p in declared],

@@ -268,7 +268,7 @@ def regularity_text(res) -> str:
                          + (f", <= {p['upper']} at {p['value']}" if p["upper"] else ""))
     if res.plot:
         lines.append(f"  plot: {res.plot}")
-    lines.append(f"  certificate: {res.path} (+ .md)")
+    lines.append(f"  certificate: {res.path} (+ .md, .tex)")
     return "\n".join(lines) + "\n"
 
 

@@ -28,7 +28,7 @@ from prover.input.spec import SchemeSpec, load_scheme
 from prover.methods.explore.numeric import regularity_bracket, steps_for_arity
 from prover.methods.jsr.holder import band, bracket_at, default_smoothness, interpolatory
 from prover.render.figures import plot_regularity
-from prover.render.regularity import regularity_markdown
+from prover.render.regularity import regularity_documents
 from prover.workflows.common import at_most, check_plot_path, draw
 
 __all__ = ["RegularityOptions", "RegularityResult", "run_regularity"]
@@ -103,7 +103,8 @@ def run_regularity(options: RegularityOptions) -> RegularityResult:
     stem = file_stem(s.name, *[f"{k}={v.replace(' ', '')}" for k, v in spec.substitutions], "regularity",
                      f"C{l}", *([f"range={options.param_range[0]},{options.param_range[1]}"]
                                 if options.param_range else []))
-    path = write_certificate_files(options.out, stem, {".json": dumps(cert), ".md": regularity_markdown(cert)})
+    docs = regularity_documents(cert, ("md", "tex"), stem)
+    path = write_certificate_files(options.out, stem, {".json": dumps(cert), ".md": docs["md"], ".tex": docs["tex"]})
     lower = min(p.lower for p in pieces)
     uppers = [p.upper for p in pieces]
     upper = None if any(u is None for u in uppers) else max(uppers)

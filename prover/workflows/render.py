@@ -20,7 +20,7 @@ from prover.check import check_certificate
 from prover.errors import InputError
 from prover.render import render_documents
 from prover.render.fourier import render_fourier_markdown
-from prover.render.regularity import regularity_markdown
+from prover.render.regularity import regularity_documents
 from prover.render.properties import render_properties
 
 __all__ = ["RenderOptions", "render_file", "FORMATS"]
@@ -38,7 +38,7 @@ def _fourier(cert: dict, formats) -> dict[str, str]:
 _RENDERERS = {
     "prover-certificate": (("md", "tex"), render_documents),
     "prover-fourier-certificate": (("md",), _fourier),
-    "prover-regularity-certificate": (("md",), lambda cert, formats: {"md": regularity_markdown(cert)}),
+    "prover-regularity-certificate": (("md", "tex"), regularity_documents),
     "prover-properties-certificate": (("md", "tex"), render_properties),
 }
 
@@ -73,9 +73,10 @@ def render_file(options: RenderOptions) -> list[str]:
         raise InputError(f"{path}: a {cert['format']} has no {'/'.join(missing)} rendering "
                          f"(it has: {', '.join(has)})")
     formats = tuple(f for f in options.formats if f in has)
-    texts = render(cert, formats)
-    out = options.out if options.out is not None else (os.path.dirname(path) or ".")
     stem = os.path.basename(path)
     stem = stem[:-5] if stem.endswith(".json") else stem
+    # a regularity document names its own file in "How to check"
+    texts = render(cert, formats, stem) if cert["format"] == "prover-regularity-certificate" else render(cert, formats)
+    out = options.out if options.out is not None else (os.path.dirname(path) or ".")
     write_certificate_files(out, stem, {f".{f}": texts[f] for f in formats})
     return [os.path.join(out, f"{stem}.{f}") for f in formats]

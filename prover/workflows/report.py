@@ -48,6 +48,7 @@ from prover.input.spec import SchemeSpec
 from prover.methods.explore.basic import basic_limit_function, default_levels
 from prover.methods.explore.numeric import steps_for_arity
 from prover.render import render_documents
+from prover.render.identity import scheme_identity
 from prover.render.numbers import algebraic
 from prover.render.properties import render_properties
 from prover.render.scheme_report import LimitCurve, ReportData, render_scheme_report
@@ -298,7 +299,8 @@ def run_report(options: ReportOptions, *, log=None, tick=None) -> ReportResult:
 
         t0 = time.monotonic()
         stem = properties_stem(props)[:-len("-properties")] + "-report"
-        data = ReportData(spec_name=spec.scheme.name, options=options, certificates=certs,
+        data = ReportData(spec_name=scheme_identity(certs[0]["scheme"]).name,  # verified, never a file's label
+                          options=options, certificates=certs,
                           files=[os.path.basename(p) for p in certificate_paths],
                           verdicts=[len(v.lines) for v in verdicts], bracket=bracket, curves=curves,
                           regularity=regularity, regularity_index=regularity_index, regularity_note=regularity_note,
