@@ -9,26 +9,69 @@ from prover.errors import CheckFailure
 from prover.methods import registry
 from prover.render.doc import Doc, power
 from prover.render.expr import rational_latex
-from prover.render.numbers import merge_pieces
+from prover.render.numbers import _dec, merge_pieces
 from prover.render.scheme_view import condition_status
 
 __all__ = ["conclusion_view", "necessary_view", "theorems_view", "condition_entry"]
 
-def _sources(doc: Doc) -> list[list[str]]:
-    """For each claim interval, the contributions (t, L) whose region lies in it."""
+def _sources(doc: Doc) -> list[str | None]:
+    """For each claim interval, what proved its parts, as words: the contributions (t, L) of the
+    L-step norm criterion and the invariant polytopes whose region lies in it (presentation: each
+    located by a decimal inside it); None when nothing is recorded."""
     st, nums = doc.st, doc.nums
     claim_region = doc.claim.get("region") or []
-    out: list[list[str]] = [[] for _ in claim_region]
+    norms: list[list[str]] = [[] for _ in claim_region]
+    polys: list[list[str]] = [[] for _ in claim_region]
+
+    def credit(iv, label, into):
+        x = nums.midpoint(iv)
+        for i, civ in enumerate(claim_region):
+            if nums.holds(civ, x):
+                if label not in into[i]:
+                    into[i].append(label)
+                return
+
     for e in doc.evidence("contractivity"):
         for iv in e.get("region") or []:
-            x = nums.midpoint(iv)
-            for i, civ in enumerate(claim_region):
-                if nums.holds(civ, x):
-                    label = st.m(f"t = {e.get('t')}") + ", " + st.m(f"L = {e.get('steps')}")
-                    if label not in out[i]:
-                        out[i].append(label)
-                    break
+            credit(iv, st.m(f"t = {e.get('t')}") + ", " + st.m(f"L = {e.get('steps')}"), norms)
+    for e in doc.evidence("polytope"):
+        iv = e.get("interval") or {}
+        if iv.get("lower") and iv.get("upper"):
+            credit(iv, st.m(f"({nums.short(iv['lower'])}, {nums.short(iv['upper'])})"), polys)
+    out = []
+    for n, p in zip(norms, polys):
+        parts = []
+        if n:
+            parts.append("the L-step norm criterion (" + "; ".join(n) + ")")
+        if p:
+            parts.append(("an invariant polytope on " if len(p) == 1 else "invariant polytopes on ") + ", ".join(p))
+        out.append("by " + " and by ".join(parts) if parts else None)
     return out
+
+
+def _overlaps(lo, hi, cell_lo, cell_hi) -> bool:
+    """Whether the open cell ``(cell_lo, cell_hi)`` meets the piece ``(lo, hi)`` (None: infinite)."""
+    return (cell_hi is None or lo is None or cell_hi > lo) and (cell_lo is None or hi is None or cell_lo < hi)
+
+
+def refuting_products(doc: Doc, piece: dict) -> list[str]:
+    """The words of the products whose verified cells with ρ(P) ≥ 1 meet the refuted ``piece``
+    (presentation: compared by 17-digit decimals of the exact ends)."""
+    lo = None if piece.get("lower") is None else _dec(piece["lower"])
+    hi = None if piece.get("upper") is None else _dec(piece["upper"])
+    words = []
+    for e in doc.evidence("spectral-product"):
+        bps = [_dec(b) for b in e.get("breakpoints") or []]
+        cells = e.get("cells") or []
+        if doc.param is None:
+            hit = any(c.get("refuted") for c in cells)
+        else:
+            hit = any(c.get("refuted") and _overlaps(lo, hi, bps[k - 1] if k else None,
+                                                     bps[k] if k < len(bps) else None)
+                      for k, c in enumerate(cells))
+        if hit and e.get("word") not in words:
+            words.append(e.get("word"))
+    return words
 
 
 def condition_entry(name) -> registry.Entry:
@@ -46,11 +89,18 @@ def _refuted_item(doc: Doc, p: dict) -> dict:
     """A refuted piece: where it is, and the necessary condition (label, statement and theorem
     from the registry by the piece's condition name) that fails there."""
     e = condition_entry(p.get("condition"))
+    words = "the necessary condition fails: " + doc.st.statement(e.statement_latex_for(doc.l, doc.arity))
+    if e.name == "spectral-product":
+        found = refuting_products(doc, p)
+        if found:
+            shown = [doc.st.m("P = " + " ".join(f"T_{{{c}}}" for c in w)) for w in found[:3]]
+            more = f" (and {len(found) - 3} more products)" if len(found) > 3 else ""
+            words += "; it fails for " + " and ".join(shown) + more + ", where " + doc.st.m(r"\rho(P) \ge 1")
     return {
         "math": doc.st.m(doc.nums.piece_raw(p)),
         "decimals": doc.nums.piece_decimals(p),
         "condition": e.name,
-        "words": "the necessary condition fails: " + doc.st.statement(e.statement_latex_for(doc.l, doc.arity)),
+        "words": words,
         "label": doc.st.text(e.label),
         "theorem": doc.st.text(e.theorem),
     }

@@ -21,6 +21,7 @@ def title_view(doc: Doc) -> dict:
         steps_words = f"L = {c.get('steps')} step{'' if c.get('steps') == 1 else 's'}"
     diff = c.get("diff")
     return {
+        "methods": _methods(doc, steps_words),
         "name": st.text(doc.identity.name),
         "heading": st.text(doc.identity.heading),
         "file": file_scheme_line(doc),
@@ -29,6 +30,32 @@ def title_view(doc: Doc) -> dict:
         "steps_words": st.text(steps_words),
         "diff": None if diff is None else st.m(f"t = {diff}"),
     }
+
+
+def _methods(doc: Doc, steps_words: str) -> str:
+    """What the certificate's evidence proves and refutes with, for the line under the title: the
+    L-step norm criterion only when a contribution proves something, invariant polytopes when
+    there are any (a ``prover decide`` certificate), products when one refutes."""
+    st = doc.st
+    norms = any(e.get("region") for e in doc.evidence("contractivity")) or any(
+        e.get("proved") for e in doc.evidence("isolated"))
+    polys = len(doc.evidence("polytope"))
+    products = len(doc.evidence("spectral-product"))
+    decide = doc.claim.get("max_length") is not None
+    provers = []
+    if norms or not (decide and polys):
+        provers.append("the L-step norm criterion of Dyn, Gregory and Levin (1988), “DGL88” (" + steps_words + ")")
+    if polys:
+        provers.append(f"{polys} invariant polytope{'s' if polys != 1 else ''} (Guglielmi and Protasov 2013)")
+    proved = st.text(" and ".join(provers))
+    if not decide:
+        return "Certificate of an exact proof by " + proved + "."
+    refute = "necessary conditions (DGL88)"
+    if products:
+        refute += (f" and the spectral radii of {products} product{'s' if products != 1 else ''} of the matrices"
+                   " (Rota and Strang 1960)")
+    return ("Certificate of an exact two-sided answer (" + st.code("prover decide") + "): proved by " + proved
+            + "; refuted by " + st.text(refute) + ".")
 
 
 def file_scheme_line(doc: Doc) -> str | None:
@@ -67,7 +94,16 @@ def scheme_view(doc: Doc) -> dict:
                   if ident.digest else "file scheme (no digest of its coefficient lists recorded)")
         if ident.label:
             source += " (" + st.text(ident.label_words()) + ")"
+    normalised = None
+    if ident.kind == "file":
+        first = st.m("b_0" if doc.arity == 2 else f"r_{{{doc.arity - 1}}}[0]")
+        normalised = ("The rules are shown as the checker reads them, normalised (DGL88 (2.1), Proposition 2.1): the "
+                      "symbol is shifted so that " + first + " is not identically zero. A file whose "
+                      + ("odd rule" if doc.arity == 2 else "last rule") + " starts with a zero therefore appears here "
+                      "with its rules exchanged or its indices shifted: the same scheme, its limit functions "
+                      "translated, with the same smoothness.")
     return {
+        "normalised": normalised,
         "name": st.text(ident.name),
         "heading": st.text(ident.heading),
         "source": source,
