@@ -21,7 +21,8 @@ from prover.render.show import show_text
 from prover.render.stencils_text import limit_json, limit_text
 from prover.render.text import (certify_json, certify_text, decide_json, decide_text, integrate_json, integrate_text,
                                 integrate_toml, json_text, numeric_json, numeric_markdown, refine_json, refine_text,
-                                regularity_json, regularity_text, report_text, rows_json, rows_markdown)
+                                regularity_json, regularity_text, report_text, rows_json, rows_markdown,
+                                short_rationals)
 from prover.workflows import (bracket, certify, check, decide, integrate, limit, refine, regularity, render, report,
                               reproduce, show, sweep)
 from prover.workflows.corridor import CorridorOptions, run_corridor
@@ -177,7 +178,7 @@ def cmd_check(args, interactive: bool) -> CommandRun:
     for v in verdicts:
         if v.verdict == check.ACCEPTED:
             if not args.quiet:
-                lines += [f"  {line}" for line in v.lines]
+                lines += [f"  {short_rationals(line)}" for line in v.lines]  # exact values: the JSON
             lines.append(f"{v.path}: ACCEPTED")
         elif v.verdict == check.REJECTED:
             lines.append(f"{v.path}: REJECTED: {v.message}")

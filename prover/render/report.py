@@ -11,8 +11,11 @@ from __future__ import annotations
 
 import os
 import re
+from decimal import Decimal, localcontext
+from fractions import Fraction
 
 from prover.render.jinja import ENV
+from prover.render.numbers import bound_decimal
 from prover.render.plainmath import prose
 from prover.render.style import LATEX, MARKDOWN
 from prover.render.texts import md_code, md_text, tex_code, tex_text
@@ -64,10 +67,35 @@ def _json_text(check) -> str:
     return "; ".join(parts)
 
 
+def _bracket_end(value, side: str) -> str:
+    """A certified end (a rational as text) as six decimals, rounded outward."""
+    q = Fraction(str(value))
+    with localcontext() as ctx:
+        ctx.prec = 60
+        return bound_decimal(Decimal(q.numerator) / Decimal(q.denominator), side, places=6)
+
+
+def _regularity_text(check) -> str:
+    """A ``prover regularity`` check: the certified bracket and each expectation, as computed."""
+    got, want = check.got, check.expect
+    low = _bracket_end(got["lower"], "down")
+    up = "\\infty" if got.get("upper") is None else _bracket_end(got["upper"], "up")
+    parts = [f"certified bracket ${'[' + low + ', ' + up + (']' if got.get('upper') is not None else ')')}$"]
+    if "bracket_contains" in want:
+        ok = got.get("bracket_contains") == want["bracket_contains"]
+        parts.append(f"contains {want['bracket_contains']}: {'yes' if ok else 'no'}")
+    if "width_at_most" in want:
+        ok = got.get("width_at_most") == want["width_at_most"]
+        parts.append(f"width at most ${want['width_at_most']}$: {'yes' if ok else 'no (' + str(got.get('width_at_most')) + ')'}")
+    return "; ".join(parts)
+
+
 def _result_text(check) -> str:
     """The exact result of a check, as the registry compares it (formulas marked with ``$``)."""
     if "json" in check.expect:
         return _json_text(check)
+    if check.args and check.args[0] == "regularity" and "lower" in check.got:
+        return _regularity_text(check)
     if "output" in check.got:
         return "; ".join(formula(x) for x in check.expect.get("contains", [])) if check.ok else "output differs"
     parts = []

@@ -13,6 +13,8 @@ from fractions import Fraction
 
 import json
 import math
+import re
+from decimal import Decimal, localcontext
 
 import numpy as np
 
@@ -28,7 +30,7 @@ from prover.methods.explore.numeric import NOTE, product_length
 from prover.render.provenance import provenance_line
 from prover.render.show import rules_text, symbol_text
 
-__all__ = ["interval_text", "region_text", "piece_text", "pieces_text", "proved_text", "refuted_pieces",
+__all__ = ["short_rationals", "interval_text", "region_text", "piece_text", "pieces_text", "proved_text", "refuted_pieces",
            "certify_text", "certify_json", "rows_markdown", "rows_json", "numeric_markdown", "numeric_json",
            "grid_values", "integrate_text", "integrate_json", "integrate_toml", "refine_text", "refine_json",
            "json_text", "report_text"]
@@ -86,6 +88,26 @@ def refuted_pieces(analysis) -> list[Piece]:
     for r in analysis.refuted:
         merged = merged.union(LineSet.from_piece(r.piece))
     return merged.pieces()
+
+
+# -- check -------------------------------------------------------------------
+
+_LONG_RATIONAL = re.compile(r"(?<![\w/.])(-?\d+)/(\d+)(?![\w/.])")
+LONG_DIGITS = 24  # a rational with more digits (numerator and denominator) is shown by a decimal
+
+
+def short_rationals(line: str) -> str:
+    """A checker line for the terminal: every rational of more than LONG_DIGITS digits written as
+    ``≈`` and 10 significant digits (``8314779838…/4863574…`` -> ``≈0.1709602754``); the exact
+    values stay in the certificate's JSON, and short rationals (``2139/11146``) stay exact."""
+    def short(m: re.Match) -> str:
+        p, q = m.group(1), m.group(2)
+        if len(p.lstrip("-")) + len(q) <= LONG_DIGITS or int(q) == 0:
+            return m.group(0)
+        with localcontext() as ctx:
+            ctx.prec = 10
+            return "≈" + format(Decimal(int(p)) / Decimal(int(q)), "g")
+    return _LONG_RATIONAL.sub(short, line)
 
 
 # -- certify -----------------------------------------------------------------
