@@ -97,8 +97,8 @@ def _refuted_item(doc: Doc, p: dict) -> dict:
             more = f" (and {len(found) - 3} more products)" if len(found) > 3 else ""
             words += "; it fails for " + " and ".join(shown) + more + ", where " + doc.st.m(r"\rho(P) \ge 1")
     return {
-        "math": doc.st.m(doc.nums.piece_raw(p)),
-        "decimals": doc.nums.piece_decimals(p),
+        "math": _where(doc, p),
+        "decimals": doc.nums.piece_decimals(p) if doc.param else None,
         "condition": e.name,
         "words": words,
         "label": doc.st.text(e.label),
@@ -106,8 +106,14 @@ def _refuted_item(doc: Doc, p: dict) -> dict:
     }
 
 
+def _where(doc: Doc, p: dict) -> str:
+    """Where a piece is: an interval of the parameter, or "the scheme" when it has none (not the
+    meaningless ``x ∈ (−∞, ∞)``)."""
+    return doc.st.m(doc.nums.piece_raw(p)) if doc.param else doc.st.text("the scheme")
+
+
 def _undecided_item(doc: Doc, p: dict) -> dict:
-    return {"math": doc.st.m(doc.nums.piece_raw(p)), "decimals": doc.nums.piece_decimals(p)}
+    return {"math": _where(doc, p), "decimals": doc.nums.piece_decimals(p) if doc.param else None}
 
 
 def _notes(doc: Doc) -> list[str]:

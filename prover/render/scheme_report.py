@@ -23,7 +23,7 @@ from prover.render.conclusion import conclusion_view
 from prover.render.doc import Doc
 from prover.render.expr import rational_latex
 from prover.render.jinja import ENV, tidy
-from prover.render.numbers import Numbers, bound_decimal
+from prover.render.numbers import Numbers, bound_decimal, decimal_of
 from prover.render.properties import properties_view
 from prover.render.provenance import checked_with
 from prover.render.scheme_view import condition_status, scheme_view
@@ -142,6 +142,12 @@ def _symbol(doc: Doc, rules: list[list]) -> str:
     return "\\begin{multline*}\n  " + body + "\n\\end{multline*}"
 
 
+def _theorem(st, text: str) -> str:
+    """The checker's theorem statement, verbatim: code in Markdown (no ``\\_``, ``&lt;`` escapes),
+    text in LaTeX."""
+    return st.code(text) if st.kind == "md" else st.text(text)
+
+
 def _code(st, text: str) -> str:
     """Code that may break after ``/ - , =`` in LaTeX (long file names and command lines)."""
     out = st.code(text)
@@ -152,6 +158,8 @@ def _code(st, text: str) -> str:
 
 def _intervals(doc: Doc, region: list[dict]) -> list[dict]:
     """Proved intervals in closed form, with decimals only when an end is irrational."""
+    if doc.param is None:  # the claim holds for the scheme (no interval "-inf < x < inf")
+        return [{"math": doc.st.text("the scheme"), "decimals": None} for _ in region[:1]]
     out = []
     for iv in region:
         piece = {"lower": iv.get("lower"), "upper": iv.get("upper"), "lower_closed": False, "upper_closed": False}
@@ -208,10 +216,13 @@ def _bracket_rows(st, data, rows: int = 9) -> list[dict]:
     lo, hi = b.holder
     idx = np.unique(np.linspace(0, len(b.grid) - 1, min(rows, len(b.grid))).round().astype(int))
     out = []
+    c0 = data.dgl()[0] if data.dgl() and data.dgl()[0]["claim"]["smoothness"] == 0 else None
     for i in idx:
         v = "" if data.param is None else f"{b.grid[i]:.6g}"
-        out.append({"value": st.m(v) if v else st.text(data.spec_name),
-                    "low": f"{lo[i]:.3f}", "high": f"{hi[i]:.3f}"})
+        row = {"value": st.m(v) if v else st.text(data.spec_name), "low": f"{lo[i]:.3f}", "high": f"{hi[i]:.3f}"}
+        if c0 is not None and data.param is not None and _refuted_at(c0, float(b.grid[i])):
+            row["low"] = row["high"] = "none: not " + st.m("C^{0}") + " (refuted)"  # no exponent below 0
+        out.append(row)
     return out
 
 
@@ -223,10 +234,48 @@ def _band_rows(st, data, var) -> list[dict]:
         else:
             where = st.m(f"{rational_latex(p['lower_end'])} \\le {var} \\le {rational_latex(p['upper_end'])}")
             at = st.m(f"{var} = {rational_latex(p['value'])}")
-        out.append({"where": where, "lower": st.m(p["lower_text"]),
+        out.append({"where": where, "lower": st.m(p["lower_text"]), "has_upper": p["upper"] is not None,
                     "upper": st.m(p["upper_text"]) if p["upper"] is not None else st.text("none"),
                     "at": at})
     return out
+
+
+# what a refuting condition proves about the matrices of ΔD^k S (the Hölder exponent needs JSR < 1)
+_JSR_WORDS = {
+    "consistency": "the difference scheme does not exist",
+    "sum-rules": "the difference scheme does not exist",
+    "spectral": "a control-point matrix of the difference scheme has spectral radius at least 1, so the joint "
+                "spectral radius of its matrices is proved to be at least 1",
+    "spectral-product": "a product P of the matrices of the difference scheme has spectral radius at least 1, so "
+                        "their joint spectral radius is proved to be at least 1",
+}
+
+
+def refuted_everywhere(doc: Doc, c: dict, st) -> str | None:
+    """When the checked ``C^k`` certificate refutes ``C^k`` on the whole range (or for the scheme,
+    without a parameter): the words saying why, from the failing conditions (registry) — else None."""
+    if not c["refuted_all"] or c["holds"] or c["points"]:
+        return None
+    seen, parts = [], []
+    for r in c["refuted"]:
+        if r["condition"] in seen:
+            continue
+        seen.append(r["condition"])
+        parts.append(r["label"] + " (" + r["theorem"] + ")" + (": " + st.text(_JSR_WORDS[r["condition"]])
+                                                             if r["condition"] in _JSR_WORDS else ""))
+    return "; ".join(parts)
+
+
+def _refuted_at(cert: dict, x: float) -> bool:
+    """Whether the float ``x`` lies in a refuted piece of a checked certificate (presentation: a
+    numerical table's row, compared by the 17-digit decimals of the exact ends)."""
+    for p in cert["claim"].get("refuted") or []:
+        lo = None if p.get("lower") is None else float(decimal_of(p["lower"]))
+        hi = None if p.get("upper") is None else float(decimal_of(p["upper"]))
+        if (lo is None or lo < x or (p.get("lower_closed") and lo == x)) and \
+                (hi is None or x < hi or (p.get("upper_closed") and hi == x)):
+            return True
+    return False
 
 
 def report_context(data: ReportData, st) -> dict:
@@ -246,6 +295,7 @@ def report_context(data: ReportData, st) -> dict:
         c = conclusion_view(doc)
         cl = cert["claim"]
         rows.append({
+            "not": refuted_everywhere(doc, c, st),
             "k": cl["smoothness"], "C": st.m(f"C^{{{cl['smoothness']}}}"),
             "proved": summary(_pieces(cl)),
             "proved_items": _intervals(doc, cl.get("region") or []), "points": c["points"],
@@ -260,6 +310,10 @@ def report_context(data: ReportData, st) -> dict:
     scheme = scheme_view(first)
     s = dgl[0]["scheme"]
     pv = properties_view(props, st, nums)
+    not_c0 = rows[0]["not"] if rows and rows[0]["k"] == 0 else None
+    refuted_k = {r["k"]: r["not"] for r in rows}
+    for stencil in pv["stencils"]:  # no stencil "where the scheme is C^K" when C^K is refuted everywhere
+        stencil["refuted"] = refuted_k.get(stencil.get("K"))
     consistency = condition_status(first, dgl[0]["conditions"]["consistency"])["text"]
     table = [{"file": _code(st, name), "link": name[:-5] + ".md", "what": _what(st, cert, i == data.regularity_index),
               "steps": steps} for i, (name, cert, steps) in enumerate(zip(data.files, certs, data.verdicts))]
@@ -283,12 +337,13 @@ def report_context(data: ReportData, st) -> dict:
         "props": pv,
         "gap": st.m(rational_latex(data.options.gap)),
         "max_length": data.options.max_length,
-        "bracket": {"K": b.smoothness, "derived": st.m(derived), "rows": _bracket_rows(st, data),
+        "not_c0": not_c0,
+        "bracket": None if not_c0 else {"K": b.smoothness, "derived": st.m(derived), "rows": _bracket_rows(st, data),
                     "steps": b.max_steps, "length": b.length,
                     "formula": st.m(f"{b.smoothness} - \\log_{{{first.arity}}} \\rho({derived})")},
         "band": _band_rows(st, data, first.var or "x"),
         "band_file": (_code(st, data.files[data.regularity_index]) if data.regularity_index is not None else None),
-        "band_theorem": (st.text(data.regularity_certificate()["claim"]["theorem"])
+        "band_theorem": (_theorem(st, data.regularity_certificate()["claim"]["theorem"])
                          if data.regularity_index is not None else None),
         "band_smoothness": (st.m("\\Delta D^{%d} S" % data.regularity_certificate()["claim"]["smoothness"])
                             if data.regularity_index is not None else None),

@@ -30,7 +30,7 @@ from prover.methods.explore.numeric import NOTE, product_length
 from prover.render.provenance import provenance_line
 from prover.render.show import rules_text, symbol_text
 
-__all__ = ["short_rationals", "interval_text", "region_text", "piece_text", "pieces_text", "proved_text", "refuted_pieces",
+__all__ = ["short_rationals", "not_c0_text", "interval_text", "region_text", "piece_text", "pieces_text", "proved_text", "refuted_pieces",
            "certify_text", "certify_json", "rows_markdown", "rows_json", "numeric_markdown", "numeric_json",
            "grid_values", "integrate_text", "integrate_json", "integrate_toml", "refine_text", "refine_json",
            "json_text", "report_text"]
@@ -296,6 +296,16 @@ def regularity_text(res) -> str:
 
 # -- report ------------------------------------------------------------------
 
+def not_c0_text(a) -> str | None:
+    """For a C^0 analysis that refutes the whole range (or the scheme): ``not C^0: refuted (spectral
+    fails, DGL88 Corollary 3.3, …), so there is no Hölder exponent``; else None."""
+    if a is None or a.smoothness != 0 or a.region or a.points or a.undecided or not a.refuted:
+        return None
+    conditions = list(dict.fromkeys(r.condition for r in a.refuted))
+    return ("not C^0: refuted (" + "; ".join(f"{c} fails, {registry.entry(c).theorem}" for c in conditions)
+            + "), so there is no Hölder exponent")
+
+
 def report_text(res) -> str:
     """The ``prover report`` summary: each C^k answer, the files, the provenance (with the git
     commit when running from a checkout: shown here only, never written into a file)."""
@@ -313,8 +323,11 @@ def report_text(res) -> str:
         lines.append(f"  stopped early: {n}")
     lines.append(f"  certificates ({len(res.certificates)}, every one ACCEPTED by the checker):")
     lines += [f"    {c}" for c in res.certificates]
-    lines.append(f"  plots: {', '.join(res.plots)}")
-    if res.regularity is None:
+    lines.append(f"  plots: {', '.join(res.plots) or 'none'}")
+    not_c0 = not_c0_text(res.decisions[0].analysis) if res.decisions else None
+    if not_c0:
+        lines.append(f"  Hölder regularity: none ({not_c0})")
+    elif res.regularity is None:
         lines.append(f"  Hölder regularity: no certified band ({res.regularity_note or 'not run'}); numerical bracket only")
     else:
         r = res.regularity

@@ -52,6 +52,7 @@ from prover.render.identity import scheme_identity
 from prover.render.numbers import algebraic
 from prover.render.properties import render_properties
 from prover.render.scheme_report import LimitCurve, ReportData, render_scheme_report
+from prover.render.text import not_c0_text
 from prover.render.report_figures import limit_figure, regularity_figure, smoothness_figure
 from prover.workflows.bracket import BracketOptions, run_bracket
 from prover.workflows.check import ACCEPTED, check_files
@@ -226,6 +227,12 @@ def _curves(spec: SchemeSpec, values: list[Fraction], proved: dict) -> list[Limi
     return out
 
 
+def _not_c0(decisions) -> str | None:
+    """Why the scheme is not C^0 on the whole window (its C^0 answer refutes everything), else None:
+    then there is no Hölder exponent, and the regularity stage and its plot are skipped."""
+    return not_c0_text(decisions[0].analysis) if decisions else None
+
+
 def run_report(options: ReportOptions, *, log=None, tick=None) -> ReportResult:
     """Decide, certify, check, draw and render; move everything into ``options.out``.
 
@@ -265,15 +272,19 @@ def run_report(options: ReportOptions, *, log=None, tick=None) -> ReportResult:
 
         t0 = time.monotonic()
         regularity = regularity_index = regularity_note = None
-        try:  # the certified Hölder band
-            regularity = run_regularity(RegularityOptions(options.scheme, sets=options.sets,
-                                                          param_range=options.param_range,
-                                                          points=REGULARITY_PIECES, out=final))
-        except (Undecided, InputError) as e:  # nothing certified (e.g. no polytope): the report says why
-            regularity_note = " ".join(str(e).split())
+        not_c0 = _not_c0(decisions)
+        if not_c0:  # no Hölder exponent to bracket: the report says why, and draws no empty plot
+            regularity_note = not_c0
         else:
-            regularity_index = len(certificate_paths)
-            certificate_paths.append(regularity.path)
+            try:  # the certified Hölder band
+                regularity = run_regularity(RegularityOptions(options.scheme, sets=options.sets,
+                                                              param_range=options.param_range,
+                                                              points=REGULARITY_PIECES, out=final))
+            except (Undecided, InputError) as e:  # nothing certified (e.g. no polytope): the report says why
+                regularity_note = " ".join(str(e).split())
+            else:
+                regularity_index = len(certificate_paths)
+                certificate_paths.append(regularity.path)
         seconds["regularity"] = time.monotonic() - t0
 
         t0 = time.monotonic()
@@ -306,7 +317,7 @@ def run_report(options: ReportOptions, *, log=None, tick=None) -> ReportResult:
                           regularity=regularity, regularity_index=regularity_index, regularity_note=regularity_note,
                           notes=notes, stem=stem, levels=default_levels(spec.scheme.arity))
         plots = [smoothness_figure(os.path.join(final, f"{stem}-smoothness.png"), data),
-                 regularity_figure(os.path.join(final, f"{stem}-regularity.png"), data)]
+                 None if not_c0 else regularity_figure(os.path.join(final, f"{stem}-regularity.png"), data)]
         if curves:
             plots.append(limit_figure(os.path.join(final, f"{stem}-limit.png"), data))
         data.plots = plots
@@ -328,5 +339,5 @@ def run_report(options: ReportOptions, *, log=None, tick=None) -> ReportResult:
         res.path = os.path.join(out, os.path.basename(res.path))
     return ReportResult(spec, os.path.join(out, stem + ".md"),
                         [os.path.join(out, os.path.basename(p)) for p in certificate_paths],
-                        [os.path.join(out, p) for p in plots], decisions, regularity=regularity, notes=notes,
+                        [os.path.join(out, p) for p in plots if p], decisions, regularity=regularity, notes=notes,
                         regularity_note=regularity_note, seconds=seconds)

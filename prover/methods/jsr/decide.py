@@ -47,6 +47,7 @@ from flint import fmpq, fmpq_poly
 from prover.exact.algebraic import RealAlgebraic, rational_between
 from prover.exact.lineset import LineSet, Piece
 from prover.exact.region import Interval
+from prover.algebra.derive import derived_symbol
 from prover.algebra.scheme import Laurent
 from prover.methods.dgl.spectral import all_roots_in_unit_disk
 
@@ -305,6 +306,8 @@ def polytope_evidence(problem, facts) -> list[PolytopeEvidence]:
     where ``ΔDˡS`` exists identically (DGL88 (2.21), (4.22))."""
     if problem.gap is None or facts.conditions.status != "identically":
         return []
+    if len(derived_symbol(problem.scheme.symbol, problem.smoothness, 1, problem.scheme.arity).coeffs) < 2:
+        return []  # ΔDˡS has a one-coefficient symbol: 0 x 0 matrices, no polytope to build (chaikin at l = 2)
     universe = problem.universe().minus(facts.failing).minus(facts.proved)
     known = [Interval(p.lower, p.upper) for p in facts.proved.pieces() if not (p.lower_closed and p.upper_closed)]
     proved, attempts = prove_gaps(problem.scheme.symbol, problem.smoothness, universe, problem.lower, problem.upper,
