@@ -5,11 +5,13 @@ theorems used."""
 
 from __future__ import annotations
 
+from decimal import Decimal
+
 from prover.errors import CheckFailure
 from prover.methods import registry
 from prover.render.doc import Doc, power
 from prover.render.expr import rational_latex
-from prover.render.numbers import _dec, merge_pieces
+from prover.render.numbers import decimal_of, merge_pieces
 from prover.render.scheme_view import condition_status
 
 __all__ = ["conclusion_view", "necessary_view", "theorems_view", "condition_entry"]
@@ -47,6 +49,10 @@ def _sources(doc: Doc) -> list[str | None]:
             parts.append(("an invariant polytope on " if len(p) == 1 else "invariant polytopes on ") + ", ".join(p))
         out.append("by " + " and by ".join(parts) if parts else None)
     return out
+
+
+def _dec(e: dict) -> Decimal:
+    return Decimal(decimal_of(e))
 
 
 def _overlaps(lo, hi, cell_lo, cell_hi) -> bool:
