@@ -269,7 +269,8 @@ def build_parser() -> argparse.ArgumentParser:
     reg.add_argument("--points", type=_positive_int("--points"), default=9, metavar="N",
                      help="pieces of the band (default 9)")
     reg.add_argument("--plot", metavar="PNG", help="draw the band next to the float bracket")
-    reg.add_argument("--out", default="certificates", metavar="DIR", help="directory for the certificate")
+    reg.add_argument("--out", default="certificates", metavar="DIR",
+                     help="directory for the .json, .md and .tex certificate (default: certificates)")
     reg.add_argument("--json", action="store_true", help="print one JSON object")
 
     rpt = sub.add_parser("report", help="a paper-ready report on a scheme: C^k ranges, regularity, reproduction, "
