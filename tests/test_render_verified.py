@@ -153,7 +153,7 @@ def test_a_file_scheme_shows_its_digest_never_a_catalog_entry():
     assert md.startswith("# File scheme sha256:0123456789ab…: $C^{0}$")
     assert "catalog" not in md and "mine.toml" not in md
     tex = render.document.latex_document(cert)
-    assert "\\texttt{sha256:0123456789abcdef\\allowbreak{}0123456789abcdef" in tex
+    assert "\\texttt{sha256:\\allowbreak{}01234567\\allowbreak{}89abcdef\\allowbreak{}01234567" in tex
 
 
 def test_decimals_are_derived_not_copied():

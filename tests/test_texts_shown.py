@@ -21,6 +21,7 @@ from prover.render.report import _result_text
 from prover.render.style import MARKDOWN
 from prover.render.text import short_rationals
 from tests.cli_helpers import run_cli
+from tests.test_render import compile_tex
 
 ROOT = Path(__file__).resolve().parent.parent
 BEYOND = ROOT / "certificates" / "beyond"
@@ -63,6 +64,8 @@ def test_a_file_scheme_claiming_a_catalog_identity_is_titled_by_its_digest(tmp_p
     assert "Proved: Deslauriers" not in md and "(ΔD" not in md
     assert tex.startswith("\\documentclass") and "\\title{File scheme sha256:" + digest[:12] in tex
     assert "Proved: Deslauriers" not in tex and "Proved: file scheme sha256:" in tex
+    pdf = compile_tex(tex, tmp_path / "tex")
+    assert "Overfull" not in (pdf.parent / "doc.log").read_text(errors="replace")
 
 
 def test_a_file_scheme_report_and_properties_are_titled_by_the_digest():
@@ -118,11 +121,14 @@ def test_regularity_decimals_are_not_copied_from_the_file():
 
 # -- 4. the texts of decide and regularity certificates -----------------------------------------------
 
-def test_decide_certificate_credits_polytopes_and_names_the_refuting_product():
+def test_decide_certificate_credits_polytopes_and_names_the_refuting_product(tmp_path):
     # P1 (Hechler-Mößner-Reif 2009): 4-point C^1, proved up to 2139/11146 by invariant polytopes,
     # refuted from ω* (32ω³ + 4ω − 1 = 0) by the product T_0 T_1 (README, "beyond")
     cert = json.loads((BEYOND / "P1" / "four-point-C1-decide.json").read_text(encoding="utf-8"))
-    md = render_documents(cert, ("md",))["md"]
+    docs = render_documents(cert)
+    md = docs["md"]
+    pdf = compile_tex(docs["tex"], tmp_path / "tex")  # the methods line is a paragraph, not an \\author
+    assert "Overfull" not in (pdf.parent / "doc.log").read_text(errors="replace")
     head = md.split("## Conclusion")[0]
     assert "two-sided answer" in head and "invariant polytopes (Guglielmi and Protasov 2013)" in head
     assert "products of the matrices (Rota and Strang 1960)" in head
@@ -151,6 +157,7 @@ def test_regularity_certificate_has_markdown_and_latex(tmp_path):
     assert code == 0, err
     tex = (tmp_path / "dd-6-regularity-C2.tex").read_text(encoding="utf-8")
     assert tex.isascii() and tex.startswith("\\documentclass") and tex.rstrip().endswith("\\end{document}")
+    compile_tex(tex, tmp_path / "tex")
     assert run_cli(["render", src])[0] == 0
     md = (tmp_path / "dd-6-regularity-C2.md").read_text(encoding="utf-8")
     assert "`prover check dd-6-regularity-C2.json`" in md and "<this file>" not in md
@@ -211,6 +218,8 @@ def test_report_on_a_scheme_that_is_not_c0(tmp_path):
     assert "(-\\infty, \\infty)" not in md and "refuted: the scheme" in md
     tex = (out / "wild-report.tex").read_text(encoding="utf-8")
     assert "No H\\\"older exponent" in tex and "regularity.png" not in tex
+    pdf = compile_tex(tex, out, "wild-report")  # beside its plots
+    assert "Overfull" not in (out / "wild-report.log").read_text(errors="replace")
 
 
 def test_report_on_a_parameter_free_scheme(tmp_path):

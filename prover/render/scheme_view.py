@@ -72,11 +72,12 @@ def file_scheme_line(doc: Doc) -> str | None:
 
 
 def _digest(st, digest: str) -> str:
-    """``sha256:<64 hex>`` as code; in LaTeX with break points every 16 digits."""
+    """``sha256:<64 hex>`` as code; in LaTeX with break points every 8 digits."""
     if st.kind == "md":
         return st.code(digest)
     head, hexdigits = digest.split(":", 1)
-    return "\\texttt{" + head + ":" + "\\allowbreak{}".join(hexdigits[i:i + 16] for i in range(0, 64, 16)) + "}"
+    chunks = "\\allowbreak{}".join(hexdigits[i:i + 8] for i in range(0, 64, 8))
+    return "\\texttt{" + head + ":\\allowbreak{}" + chunks + "}"
 
 
 def scheme_view(doc: Doc) -> dict:
