@@ -231,3 +231,11 @@ def test_report_on_a_parameter_free_scheme(tmp_path):
     md = (out / "chaikin-report.md").read_text(encoding="utf-8")
     assert "\\infty \\lt x" not in md and "x \\in" not in md and "proved: the scheme" in md
     assert "is at least $2.000000$" in md
+
+
+def test_numerical_bracket_rows_where_c0_is_refuted():
+    # P0 (DGL88 (5.16)): the 4-point scheme is C^0 exactly for |w| < 1/2, refuted (closed) from ±1/2
+    from prover.render.scheme_report import _refuted_at
+    cert = json.loads((BEYOND / "P0" / "four-point-C0-decide.json").read_text(encoding="utf-8"))
+    assert [_refuted_at(cert, x) for x in (-1, -0.5, -0.25, 0, 0.4999, 0.5, 1)] == \
+        [True, True, False, False, False, True, True]

@@ -92,6 +92,10 @@ def regularity_figure(path: str, data) -> str:
     fig, ax = new_figure(figsize=(7.5, 3.8))
     if data.param is not None:
         g = b.grid
+        # no Hölder exponent where C^0 is refuted (a checked certificate): the bracket is not drawn there
+        off = np.array([data.c0_refuted_at(float(x)) for x in g], dtype=bool)
+        lo_h = np.where(off, np.nan, np.asarray(lo_h, dtype=float))
+        hi_h = np.where(off, np.nan, np.asarray(hi_h, dtype=float))
         lo_c, hi_c = np.clip(lo_h, -1, K + 2), np.clip(hi_h, -1, K + 2)
         ax.fill_between(g, lo_c, hi_c, color="tab:blue", alpha=0.3, lw=0,
                         label="numerical bracket (not a proof)")

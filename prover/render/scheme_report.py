@@ -108,6 +108,11 @@ class ReportData:
             out.append(piece)
         return out
 
+    def c0_refuted_at(self, x: float) -> bool:
+        """Whether the checked C^0 certificate refutes C^0 at the float ``x`` (presentation)."""
+        dgl = self.dgl()
+        return bool(dgl) and dgl[0]["claim"]["smoothness"] == 0 and _refuted_at(dgl[0], x)
+
     def value_label(self, v) -> str:
         return self.spec_name if v is None else f"{self.param} = {v}"
 
@@ -269,11 +274,12 @@ def refuted_everywhere(doc: Doc, c: dict, st) -> str | None:
 def _refuted_at(cert: dict, x: float) -> bool:
     """Whether the float ``x`` lies in a refuted piece of a checked certificate (presentation: a
     numerical table's row, compared by the 17-digit decimals of the exact ends)."""
-    for p in cert["claim"].get("refuted") or []:
+    ends = [float(Fraction(e)) for e in cert["claim"].get("param_range") or []]  # the open window's ends:
+    for p in cert["claim"].get("refuted") or []:                              # a grid point there joins its piece
         lo = None if p.get("lower") is None else float(decimal_of(p["lower"]))
         hi = None if p.get("upper") is None else float(decimal_of(p["upper"]))
-        if (lo is None or lo < x or (p.get("lower_closed") and lo == x)) and \
-                (hi is None or x < hi or (p.get("upper_closed") and hi == x)):
+        if (lo is None or lo < x or (lo == x and (p.get("lower_closed") or lo in ends))) and \
+                (hi is None or x < hi or (hi == x and (p.get("upper_closed") or hi in ends))):
             return True
     return False
 
@@ -309,6 +315,12 @@ def report_context(data: ReportData, st) -> dict:
         })
     scheme = scheme_view(first)
     s = dgl[0]["scheme"]
+
+    def unlabelled(note: str) -> str:
+        """A workflow's note names the scheme as the user did; a file scheme's label is not its name."""
+        label = first.identity.label
+        return note.replace(label, first.identity.name) if first.identity.kind == "file" and label else note
+
     pv = properties_view(props, st, nums)
     not_c0 = rows[0]["not"] if rows and rows[0]["k"] == 0 else None
     refuted_k = {r["k"]: r["not"] for r in rows}
@@ -347,7 +359,7 @@ def report_context(data: ReportData, st) -> dict:
                          if data.regularity_index is not None else None),
         "band_smoothness": (st.m("\\Delta D^{%d} S" % data.regularity_certificate()["claim"]["smoothness"])
                             if data.regularity_index is not None else None),
-        "regularity_note": st.text(data.regularity_note) if data.regularity_note else None,
+        "regularity_note": st.text(unlabelled(data.regularity_note)) if data.regularity_note else None,
         "curves": [st.m(f"{first.var} = {rational_latex(c.value)}") if c.value is not None else st.text(data.spec_name)
                    for c in data.curves],
         "curves_c1": [st.m(f"{first.var} = {rational_latex(c.value)}") if c.value is not None
@@ -355,7 +367,7 @@ def report_context(data: ReportData, st) -> dict:
         "plots": {"smoothness": data.plots[0] if data.plots else None,
                   "regularity": data.plots[1] if len(data.plots) > 1 else None,
                   "limit": data.plots[2] if len(data.plots) > 2 else None},
-        "notes": [st.text(n) for n in data.notes],
+        "notes": [st.text(unlabelled(n)) for n in data.notes],
         "numbers": nums.definitions(),
         "table": table,
         "references": [st.text(r) for r in REFERENCES],
