@@ -57,13 +57,16 @@ def test_readme_bibtex():
     assert "### The papers whose theorems it implements" in section  # the papers stay beside it
 
 
-def test_how_to_check_names_package_and_version():
+def test_how_to_check_names_the_package_not_an_unverified_version():
+    # the certificate's generator field is not verified, so no document shows its version
+    # (docs/certificate-format.md, "Provenance"); the package is named without one
     spec = load_scheme("four-point")
     cert = build_certificate(spec, analyse_smoothness(spec.scheme, 0, 2))
     docs = render_documents(cert)
-    assert (f"`prover check four-point-C0-L2.json` (the command of the Python package subdivision-prover "
-            f"{VERSION}, `pip install subdivision-prover=={VERSION}`)") in docs["md"]
-    assert f"subdivision-prover {VERSION}" in docs["tex"]
+    assert ("`prover check four-point-C0-L2.json` (the command of the Python package subdivision-prover, "
+            "`pip install subdivision-prover`)") in docs["md"]
+    assert "subdivision-prover" in docs["tex"]
+    assert VERSION not in docs["md"] and VERSION not in docs["tex"]
     commit = git_commit()
     if commit is not None:
         assert commit not in docs["md"] + docs["tex"]
@@ -73,4 +76,5 @@ def test_fourier_markdown_names_package(tmp_path):
     run = run_fourier(FourierOptions("bspline-3", steps=2, cells=256, out=str(tmp_path)))
     cert = json.loads(Path(run.path).read_text())
     md = render_fourier_markdown(cert)
-    assert f"(the command of the Python package subdivision-prover {VERSION}" in md
+    assert "(the command of the Python package subdivision-prover, `pip install subdivision-prover`)" in md
+    assert VERSION not in md
