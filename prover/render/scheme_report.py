@@ -25,6 +25,7 @@ from prover.render.expr import rational_latex
 from prover.render.jinja import ENV, tidy
 from prover.render.numbers import Numbers, bound_decimal, decimal_of
 from prover.render.properties import properties_view
+from prover.render.regularity import log_closed_form
 from prover.render.provenance import checked_with
 from prover.render.scheme_view import condition_status, scheme_view
 from prover.render.style import LATEX, MARKDOWN
@@ -233,9 +234,18 @@ def _bracket_rows(st, data, rows: int = 9) -> list[dict]:
 
 def _band_rows(st, data, var) -> list[dict]:
     out = []
-    for p in data.band_pieces():
+    cert = data.regularity_certificate()
+    for k, p in enumerate(data.band_pieces()):
         if p["lower_end"] is None:
             where, at = st.text(data.spec_name), ""
+            # without a parameter: the upper end in closed form too (log_2(64/9) for the DD 6-point scheme)
+            mu = next((e.get("mu") for e in cert.get("evidence") or []
+                       if e.get("kind") == "holder-product" and e.get("piece") == k), None)
+            if mu and p["upper"] is not None:
+                form = log_closed_form(cert["claim"]["smoothness"], Fraction(mu), cert["scheme"].get("arity", 2))[0]
+                out.append({"where": where, "lower": st.m(p["lower_text"]), "has_upper": True, "at": at,
+                            "upper": st.m(f"{form} \\le {p['upper_text']}")})
+                continue
         else:
             where = st.m(f"{rational_latex(p['lower_end'])} \\le {var} \\le {rational_latex(p['upper_end'])}")
             at = st.m(f"{var} = {rational_latex(p['value'])}")
