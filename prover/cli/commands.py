@@ -210,6 +210,7 @@ def cmd_refine(args, interactive: bool) -> CommandRun:
 
 
 def cmd_check(args, interactive: bool) -> CommandRun:
+    from prover.render.text import short_rationals
     from prover.workflows import check
     from prover.workflows.reproduce import CommandRun
 
@@ -218,7 +219,7 @@ def cmd_check(args, interactive: bool) -> CommandRun:
     for v in verdicts:
         if v.verdict == check.ACCEPTED:
             if not args.quiet:
-                lines += [f"  {line}" for line in v.lines]
+                lines += [f"  {short_rationals(line)}" for line in v.lines]  # exact values: the JSON
             lines.append(f"{v.path}: ACCEPTED")
         elif v.verdict == check.REJECTED:
             lines.append(f"{v.path}: REJECTED: {v.message}")

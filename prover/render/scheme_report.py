@@ -23,9 +23,10 @@ from prover.render.conclusion import conclusion_view
 from prover.render.doc import Doc
 from prover.render.expr import rational_latex
 from prover.render.jinja import ENV, tidy
-from prover.render.numbers import Numbers
+from prover.render.numbers import Numbers, bound_decimal, decimal_of
 from prover.render.properties import properties_view
-from prover.render.provenance import PACKAGE, checked_with, package_version
+from prover.render.regularity import log_closed_form
+from prover.render.provenance import checked_with
 from prover.render.scheme_view import condition_status, scheme_view
 from prover.render.style import LATEX, MARKDOWN
 
@@ -58,7 +59,7 @@ class LimitCurve:
 class ReportData:
     """What the workflow hands the renderer: the checked certificates and the numerical pictures."""
 
-    spec_name: str
+    spec_name: str                       # the verified name: catalog name or "file scheme sha256:…" (render.identity)
     options: object                      # the workflow's ReportOptions (param_range, gap, ...)
     certificates: list[dict]             # every certificate of the report, each accepted by the checker
     files: list[str]                     # their file names, in the same order
@@ -102,9 +103,16 @@ class ReportData:
         for p in cert["claim"]["pieces"]:
             piece = {k: None if p.get(k) is None else Fraction(p[k])
                      for k in ("lower_end", "upper_end", "value", "lower", "upper")}
-            piece.update(lower_text=p["lower"], upper_text=p.get("upper"))  # the certified decimals as written
+            # the certified decimals re-derived for display (never the file's spelling, e.g. "158356e-5")
+            piece.update(lower_text=bound_decimal(p["lower"], "down", places=6),
+                         upper_text=None if p.get("upper") is None else bound_decimal(p["upper"], "up", places=6))
             out.append(piece)
         return out
+
+    def c0_refuted_at(self, x: float) -> bool:
+        """Whether the checked C^0 certificate refutes C^0 at the float ``x`` (presentation)."""
+        dgl = self.dgl()
+        return bool(dgl) and dgl[0]["claim"]["smoothness"] == 0 and _refuted_at(dgl[0], x)
 
     def value_label(self, v) -> str:
         return self.spec_name if v is None else f"{self.param} = {v}"
@@ -140,6 +148,12 @@ def _symbol(doc: Doc, rules: list[list]) -> str:
     return "\\begin{multline*}\n  " + body + "\n\\end{multline*}"
 
 
+def _theorem(st, text: str) -> str:
+    """The checker's theorem statement, verbatim: code in Markdown (no ``\\_``, ``&lt;`` escapes),
+    text in LaTeX."""
+    return st.code(text) if st.kind == "md" else st.text(text)
+
+
 def _code(st, text: str) -> str:
     """Code that may break after ``/ - , =`` in LaTeX (long file names and command lines)."""
     out = st.code(text)
@@ -150,6 +164,8 @@ def _code(st, text: str) -> str:
 
 def _intervals(doc: Doc, region: list[dict]) -> list[dict]:
     """Proved intervals in closed form, with decimals only when an end is irrational."""
+    if doc.param is None:  # the claim holds for the scheme (no interval "-inf < x < inf")
+        return [{"math": doc.st.text("the scheme"), "decimals": None} for _ in region[:1]]
     out = []
     for iv in region:
         piece = {"lower": iv.get("lower"), "upper": iv.get("upper"), "lower_closed": False, "upper_closed": False}
@@ -206,25 +222,76 @@ def _bracket_rows(st, data, rows: int = 9) -> list[dict]:
     lo, hi = b.holder
     idx = np.unique(np.linspace(0, len(b.grid) - 1, min(rows, len(b.grid))).round().astype(int))
     out = []
+    c0 = data.dgl()[0] if data.dgl() and data.dgl()[0]["claim"]["smoothness"] == 0 else None
     for i in idx:
         v = "" if data.param is None else f"{b.grid[i]:.6g}"
-        out.append({"value": st.m(v) if v else st.text(data.spec_name),
-                    "low": f"{lo[i]:.3f}", "high": f"{hi[i]:.3f}"})
+        row = {"value": st.m(v) if v else st.text(data.spec_name), "low": f"{lo[i]:.3f}", "high": f"{hi[i]:.3f}"}
+        if c0 is not None and data.param is not None and _refuted_at(c0, float(b.grid[i])):
+            row["low"] = row["high"] = "none: not " + st.m("C^{0}") + " (refuted)"  # no exponent below 0
+        out.append(row)
     return out
 
 
 def _band_rows(st, data, var) -> list[dict]:
     out = []
-    for p in data.band_pieces():
+    cert = data.regularity_certificate()
+    for k, p in enumerate(data.band_pieces()):
         if p["lower_end"] is None:
             where, at = st.text(data.spec_name), ""
+            # without a parameter: the upper end in closed form too (log_2(64/9) for the DD 6-point scheme)
+            mu = next((e.get("mu") for e in cert.get("evidence") or []
+                       if e.get("kind") == "holder-product" and e.get("piece") == k), None)
+            if mu and p["upper"] is not None:
+                form = log_closed_form(cert["claim"]["smoothness"], Fraction(mu), cert["scheme"].get("arity", 2))[0]
+                out.append({"where": where, "lower": st.m(p["lower_text"]), "has_upper": True, "at": at,
+                            "upper": st.m(f"{form} \\le {p['upper_text']}")})
+                continue
         else:
             where = st.m(f"{rational_latex(p['lower_end'])} \\le {var} \\le {rational_latex(p['upper_end'])}")
             at = st.m(f"{var} = {rational_latex(p['value'])}")
-        out.append({"where": where, "lower": st.m(p["lower_text"]),
+        out.append({"where": where, "lower": st.m(p["lower_text"]), "has_upper": p["upper"] is not None,
                     "upper": st.m(p["upper_text"]) if p["upper"] is not None else st.text("none"),
                     "at": at})
     return out
+
+
+# what a refuting condition proves about the matrices of ΔD^k S (the Hölder exponent needs JSR < 1)
+_JSR_WORDS = {
+    "consistency": "the difference scheme does not exist",
+    "sum-rules": "the difference scheme does not exist",
+    "spectral": "a control-point matrix of the difference scheme has spectral radius at least 1, so the joint "
+                "spectral radius of its matrices is proved to be at least 1",
+    "spectral-product": "a product P of the matrices of the difference scheme has spectral radius at least 1, so "
+                        "their joint spectral radius is proved to be at least 1",
+}
+
+
+def refuted_everywhere(doc: Doc, c: dict, st) -> str | None:
+    """When the checked ``C^k`` certificate refutes ``C^k`` on the whole range (or for the scheme,
+    without a parameter): the words saying why, from the failing conditions (registry) — else None."""
+    if not c["refuted_all"] or c["holds"] or c["points"]:
+        return None
+    seen, parts = [], []
+    for r in c["refuted"]:
+        if r["condition"] in seen:
+            continue
+        seen.append(r["condition"])
+        parts.append(r["label"] + " (" + r["theorem"] + ")" + (": " + st.text(_JSR_WORDS[r["condition"]])
+                                                             if r["condition"] in _JSR_WORDS else ""))
+    return "; ".join(parts)
+
+
+def _refuted_at(cert: dict, x: float) -> bool:
+    """Whether the float ``x`` lies in a refuted piece of a checked certificate (presentation: a
+    numerical table's row, compared by the 17-digit decimals of the exact ends)."""
+    ends = [float(Fraction(e)) for e in cert["claim"].get("param_range") or []]  # the open window's ends:
+    for p in cert["claim"].get("refuted") or []:                              # a grid point there joins its piece
+        lo = None if p.get("lower") is None else float(decimal_of(p["lower"]))
+        hi = None if p.get("upper") is None else float(decimal_of(p["upper"]))
+        if (lo is None or lo < x or (lo == x and (p.get("lower_closed") or lo in ends))) and \
+                (hi is None or x < hi or (hi == x and (p.get("upper_closed") or hi in ends))):
+            return True
+    return False
 
 
 def report_context(data: ReportData, st) -> dict:
@@ -244,6 +311,7 @@ def report_context(data: ReportData, st) -> dict:
         c = conclusion_view(doc)
         cl = cert["claim"]
         rows.append({
+            "not": refuted_everywhere(doc, c, st),
             "k": cl["smoothness"], "C": st.m(f"C^{{{cl['smoothness']}}}"),
             "proved": summary(_pieces(cl)),
             "proved_items": _intervals(doc, cl.get("region") or []), "points": c["points"],
@@ -257,9 +325,18 @@ def report_context(data: ReportData, st) -> dict:
         })
     scheme = scheme_view(first)
     s = dgl[0]["scheme"]
+
+    def unlabelled(note: str) -> str:
+        """A workflow's note names the scheme as the user did; a file scheme's label is not its name."""
+        label = first.identity.label
+        return note.replace(label, first.identity.name) if first.identity.kind == "file" and label else note
+
     pv = properties_view(props, st, nums)
+    not_c0 = rows[0]["not"] if rows and rows[0]["k"] == 0 else None
+    refuted_k = {r["k"]: r["not"] for r in rows}
+    for stencil in pv["stencils"]:  # no stencil "where the scheme is C^K" when C^K is refuted everywhere
+        stencil["refuted"] = refuted_k.get(stencil.get("K"))
     consistency = condition_status(first, dgl[0]["conditions"]["consistency"])["text"]
-    version = package_version(dgl[0])
     table = [{"file": _code(st, name), "link": name[:-5] + ".md", "what": _what(st, cert, i == data.regularity_index),
               "steps": steps} for i, (name, cert, steps) in enumerate(zip(data.files, certs, data.verdicts))]
     b = data.bracket
@@ -267,9 +344,9 @@ def report_context(data: ReportData, st) -> dict:
                                                      else f"\\Delta D^{{{b.smoothness}}} S")
     return {
         "name": st.text(data.spec_name),
+        "heading": st.text(first.identity.heading),
         "command": _code(st, _command(data)),
         "check": checked_with(dgl[0], st, "*.json"),
-        "generator": st.text(f"{PACKAGE} {version}") if version else None,
         "scheme": scheme,
         "var": st.m(first.var) if first.var else None,
         "range": (st.m(f"{rational_latex(data.options.param_range[0])} < {first.var} < "
@@ -282,16 +359,17 @@ def report_context(data: ReportData, st) -> dict:
         "props": pv,
         "gap": st.m(rational_latex(data.options.gap)),
         "max_length": data.options.max_length,
-        "bracket": {"K": b.smoothness, "derived": st.m(derived), "rows": _bracket_rows(st, data),
+        "not_c0": not_c0,
+        "bracket": None if not_c0 else {"K": b.smoothness, "derived": st.m(derived), "rows": _bracket_rows(st, data),
                     "steps": b.max_steps, "length": b.length,
                     "formula": st.m(f"{b.smoothness} - \\log_{{{first.arity}}} \\rho({derived})")},
         "band": _band_rows(st, data, first.var or "x"),
         "band_file": (_code(st, data.files[data.regularity_index]) if data.regularity_index is not None else None),
-        "band_theorem": (st.text(data.regularity_certificate()["claim"]["theorem"])
+        "band_theorem": (_theorem(st, data.regularity_certificate()["claim"]["theorem"])
                          if data.regularity_index is not None else None),
         "band_smoothness": (st.m("\\Delta D^{%d} S" % data.regularity_certificate()["claim"]["smoothness"])
                             if data.regularity_index is not None else None),
-        "regularity_note": st.text(data.regularity_note) if data.regularity_note else None,
+        "regularity_note": st.text(unlabelled(data.regularity_note)) if data.regularity_note else None,
         "curves": [st.m(f"{first.var} = {rational_latex(c.value)}") if c.value is not None else st.text(data.spec_name)
                    for c in data.curves],
         "curves_c1": [st.m(f"{first.var} = {rational_latex(c.value)}") if c.value is not None
@@ -299,7 +377,7 @@ def report_context(data: ReportData, st) -> dict:
         "plots": {"smoothness": data.plots[0] if data.plots else None,
                   "regularity": data.plots[1] if len(data.plots) > 1 else None,
                   "limit": data.plots[2] if len(data.plots) > 2 else None},
-        "notes": [st.text(n) for n in data.notes],
+        "notes": [st.text(unlabelled(n)) for n in data.notes],
         "numbers": nums.definitions(),
         "table": table,
         "references": [st.text(r) for r in REFERENCES],

@@ -13,20 +13,26 @@ from fractions import Fraction
 
 import json
 import math
+import re
+from decimal import Decimal, localcontext
 
 import numpy as np
 
-from prover.algebra.scheme import Scheme
+from flint import fmpq_poly
+
+from prover.algebra.scheme import Scheme, poly_str
 from prover.certificates.common import rules_json
 from prover.certificates.dgl import endpoint_json, piece_json, refuted_json, region_json
 from prover.exact.algebraic import algebraic_text
 from prover.exact.lineset import LineSet, Piece
 from prover.methods import registry
 from prover.methods.explore.numeric import NOTE, product_length
+from prover.render.numbers import bound_decimal
 from prover.render.provenance import provenance_line
+from prover.render.regularity import log_closed_form
 from prover.render.show import rules_text, symbol_text
 
-__all__ = ["interval_text", "region_text", "piece_text", "pieces_text", "proved_text", "refuted_pieces",
+__all__ = ["short_rationals", "not_c0_text", "interval_text", "region_text", "piece_text", "pieces_text", "proved_text", "refuted_pieces",
            "certify_text", "certify_json", "rows_markdown", "rows_json", "numeric_markdown", "numeric_json",
            "grid_values", "integrate_text", "integrate_json", "integrate_toml", "refine_text", "refine_json",
            "json_text", "report_text"]
@@ -86,6 +92,26 @@ def refuted_pieces(analysis) -> list[Piece]:
     return merged.pieces()
 
 
+# -- check -------------------------------------------------------------------
+
+_LONG_RATIONAL = re.compile(r"(?<![\w/.])(-?\d+)/(\d+)(?![\w/.])")
+LONG_DIGITS = 24  # a rational with more digits (numerator and denominator) is shown by a decimal
+
+
+def short_rationals(line: str) -> str:
+    """A checker line for the terminal: every rational of more than LONG_DIGITS digits written as
+    ``≈`` and 10 significant digits (``8314779838…/4863574…`` -> ``≈0.1709602754``); the exact
+    values stay in the certificate's JSON, and short rationals (``2139/11146``) stay exact."""
+    def short(m: re.Match) -> str:
+        p, q = m.group(1), m.group(2)
+        if len(p.lstrip("-")) + len(q) <= LONG_DIGITS or int(q) == 0:
+            return m.group(0)
+        with localcontext() as ctx:
+            ctx.prec = 10
+            return "≈" + format(Decimal(int(p)) / Decimal(int(q)), "g")
+    return _LONG_RATIONAL.sub(short, line)
+
+
 # -- certify -----------------------------------------------------------------
 
 def _steps_text(a) -> str:
@@ -103,6 +129,27 @@ def _proved_lines(a, p) -> list[str]:
     return lines
 
 
+def _consistency_hint(scheme: Scheme, a) -> list[str]:
+    """When consistency is refuted: the rule sums, each of which must be 1 (DGL88 (2.21)); a sum
+    such as 17/16 is most likely a typo in one coefficient."""
+    if not any(r.condition == "consistency" for r in a.refuted):
+        return []
+    sums = [poly_str(sum(rule, fmpq_poly()), scheme.param) for rule in scheme.rules()]
+    return [f"  hint: the rules sum to {' and '.join(sums) if len(sums) == 2 else ', '.join(sums)} "
+            "(each must be 1, DGL88 (2.21)): likely a typo in a coefficient"]
+
+
+def verdict_text(a) -> str:
+    """The answer for a scheme without parameter: ``proved``, ``refuted (consistency fails,
+    DGL88 …)`` or ``undecided``."""
+    if a.region or a.points:
+        return "proved"
+    if a.refuted:
+        r = a.refuted[0]
+        return f"refuted ({r.condition} fails, {registry.entry(r.condition).theorem})"
+    return "undecided"
+
+
 def certify_text(spec, analysis, path: str, stopped: str | None = None) -> str:
     """The ``prover certify`` report: proved, refuted (each piece with its failing condition),
     undecided, the contribution of every (t, L), and the certificate's path.  ``stopped``: why
@@ -115,10 +162,7 @@ def certify_text(spec, analysis, path: str, stopped: str | None = None) -> str:
     if stopped:
         lines.append(f"  stopped early: {stopped}")
     if p is None:
-        verdict = ("proved" if a.region else
-                   f"refuted ({a.refuted[0].condition} fails, {registry.entry(a.refuted[0].condition).theorem})" if a.refuted
-                   else "undecided")
-        lines.append(f"  verdict: {verdict}")
+        lines.append(f"  verdict: {verdict_text(a)}")
     else:
         lines += _proved_lines(a, p)
         merged = refuted_pieces(a)
@@ -126,6 +170,7 @@ def certify_text(spec, analysis, path: str, stopped: str | None = None) -> str:
         for r in a.refuted:
             lines.append(f"    {piece_text(r.piece, p)}: {r.condition} fails ({registry.entry(r.condition).theorem})")
         lines.append(f"  undecided: {pieces_text(a.undecided, p) if a.undecided else 'nowhere'}")
+    lines += _consistency_hint(spec.scheme, a)
     lines.append("  contributions:")
     for c in a.contributions:
         lines.append(f"    t = {c.t}, L = {c.steps}: {region_text(c.region, p)}")
@@ -204,11 +249,15 @@ def decide_text(res) -> str:
         lines.append(f"  within {a.param_range[0]} < {p} < {a.param_range[1]}")
     if res.stopped:
         lines.append(f"  stopped early: {res.stopped}")
-    lines += _proved_lines(a, p)
-    lines.append(f"  refuted: {pieces_text(refuted_pieces(a), p) if a.refuted else 'nowhere'}")
-    for r in a.refuted:
-        lines.append(f"    {piece_text(r.piece, p)}: {r.condition} fails ({registry.entry(r.condition).theorem})")
-    lines.append(f"  undecided: {pieces_text(a.undecided, p) if a.undecided else 'nowhere'}")
+    if p is None:
+        lines.append(f"  verdict: {verdict_text(a)}")
+    else:
+        lines += _proved_lines(a, p)
+        lines.append(f"  refuted: {pieces_text(refuted_pieces(a), p) if a.refuted else 'nowhere'}")
+        for r in a.refuted:
+            lines.append(f"    {piece_text(r.piece, p)}: {r.condition} fails ({registry.entry(r.condition).theorem})")
+        lines.append(f"  undecided: {pieces_text(a.undecided, p) if a.undecided else 'nowhere'}")
+    lines += _consistency_hint(res.spec.scheme, a)
     longest = _longest(a.undecided)
     if longest is not None:
         lines.append(f"    longest undecided piece ≈ {longest:.3g}")
@@ -230,12 +279,29 @@ def regularity_json(res) -> dict:
             "certificate": res.path, "plot": res.plot}
 
 
+def _outward(q, side: str) -> str:
+    """A certified end (a Fraction) with six decimals, rounded outward (``side`` "down"/"up")."""
+    q = Fraction(q)
+    with localcontext() as ctx:
+        ctx.prec = 60
+        return bound_decimal(Decimal(q.numerator) / Decimal(q.denominator), side, places=6)
+
+
+def _upper_form(cert: dict) -> str | None:
+    """The closed form ``l − log_m μ`` of a parameter-free certificate's upper end (``log_2(64/9)``)."""
+    prods = [e for e in cert.get("evidence") or [] if e.get("kind") == "holder-product" and e.get("mu")]
+    if len(prods) != 1 or cert["claim"]["pieces"][0].get("upper") is None:
+        return None
+    return log_closed_form(cert["claim"]["smoothness"], Fraction(prods[0]["mu"]), cert["scheme"].get("arity", 2))[1]
+
+
 def regularity_text(res) -> str:
     j = regularity_json(res)
     lines = [f"{j['scheme']}: Hölder regularity (certified; ΔD^{res.smoothness}S, polytope and product bounds)"]
     if res.band is None:
         up = j["upper"] if j["upper"] is not None else "inf (no upper end: not interpolatory)"
-        lines.append(f"  regularity in [{j['lower']}, {up}]")
+        form = _upper_form(res.cert) if j["upper"] is not None else None
+        lines.append(f"  regularity in [{j['lower']}, {up}]" + (f" (exact upper end {form})" if form else ""))
     else:
         lines.append(f"  band over {len(j['band'])} pieces (lower end on the whole piece, upper end at its value):")
         for p in j["band"]:
@@ -243,11 +309,21 @@ def regularity_text(res) -> str:
                          + (f", <= {p['upper']} at {p['value']}" if p["upper"] else ""))
     if res.plot:
         lines.append(f"  plot: {res.plot}")
-    lines.append(f"  certificate: {res.path} (+ .md)")
+    lines.append(f"  certificate: {res.path} (+ .md, .tex)")
     return "\n".join(lines) + "\n"
 
 
 # -- report ------------------------------------------------------------------
+
+def not_c0_text(a) -> str | None:
+    """For a C^0 analysis that refutes the whole range (or the scheme): ``not C^0: refuted (spectral
+    fails, DGL88 Corollary 3.3, …), so there is no Hölder exponent``; else None."""
+    if a is None or a.smoothness != 0 or a.region or a.points or a.undecided or not a.refuted:
+        return None
+    conditions = list(dict.fromkeys(r.condition for r in a.refuted))
+    return ("not C^0: refuted (" + "; ".join(f"{c} fails, {registry.entry(c).theorem}" for c in conditions)
+            + "), so there is no Hölder exponent")
+
 
 def report_text(res) -> str:
     """The ``prover report`` summary: each C^k answer, the files, the provenance (with the git
@@ -256,6 +332,9 @@ def report_text(res) -> str:
     lines = [f"{res.spec.scheme.name}: report written to {res.report} (+ .tex)"]
     for d in res.decisions:
         a = d.analysis
+        if p is None:
+            lines.append(f"  C^{a.smoothness}: {verdict_text(a)}")
+            continue
         lines.append(f"  C^{a.smoothness}: proved {proved_text(a.region, a.points, p)}; "
                      f"refuted {pieces_text(refuted_pieces(a), p) if a.refuted else 'nowhere'}; "
                      f"undecided {pieces_text(a.undecided, p) if a.undecided else 'nowhere'}")
@@ -263,14 +342,24 @@ def report_text(res) -> str:
         lines.append(f"  stopped early: {n}")
     lines.append(f"  certificates ({len(res.certificates)}, every one ACCEPTED by the checker):")
     lines += [f"    {c}" for c in res.certificates]
-    lines.append(f"  plots: {', '.join(res.plots)}")
-    if res.regularity is None:
+    lines.append(f"  plots: {', '.join(res.plots) or 'none'}")
+    not_c0 = not_c0_text(res.decisions[0].analysis) if res.decisions else None
+    if not_c0:
+        lines.append(f"  Hölder regularity: none ({not_c0})")
+    elif res.regularity is None:
         lines.append(f"  Hölder regularity: no certified band ({res.regularity_note or 'not run'}); numerical bracket only")
     else:
         r = res.regularity
-        upper = "" if r.upper is None else f", at most {float(r.upper):.6f}"
-        lines.append(f"  Hölder regularity (certified, ΔD^{r.smoothness}S): at least {float(r.lower):.6f}{upper}"
-                     + ("" if r.band is None else f" over {len(r.band)} certified pieces"))
+        low = _outward(r.lower, "down")
+        if r.band is None:
+            upper = "" if r.upper is None else f", at most {_outward(r.upper, 'up')}"
+            lines.append(f"  Hölder regularity (certified, ΔD^{r.smoothness}S): at least {low}{upper}")
+        else:  # a lower end holds on its whole piece, an upper end only at its piece's value
+            values = sum(1 for piece in r.band if piece[3] is not None)
+            upper = "" if r.upper is None or not values else \
+                f"; upper ends (at most {_outward(r.upper, 'up')}) hold only at the {values} piece values"
+            lines.append(f"  Hölder regularity (certified, ΔD^{r.smoothness}S): at least {low} on each of the "
+                         f"{len(r.band)} certified pieces{upper}")
     times = ", ".join(f"{k} {v:.1f} s" for k, v in res.seconds.items())
     lines.append(f"  time: {times}")
     lines.append(f"  generated by {provenance_line()}")

@@ -20,7 +20,7 @@ from prover.check import check_certificate
 from prover.errors import InputError
 from prover.render import render_documents
 from prover.render.fourier import render_fourier_markdown
-from prover.render.regularity import regularity_markdown
+from prover.render.regularity import regularity_documents
 from prover.render.properties import render_properties
 
 __all__ = ["RenderOptions", "render_file", "render_certificate", "FORMATS"]
@@ -38,7 +38,7 @@ def _fourier(cert: dict, formats) -> dict[str, str]:
 _RENDERERS = {
     "prover-certificate": (("md", "tex"), render_documents),
     "prover-fourier-certificate": (("md",), _fourier),
-    "prover-regularity-certificate": (("md",), lambda cert, formats: {"md": regularity_markdown(cert)}),
+    "prover-regularity-certificate": (("md", "tex"), regularity_documents),
     "prover-properties-certificate": (("md", "tex"), render_properties),
 }
 
@@ -59,10 +59,12 @@ def _read(path: str) -> dict:
         raise InputError(f"cannot read certificate {path}: {getattr(exc, 'strerror', None) or exc}") from None
 
 
-def render_certificate(cert, formats=FORMATS, explicit: bool = False, name: str = "the certificate") -> dict[str, str]:
+def render_certificate(cert, formats=FORMATS, explicit: bool = False, name: str = "the certificate",
+                       stem: str | None = None) -> dict[str, str]:
     """Check ``cert`` (a dict) and render the requested ``formats`` that its format has:
     ``{format: text}``.  ``explicit``: a requested format it does not have is an error;
-    ``name`` names the certificate in the one-line errors."""
+    ``name`` names the certificate in the one-line errors; ``stem`` the file a regularity
+    document names in its "How to check"."""
     kind = cert.get("format") if isinstance(cert, dict) else None
     if not isinstance(kind, str) or kind not in _RENDERERS:
         known = ", ".join(_RENDERERS)
@@ -74,16 +76,17 @@ def render_certificate(cert, formats=FORMATS, explicit: bool = False, name: str 
     formats = tuple(f for f in formats if f in has)
     if not formats:
         return {}
-    texts = render(cert, formats)
+    # a regularity document names its own file in "How to check"
+    texts = render(cert, formats, stem) if kind == "prover-regularity-certificate" else render(cert, formats)
     return {f: texts[f] for f in formats}
 
 
 def render_file(options: RenderOptions) -> list[str]:
     """Check the certificate, render the requested formats it has, write them; returns the paths."""
     path = options.certificate
-    texts = render_certificate(_read(path), options.formats, options.explicit, path)
-    out = options.out if options.out is not None else (os.path.dirname(path) or ".")
     stem = os.path.basename(path)
     stem = stem[:-5] if stem.endswith(".json") else stem
+    texts = render_certificate(_read(path), options.formats, options.explicit, path, stem)
+    out = options.out if options.out is not None else (os.path.dirname(path) or ".")
     write_certificate_files(out, stem, {f".{f}": texts[f] for f in texts})
     return [os.path.join(out, f"{stem}.{f}") for f in texts]
