@@ -117,8 +117,10 @@ def tex_text(s) -> str:
 
 
 def tex_code(s) -> str:
-    """A file name or source string in typewriter type, with break points after ``/``."""
-    return "\\texttt{" + tex_text(s).replace("/", "/\\allowbreak{}") + "}"
+    """A file name or source string in typewriter type, with break points after ``/``, ``_`` and ``-``
+    (a long path must not run into the margin)."""
+    t = tex_text(s).replace("/", "/\\allowbreak{}").replace("\\_", "\\_\\allowbreak{}")
+    return "\\texttt{" + t.replace("-", "-\\allowbreak{}") + "}"
 
 
 def tex_math(s) -> str:
