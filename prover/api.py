@@ -499,7 +499,8 @@ def _fraction(q) -> Fraction | None:
 
 def _regularity(res, path: str, keep: bool, keep_plot: bool = False) -> Regularity:
     png = _read_bytes(res.plot) if res.plot else None
-    band = None if res.band is None else [tuple(_fraction(q) for q in piece) for piece in res.band]
+    band = None if res.band is None else [(_fraction(p.a), _fraction(p.b), _fraction(p.lower), _fraction(p.upper))
+                                          for p in res.band]
     return Regularity(res.smoothness, _fraction(res.lower), _fraction(res.upper), _certificate(res.cert, path, keep),
                       band, png, res.plot if keep_plot else None)
 

@@ -198,7 +198,7 @@ def test_no_private_name_is_imported_across_modules():
     assert _private_imports() == {}
 
 
-DISPATCH = ("prover", "prover.api", "prover.cli.commands")   # import what a call needs, when it is made
+DISPATCH = ("prover", "prover.api", "prover.cli", "prover.cli.commands")   # import what a call needs, when made
 HEAVY = ("numpy", "scipy", "sympy", "jinja2", "matplotlib")
 
 

@@ -18,7 +18,7 @@ from tests.cli_helpers import run_cli
 def cert_of(name, sets, l):
     spec = load_scheme(name, sets)
     piece = bracket_at(spec.scheme, l)
-    return json.loads(json.dumps(regularity_certificate(spec, l, [piece], interpolatory(spec.scheme))))
+    return json.loads(json.dumps(regularity_certificate(spec, [piece], interpolatory(spec.scheme))))
 
 
 @pytest.fixture(scope="module")
@@ -129,7 +129,7 @@ def test_a_band_over_the_four_point_family():
     # 4-point C^1 range (P1): the band's lower ends are certified for every w in each piece
     spec = load_scheme("four-point")
     pieces = band(spec.scheme, 1, Fraction(1, 20), Fraction(3, 20), pieces=2)
-    c = json.loads(json.dumps(regularity_certificate(spec, 1, pieces, True)))
+    c = json.loads(json.dumps(regularity_certificate(spec, pieces, True, (Fraction(1, 20), Fraction(3, 20)))))
     check_certificate(c)
     assert all(1 < Fraction(p["lower"]) <= Fraction(p["upper"]) <= 2 for p in c["claim"]["pieces"])
 
@@ -246,3 +246,85 @@ def test_brackets_at_every_l_contain_the_value(name, sets, ls, value):
         assert lo <= v + 1e-12 and (hi is None or v <= hi + 1e-12), (l, lo, hi, v)
     assert max(b[1] for b in brackets) <= min(b[2] for b in brackets if b[2] is not None)
 
+
+
+# -- one answer per parameter (issue 17): l per piece, missing pieces said, C^k from the band ----------
+
+def test_band_chooses_the_smoothness_per_piece(tmp_path):
+    # HIDS02: the ternary 4-point family is C^1 for -1/5 < mu < 1/3 and C^2 exactly for 1/15 < mu < 1/9:
+    # the piece [7/100, 1/10] lies inside the C^2 range and is bounded with ΔD^2 S (lower end > 2,
+    # so C^2 on the whole closed piece), the others with ΔD^1 S; one certificate, checked
+    code, out, err = run_cli(["regularity", "ternary-four-point", "--param-range=-1/20,1/10", "--points", "5",
+                              "--json", "--out", str(tmp_path)])
+    assert code == 0, err
+    j = json.loads(out)
+    ls = [p["smoothness"] for p in j["band"]]
+    assert ls == [1, 1, 1, 1, 2] and j["smoothness"] == 1 and j["missing"] == []
+    last = j["band"][-1]
+    assert (last["lower_end"], last["upper_end"]) == ("7/100", "1/10") and Fraction(last["lower"]) > 2
+    assert all(1 < Fraction(p["lower"]) <= 2 for p in j["band"][:-1])
+    assert run_cli(["check", j["certificate"]])[0] == 0
+
+
+@pytest.fixture(scope="module")
+def four_point_band():
+    # P1 (Hechler-Mößner-Reif 2009): the 4-point scheme is C^1 exactly for 0 < w < w* ≈ 0.1927; on
+    # [3/20, 1/5] ∋ w* and [1/5, 1/4] the joint spectral radius of ΔDS reaches 1, so no polytope of ΔDS
+    # (l = 1 asked) closes there
+    spec = load_scheme("four-point")
+    pieces = band(spec.scheme, 1, Fraction(1, 10), Fraction(1, 4), pieces=3)
+    return json.loads(json.dumps(regularity_certificate(spec, pieces, True, (Fraction(1, 10), Fraction(1, 4)))))
+
+
+def test_the_smoothness_falls_back_where_c1_fails():
+    # without l: on [1/5, 1/4] (beyond w*, still C^0: DGL88 (5.16)) the piece is bounded with ΔS, in (0, 1]
+    spec = load_scheme("four-point")
+    (piece,) = band(spec.scheme, None, Fraction(1, 5), Fraction(1, 4), pieces=1)
+    assert piece.smoothness == 0 and 0 < piece.lower <= 1
+
+
+def test_missing_pieces_are_said(four_point_band):
+    from prover.render.regularity import missing_pieces, regularity_markdown
+    check_certificate(four_point_band)
+    assert missing_pieces(four_point_band) == [(Fraction(3, 20), Fraction(1, 4))]
+    md = regularity_markdown(four_point_band)
+    assert "**Not certified**" in md and "\\frac{3}{20} \\le w \\le \\frac{1}{4}" in md
+
+
+def test_a_piece_smoothness_or_window_tampered_is_rejected(four_point_band):
+    c = copy.deepcopy(four_point_band)
+    c["claim"]["pieces"][0]["smoothness"] = 0  # below claim.smoothness
+    rejects(c, "smoothness")
+    c = copy.deepcopy(four_point_band)
+    c["claim"]["pieces"][0]["smoothness"] = 2  # (1+z)^3 does not divide the 4-point symbol identically
+    rejects(c, "does not exist identically")
+    c = copy.deepcopy(four_point_band)
+    c["claim"]["param_range"] = ["1/10", "1/8"]  # the piece [1/10, 3/20] is not inside
+    rejects(c, "param_range")
+
+
+def test_band_proofs_reconcile_and_catch_a_contradiction():
+    # a band piece with l >= k proves C^k on the closed piece (rho_l < 1 there, DGL88 Theorems 3.4, 4.1);
+    # a decision refuting C^k inside such a piece would contradict it
+    from types import SimpleNamespace
+
+    from flint import fmpq
+
+    from prover.errors import ProverError
+    from prover.exact.algebraic import RealAlgebraic
+    from prover.exact.lineset import Piece
+    from prover.exact.region import Interval
+    from prover.workflows.reconcile import band_proofs
+    from prover.workflows.regularity import BandPiece
+
+    q = lambda a, b: RealAlgebraic.from_rational(fmpq(a, b))  # noqa: E731
+    pieces = [BandPiece(Fraction(1, 10), Fraction(1, 5), 1, Fraction(3, 2), None),
+              BandPiece(Fraction(1, 5), Fraction(3, 10), 2, Fraction(21, 10), None)]
+    undecided = SimpleNamespace(smoothness=2, region=[], refuted=[])
+    proofs = band_proofs([undecided], pieces)
+    assert [(p.k, p.a, p.b, p.smoothness) for p in proofs] == [(2, Fraction(1, 5), Fraction(3, 10), 2)]
+    proved = SimpleNamespace(smoothness=1, region=[Interval(q(0, 1), q(1, 4))], refuted=[])
+    assert [(p.a, p.b) for p in band_proofs([proved], pieces)] == [(Fraction(1, 5), Fraction(3, 10))]
+    refuted = SimpleNamespace(smoothness=2, region=[], refuted=[SimpleNamespace(piece=Piece(q(1, 4), None, True, False))])
+    with pytest.raises(ProverError, match="contradict"):
+        band_proofs([refuted], pieces)

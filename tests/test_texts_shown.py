@@ -163,10 +163,11 @@ def test_regularity_certificate_has_markdown_and_latex(tmp_path):
     assert "`prover check dd-6-regularity-C2.json`" in md and "<this file>" not in md
     assert "&lt;" not in md and "\\_" not in md  # the theorem is quoted as code, not escaped prose
     cert = json.loads(src.read_text(encoding="utf-8"))
-    mus = [Fraction(e["mu"]) for e in cert["evidence"] if e["kind"] == "holder-product"]
-    if cert["claim"]["pieces"][0].get("upper") is not None and mus == [Fraction(9, 16)]:
-        # DD 6-point (Daubechies-Lagarias, Rioul 1992): the upper end 2 - log_2(9/16) = log_2(64/9)
-        assert "\\log_{2} \\frac{64}{9}" in md and "\\log_{2} \\frac{64}{9}" in tex
+    ends = [(e["smoothness"], Fraction(e["mu"])) for e in cert["evidence"] if e["kind"] == "holder-product"]
+    # DD 6-point (Daubechies-Lagarias, Rioul 1992): K = 6, rho(T_0) = 9/2 for ΔD^5 S, so the upper end is
+    # 5 - log_2(9/2) = log_2(64/9), shown in closed form
+    assert ends == [(5, Fraction(9, 2))]
+    assert "\\log_{2} \\frac{64}{9}" in md and "\\log_{2} \\frac{64}{9}" in tex
 
 
 def test_log_closed_form():

@@ -31,11 +31,15 @@ def _q(x) -> str | None:
     return None if x is None else str(x)
 
 
-def regularity_certificate(spec, l: int, pieces: list[HolderPiece], interpolatory: bool) -> dict:
+def regularity_certificate(spec, pieces: list[HolderPiece], interpolatory: bool, param_range=None) -> dict:
+    """``claim.smoothness`` is the smallest ``l`` of the pieces (each piece states its own);
+    ``param_range`` the window the pieces were sought in (None at a value): where it has no
+    piece, nothing is certified."""
     evidence = []
     claim_pieces = []
     for k, p in enumerate(pieces):
         claim_pieces.append({"lower_end": _q(p.a), "upper_end": _q(p.b), "value": _q(p.value),
+                             "smoothness": p.smoothness,
                              "lower": _dec(p.lower), "upper": None if p.upper is None else _dec(p.upper)})
         evidence.append({"kind": "holder-polytope", "piece": k, "lambda": str(p.lam),
                          "vertices": [[str(x) for x in v] for v in p.vertices],
@@ -48,7 +52,9 @@ def regularity_certificate(spec, l: int, pieces: list[HolderPiece], interpolator
     return {
         "format": FORMAT, "version": VERSION,
         "scheme": dict(scheme_json(spec), arity=spec.scheme.arity),
-        "claim": {"smoothness": l, "theorem": THEOREM, "interpolatory": interpolatory, "pieces": claim_pieces},
+        "claim": {"smoothness": min(p.smoothness for p in pieces), "theorem": THEOREM, "interpolatory": interpolatory,
+                  "param_range": None if param_range is None else [_q(param_range[0]), _q(param_range[1])],
+                  "pieces": claim_pieces},
         "evidence": evidence,
         "notes": [],
         "generator": generator_info(),

@@ -135,17 +135,37 @@ def _interpolatory(rule):
 
 def check_regularity(cert, version=VERSION, kinds=None):
     lines = [f"format {FORMAT}, version {version}"]
+    previous = None
     top_level(cert, _TOP)
     info = check_scheme(cert, with_arity=True)
     m, alpha, param = info.arity, D.scheme_symbol(info.rules), info.param
     cl = field(cert, "claim", "top level", dict)
-    only_fields(cl, "claim", ("smoothness", "theorem", "interpolatory", "pieces"))
-    l = integer(cl, "smoothness", "claim", 0, "MAX_SMOOTHNESS")
+    only_fields(cl, "claim", ("smoothness", "theorem", "interpolatory", "param_range", "pieces"))
+    l0 = integer(cl, "smoothness", "claim", 0, "MAX_SMOOTHNESS")
     if field(cl, "theorem", "claim", str) != THEOREM:
         fail("claim.theorem", f"is not the checker's theorem: {THEOREM!r}")
-    if not ((D.at_one(alpha) - m).is_zero() and D.multiplicity(alpha, m) >= l + 1):
-        fail("claim.smoothness", f"ΔD^{l} S does not exist identically (alpha(1) = {m} and sigma_{m}^{l + 1} | alpha)")
-    T = J.dl_matrices(D.difference_symbol(alpha, l, 1, m), "scheme", m)
+    if not (D.at_one(alpha) - m).is_zero():
+        fail("scheme", f"alpha(1) = {m} does not hold identically")
+    order = D.multiplicity(alpha, m)
+    matrices = {}
+
+    def matrices_of(l, where):
+        """The matrices of ΔD^l S (it must exist identically)."""
+        if l > order - 1:
+            fail(where, f"ΔD^{l} S does not exist identically (sigma_{m}^{l + 1} does not divide alpha)")
+        if l not in matrices:
+            matrices[l] = J.dl_matrices(D.difference_symbol(alpha, l, 1, m), "scheme", m)
+        return matrices[l]
+
+    window = field(cl, "param_range", "claim", list, NONE)
+    if (window is None) != (param is None):
+        fail("claim.param_range", "is a [lower, upper] pair exactly when the scheme has a parameter")
+    if window is not None:
+        if len(window) != 2:
+            fail("claim.param_range", "must be [lower, upper]")
+        window = [rational(x, f"claim.param_range[{i}]") for i, x in enumerate(window)]
+        if not window[0] < window[1]:
+            fail("claim.param_range", "needs lower < upper")
     interp = _interpolatory(info.rules[0])
     if field(cl, "interpolatory", "claim", bool) != interp:
         fail("claim.interpolatory", f"is {interp} for rule 0 of the scheme")
@@ -170,7 +190,11 @@ def check_regularity(cert, version=VERSION, kinds=None):
     at = {(k, kind): (n, item) for n, (item, (k, kind)) in enumerate(zip(items, expected))}
     for k, pc in enumerate(pieces):
         w = f"claim.pieces[{k}]"
-        only_fields(pc, w, ("lower_end", "upper_end", "value", "lower", "upper"))
+        only_fields(pc, w, ("lower_end", "upper_end", "value", "smoothness", "lower", "upper"))
+        l = integer(pc, "smoothness", w, 0, "MAX_SMOOTHNESS")
+        if l < l0:
+            fail(f"{w}.smoothness", f"{l} is below claim.smoothness = {l0} (the smallest l of the pieces)")
+        T = matrices_of(l, f"{w}.smoothness")
         ends = [field(pc, e, w, str, NONE) for e in ("lower_end", "upper_end", "value")]
         if param is None:
             if ends != [None, None, None]:
@@ -182,6 +206,9 @@ def check_regularity(cert, version=VERSION, kinds=None):
             a, b, v = (rational(x, f"{w}.{e}") for x, e in zip(ends, ("lower_end", "upper_end", "value")))
             if not a < b or not a <= v <= b:
                 fail(w, f"needs lower_end < upper_end and the value in [{a}, {b}]")
+            if not window[0] <= a or not b <= window[1] or (k and not previous <= a):
+                fail(w, "pieces must lie in claim.param_range, in increasing order, without overlap")
+            previous = b
         n, poly_item = at[(k, "holder-polytope")]
         lam = rational(field(poly_item, "lambda", f"evidence[{n}]", str), f"evidence[{n}].lambda")
         if not 0 < lam < 1:

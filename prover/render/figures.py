@@ -248,15 +248,18 @@ def plot_regularity(path: str, spec, l: int, band, grid: np.ndarray, holder) -> 
     lo_h, hi_h = holder
     ax.fill_between(grid, np.clip(lo_h, -1, l + 3), np.clip(hi_h, -1, l + 3), color="tab:grey", alpha=0.25, lw=0,
                     label="float bracket (numerical, not a proof)")
-    for k, (a, b, lower, upper) in enumerate(band):
+    for k, p in enumerate(band):
+        a, b, lower, upper = p.a, p.b, p.lower, p.upper
         ax.plot([float(a), float(b)], [float(lower)] * 2, color="tab:blue", lw=2.2,
                 label="certified lower end on the piece" if k == 0 else None)
+        ax.plot([float(a), float(b)], [p.smoothness + 1] * 2, color="tab:blue", lw=0.8, ls="--",
+                label="ceiling l + 1 of the piece's ΔD^l S" if k == 0 else None)
         if upper is not None:
             ax.plot([(float(a) + float(b)) / 2], [float(upper)], "v", color="tab:red", ms=6,
                     label="certified upper end at the midpoint" if k == 0 else None)
     ax.set_xlabel(spec.scheme.param)
     ax.set_ylabel("Hölder regularity")
-    ax.set_title(f"{spec.scheme.name}: certified Hölder band (ΔD^{l}S)")
+    ax.set_title(f"{spec.scheme.name}: certified Hölder band (ΔD^l S, l per piece; float estimate with l = {l})")
     ax.legend(fontsize=8, loc="best")
     fig.tight_layout()
     return save_figure(fig, path)

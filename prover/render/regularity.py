@@ -23,7 +23,25 @@ from prover.render.provenance import checked_with, package_text
 from prover.render.scheme_view import file_scheme_line, scheme_view
 from prover.render.style import LATEX, MARKDOWN
 
-__all__ = ["regularity_markdown", "regularity_latex", "regularity_documents", "log_closed_form"]
+__all__ = ["regularity_markdown", "regularity_latex", "regularity_documents", "log_closed_form", "missing_pieces"]
+
+
+def missing_pieces(cert: dict) -> list[tuple[Fraction, Fraction]]:
+    """The parts of the (checked) certificate's ``param_range`` that no piece covers: nothing is
+    certified there (no polytope closed: the joint spectral radius may reach 1, or the search failed)."""
+    cl = cert["claim"]
+    if cl.get("param_range") is None:
+        return []
+    lo, hi = (Fraction(x) for x in cl["param_range"])
+    out, at = [], lo
+    for p in cl["pieces"]:
+        a, b = Fraction(p["lower_end"]), Fraction(p["upper_end"])
+        if a > at:
+            out.append((at, a))
+        at = max(at, b)
+    if at < hi:
+        out.append((at, hi))
+    return out
 
 
 def _power_of(n: int, m: int) -> int | None:
@@ -65,7 +83,8 @@ def _pieces(doc: Doc) -> list[dict]:
         mu = Fraction(prod["mu"]) if prod.get("mu") else None
         lower = bound_decimal(p["lower"], "down", places=6)
         upper = None if p.get("upper") is None else bound_decimal(p["upper"], "up", places=6)
-        low_form = log_closed_form(l, lam, m)[0] if lam else None
+        lp = p.get("smoothness", l)  # the l of this piece's polytope
+        low_form = log_closed_form(lp, lam, m)[0] if lam else None
         top = prod.get("smoothness", l)  # the upper end is K - 1 - log_m mu (ΔD^(K-1) S at the value)
         up_form = log_closed_form(top, mu, m)[0] if (mu and upper is not None) else None
         where = at = None
@@ -75,12 +94,13 @@ def _pieces(doc: Doc) -> list[dict]:
         out.append({
             "where": where, "at": at,
             "lower": st.m(lower), "upper": st.m(upper) if upper is not None else None,
-            "lower_form": st.m(f"\\min\\left({low_form}, {l + 1}\\right) \\ge {lower}") if low_form else None,
+            "lower_form": st.m(f"\\min\\left({low_form}, {lp + 1}\\right) \\ge {lower}") if low_form else None,
             "upper_form": st.m(f"{up_form} \\le {upper}") if up_form else None,
             "bracket": st.m(f"[{lower}, {upper}]" if upper is not None else f"[{lower}, \\infty)"),
-            "exact_bracket": (st.m(f"\\left[\\min\\left({low_form}, {l + 1}\\right), {up_form}\\right]")
+            "exact_bracket": (st.m(f"\\left[\\min\\left({low_form}, {lp + 1}\\right), {up_form}\\right]")
                               if low_form and up_form else None),
-            "lambda": st.m(f"\\rho_{{{l}}} \\le \\lambda = {rational_latex(lam)}") if lam else None,
+            "lambda": st.m(f"\\rho_{{{lp}}} \\le \\lambda = {rational_latex(lam)}") if lam else None,
+            "l": lp, "ceiling": lp + 1,
             "vertices": len(poly.get("vertices") or []),
             "product": (st.m(f"P = {_word(prod['word'])}") if prod.get("word") else None),
             "product_of": (st.m("\\Delta D^{%d} S" % top if top else "\\Delta S") if prod.get("word") else None),
@@ -112,6 +132,8 @@ def regularity_context(cert: dict, st, stem: str | None = None) -> dict:
         "interpolatory": bool(cl.get("interpolatory")),
         "parametric": doc.param is not None,
         "pieces": _pieces(doc),
+        "missing": [st.m(f"{rational_latex(a)} \\le {doc.var or 'x'} \\le {rational_latex(b)}")
+                    for a, b in missing_pieces(cert)],
         "format": st.text(f"{cert.get('format', '?')} version {cert.get('version', '?')}"),
     }
 

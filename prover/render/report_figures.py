@@ -118,12 +118,17 @@ def regularity_figure(path: str, data) -> str:
         a, b, v = float(p["lower_end"]), float(p["upper_end"]), float(p["value"])
         ax.plot([a, b], [lower, lower], color="darkgreen", lw=2.0,
                 label="certified lower end (whole piece)" if i == 0 else None)
+        ax.plot([a, b], [p["smoothness"] + 1] * 2, color="darkgreen", lw=0.8, ls="--",
+                label="ceiling l + 1 of the piece's ΔD^l S" if i == 0 else None)
         if upper is not None:
             ax.plot([v, v], [lower, upper], color="darkgreen", lw=1.0)
             ax.plot([v], [upper], "v", color="darkgreen", ms=5,
                     label="certified upper end (at the value)" if i == 0 else None)
     finite = np.concatenate([lo_h[np.isfinite(lo_h)], hi_h[np.isfinite(hi_h)]] + [
-        np.array([float(p[k]) for k in ("lower", "upper") if p[k] is not None]) for p in data.band_pieces()])
+        np.array([float(p[k]) for k in ("lower", "upper") if p[k] is not None] + [p["smoothness"] + 1.0])
+        for p in data.band_pieces() if p["lower_end"] is not None] + [
+        np.array([float(p[k]) for k in ("lower", "upper") if p[k] is not None]) for p in data.band_pieces()
+        if p["lower_end"] is None])
     bottom, top = (float(finite.min()), float(finite.max())) if finite.size else (0.0, K + 1.0)
     bottom, top = max(bottom - 0.3, -1.0), min(top + 0.3, K + 2.0)
     ax.set_ylim(bottom, top)

@@ -73,6 +73,8 @@ class ReportData:
     stem: str = "report"
     plots: list[str] = field(default_factory=list)
     levels: int = 10                     # refinement levels of the basic limit function curves
+    band_proofs: list = field(default_factory=list)  # prover.workflows.reconcile.BandProof: C^k by the band
+    missing: list = field(default_factory=list)      # [(a, b)]: parts of the window without a Hölder piece
 
     def dgl(self) -> list[dict]:
         """The ``C^k`` certificates, by increasing k."""
@@ -105,7 +107,8 @@ class ReportData:
                      for k in ("lower_end", "upper_end", "value", "lower", "upper")}
             # the certified decimals re-derived for display (never the file's spelling, e.g. "158356e-5")
             piece.update(lower_text=bound_decimal(p["lower"], "down", places=6),
-                         upper_text=None if p.get("upper") is None else bound_decimal(p["upper"], "up", places=6))
+                         upper_text=None if p.get("upper") is None else bound_decimal(p["upper"], "up", places=6),
+                         smoothness=p["smoothness"])
             out.append(piece)
         return out
 
@@ -251,7 +254,31 @@ def _band_rows(st, data, var) -> list[dict]:
             at = st.m(f"{var} = {rational_latex(p['value'])}")
         out.append({"where": where, "lower": st.m(p["lower_text"]), "has_upper": p["upper"] is not None,
                     "upper": st.m(p["upper_text"]) if p["upper"] is not None else st.text("none"),
-                    "at": at})
+                    "at": at, "l": st.m(str(p["smoothness"])), "proves": st.m(f"C^{{{p['smoothness']}}}"),
+                    "ceiling": st.m(str(p["smoothness"] + 1))})
+    return out
+
+
+def _band_smoothness(st, data) -> str | None:
+    """``ΔD^l S`` of the band, or ``ΔD^l S`` with ``l`` per piece when the pieces differ."""
+    ls = sorted({p["smoothness"] for p in data.band_pieces()})
+    if not ls:
+        return None
+    if len(ls) == 1:
+        return st.m("\\Delta D^{%d} S" % ls[0] if ls[0] else "\\Delta S")
+    return st.m("\\Delta D^{l} S") + st.text(f" (l = {', '.join(map(str, ls))}, per piece)")
+
+
+def _band_proof_items(st, data, k, var) -> list:
+    """Where the band proves ``C^k`` beyond the decision (closed pieces), typeset."""
+    out = []
+    for bp in data.band_proofs:
+        if bp.k != k:
+            continue
+        where = st.text(data.spec_name) if bp.a is None else \
+            st.m(f"{rational_latex(bp.a)} \\le {var} \\le {rational_latex(bp.b)}")
+        l = bp.smoothness
+        out.append({"where": where, "derived": st.m("\\Delta D^{%d} S" % l if l else "\\Delta S")})
     return out
 
 
@@ -320,6 +347,7 @@ def report_context(data: ReportData, st) -> dict:
             "sum_rules": condition_status(doc, cert["conditions"]["sum_rules"])["text"],
             "sum_rules_power": st.m(f"{doc.sigma()}^{{{cl['smoothness'] + 1}}} \\mid \\alpha(z)"),
             "methods": _methods(st, cert),
+            "band_proves": _band_proof_items(st, data, cl["smoothness"], first.var or "x"),
             "file": _code(st, data.files[certs.index(cert)]),
             "link": data.files[certs.index(cert)][:-5] + ".md",
         })
@@ -364,11 +392,12 @@ def report_context(data: ReportData, st) -> dict:
                     "steps": b.max_steps, "length": b.length,
                     "formula": st.m(f"{b.smoothness} - \\log_{{{first.arity}}} \\rho({derived})")},
         "band": _band_rows(st, data, first.var or "x"),
+        "band_missing": [st.m(f"{rational_latex(a)} \\le {first.var or 'x'} \\le {rational_latex(b)}")
+                         for a, b in data.missing],
         "band_file": (_code(st, data.files[data.regularity_index]) if data.regularity_index is not None else None),
         "band_theorem": (_theorem(st, data.regularity_certificate()["claim"]["theorem"])
                          if data.regularity_index is not None else None),
-        "band_smoothness": (st.m("\\Delta D^{%d} S" % data.regularity_certificate()["claim"]["smoothness"])
-                            if data.regularity_index is not None else None),
+        "band_smoothness": _band_smoothness(st, data),
         "regularity_note": st.text(unlabelled(data.regularity_note)) if data.regularity_note else None,
         "curves": [st.m(f"{first.var} = {rational_latex(c.value)}") if c.value is not None else st.text(data.spec_name)
                    for c in data.curves],

@@ -117,10 +117,9 @@ def tex_text(s) -> str:
 
 
 def tex_code(s) -> str:
-    """A file name or source string in typewriter type, with break points after ``/``, ``_`` and ``-``
+    """A file name or source string in typewriter type, with break points after ``/`` and ``_``
     (a long path must not run into the margin)."""
-    t = tex_text(s).replace("/", "/\\allowbreak{}").replace("\\_", "\\_\\allowbreak{}")
-    return "\\texttt{" + t.replace("-", "-\\allowbreak{}") + "}"
+    return "\\texttt{" + tex_text(s).replace("/", "/\\allowbreak{}").replace("\\_", "\\_\\allowbreak{}") + "}"
 
 
 def tex_math(s) -> str:

@@ -28,10 +28,10 @@ from prover.input.spec import SchemeSpec, load_scheme
 from prover.methods.explore.numeric import regularity_bracket, steps_for_arity
 from prover.methods.jsr.holder import band, bracket_at, default_smoothness, interpolatory
 from prover.render.figures import plot_regularity
-from prover.render.regularity import regularity_documents
+from prover.render.regularity import missing_pieces, regularity_documents
 from prover.workflows.common import at_most, check_plot_path, draw
 
-__all__ = ["RegularityOptions", "RegularityResult", "run_regularity"]
+__all__ = ["RegularityOptions", "RegularityResult", "BandPiece", "run_regularity"]
 
 
 @dataclass(frozen=True)
@@ -46,15 +46,28 @@ class RegularityOptions:
     plot: str | None = None
 
 
+@dataclass(frozen=True)
+class BandPiece:
+    """One certified piece of a band: on ``[a, b]`` the regularity is at least ``lower`` (from a
+    polytope of ``ΔD^l S``, ``l = smoothness``: so ``C^l`` holds on the whole closed piece and the
+    bound cannot exceed ``l + 1``), and at most ``upper`` at the midpoint (None: no upper end)."""
+
+    a: Fraction
+    b: Fraction
+    smoothness: int
+    lower: Fraction
+    upper: Fraction | None
+
+
 @dataclass
 class RegularityResult:
     spec: SchemeSpec
-    smoothness: int
+    smoothness: int                 # l of ΔD^l S (over a range: the smallest l of the pieces)
     lower: Fraction                 # the smallest lower end (over the pieces)
     upper: Fraction | None          # the largest upper end, None without the stability hypothesis
     cert: dict
     path: str
-    band: list | None = None        # [(a, b, lower, upper or None)] per piece, None at a value
+    band: list | None = None        # [BandPiece] per certified piece, None at a value
     plot: str | None = None
 
 
@@ -77,9 +90,10 @@ def run_regularity(options: RegularityOptions) -> RegularityResult:
     if not options.tolerance > 0:
         raise InputError(f"--tolerance must be positive, got {options.tolerance}")
     spec = load_scheme(options.scheme, list(options.sets))
-    mid = None if options.param_range is None else sum(options.param_range) / 2
-    l = _smoothness(spec, options.smoothness, mid)
     s = spec.scheme
+    l = _smoothness(spec, options.smoothness, None)  # validates alpha(1) = m and --smoothness first
+    if s.param is not None and options.smoothness is None:
+        l = None  # over a range without --smoothness: chosen per piece
     if s.param is None:
         if options.param_range is not None:
             raise InputError("--param-range given but the scheme has no free parameter")
@@ -96,9 +110,10 @@ def run_regularity(options: RegularityOptions) -> RegularityResult:
         pieces = band(s, l, lo, hi, options.points)
         if not pieces:
             raise Undecided(f"no piece of [{lo}, {hi}] got a certified bound (the joint spectral radius of "
-                            f"ΔD^{l}S may reach 1 there)")
+                            f"ΔD^{'l' if l is None else l}S may reach 1 there, or the search failed)")
     interp = interpolatory(s)
-    cert = regularity_certificate(spec, l, pieces, interp)
+    cert = regularity_certificate(spec, pieces, interp, options.param_range)
+    l = cert["claim"]["smoothness"]
     check_certificate(cert)  # what is written and shown has been verified
     stem = file_stem(s.name, *[f"{k}={v.replace(' ', '')}" for k, v in spec.substitutions], "regularity",
                      f"C{l}", *([f"range={options.param_range[0]},{options.param_range[1]}"]
@@ -108,13 +123,15 @@ def run_regularity(options: RegularityOptions) -> RegularityResult:
     lower = min(p.lower for p in pieces)
     uppers = [p.upper for p in pieces]
     upper = None if any(u is None for u in uppers) else max(uppers)
-    bnd = None if s.param is None else [(p.a, p.b, p.lower, p.upper) for p in pieces]
+    bnd = None if s.param is None else [BandPiece(Fraction(str(p.a)), Fraction(str(p.b)), p.smoothness, p.lower, p.upper)
+                                        for p in pieces]
     plot = None
     if options.plot:
         if bnd is None:
             raise InputError("--plot draws a band: give --param-range LO,HI")
         lo, hi = options.param_range
         grid = np.linspace(float(lo), float(hi), 201)
-        est = regularity_bracket(s, l, grid, max_steps=steps_for_arity(16, s.arity))
-        plot = draw(options.plot, lambda: plot_regularity(options.plot, spec, l, bnd, grid, est.holder))
+        top = max(p.smoothness for p in pieces)  # the float estimate with the largest l used (capped at top + 1)
+        est = regularity_bracket(s, top, grid, max_steps=steps_for_arity(16, s.arity))
+        plot = draw(options.plot, lambda: plot_regularity(options.plot, spec, top, bnd, grid, est.holder))
     return RegularityResult(spec, l, lower, upper, cert, path, bnd, plot)

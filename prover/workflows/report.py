@@ -60,7 +60,9 @@ from prover.workflows.common import at_most
 from prover.workflows.decide import DEFAULT_GAP, DecideOptions, DecideResult, run_decide
 from prover.workflows.certify import CertifyOptions, load
 
-from prover.workflows.regularity import RegularityOptions, run_regularity
+from prover.workflows.reconcile import band_proofs
+from prover.render.regularity import missing_pieces
+from prover.workflows.regularity import BandPiece, RegularityOptions, run_regularity
 
 __all__ = ["ReportOptions", "ReportResult", "run_report", "DEFAULT_MAX_LENGTH", "DEFAULT_MAX_SMOOTHNESS",
            "BRACKET_POINTS"]
@@ -103,6 +105,8 @@ class ReportResult:
     notes: list[str] = field(default_factory=list)
     regularity_note: str | None = None    # why there is no certified band
     seconds: dict = field(default_factory=dict)
+    band_proofs: list = field(default_factory=list)   # C^k proved by the band beyond the decisions (reconcile)
+    missing: list = field(default_factory=list)       # [(a, b)] of the window without a certified Hölder piece
 
 
 def check_options(options: ReportOptions) -> SchemeSpec:
@@ -286,6 +290,13 @@ def run_report(options: ReportOptions, *, log=None, tick=None) -> ReportResult:
                 regularity_index = len(certificate_paths)
                 certificate_paths.append(regularity.path)
         seconds["regularity"] = time.monotonic() - t0
+        if regularity is None:
+            band = []
+        elif regularity.band is None:  # at a value: one piece without ends
+            band = [BandPiece(None, None, regularity.smoothness, regularity.lower, regularity.upper)]
+        else:
+            band = regularity.band
+        proofs = band_proofs([d.analysis for d in decisions], band)
 
         t0 = time.monotonic()
         verdicts = check_files(certificate_paths)
@@ -294,6 +305,7 @@ def run_report(options: ReportOptions, *, log=None, tick=None) -> ReportResult:
             v = bad[0]
             raise CheckFailure(f"{os.path.basename(v.path)} is {v.verdict}: {v.message}; the report is not written")
         certs = [read_certificate(p) for p in certificate_paths]
+        missing = [] if regularity_index is None else missing_pieces(certs[regularity_index])  # from the checked file
         seconds["check"] = time.monotonic() - t0
 
         t0 = time.monotonic()
@@ -315,7 +327,8 @@ def run_report(options: ReportOptions, *, log=None, tick=None) -> ReportResult:
                           files=[os.path.basename(p) for p in certificate_paths],
                           verdicts=[len(v.lines) for v in verdicts], bracket=bracket, curves=curves,
                           regularity=regularity, regularity_index=regularity_index, regularity_note=regularity_note,
-                          notes=notes, stem=stem, levels=default_levels(spec.scheme.arity))
+                          notes=notes, stem=stem, levels=default_levels(spec.scheme.arity),
+                          band_proofs=proofs, missing=missing)
         plots = [smoothness_figure(os.path.join(final, f"{stem}-smoothness.png"), data),
                  None if not_c0 else regularity_figure(os.path.join(final, f"{stem}-regularity.png"), data)]
         if curves:
@@ -340,4 +353,4 @@ def run_report(options: ReportOptions, *, log=None, tick=None) -> ReportResult:
     return ReportResult(spec, os.path.join(out, stem + ".md"),
                         [os.path.join(out, os.path.basename(p)) for p in certificate_paths],
                         [os.path.join(out, p) for p in plots if p], decisions, regularity=regularity, notes=notes,
-                        regularity_note=regularity_note, seconds=seconds)
+                        regularity_note=regularity_note, seconds=seconds, band_proofs=proofs, missing=missing)

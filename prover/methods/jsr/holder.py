@@ -153,6 +153,7 @@ class HolderPiece:
     bases: dict
     end: UpperEnd | None
     lower: Fraction
+    smoothness: int = 0             # the l of ΔDˡS whose polytope gives ``lower``
 
     @property
     def upper(self) -> Fraction | None:
@@ -215,44 +216,67 @@ def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fra
             hb = None
         if hb is not None and hb.lam < 1:
             lower = regularity_lower(l, hb.lam, m)
-            best = HolderPiece(None, None, value, hb.lam, hb.candidate.vertices, hb.candidate.bases, end, lower)
+            best = HolderPiece(None, None, value, hb.lam, hb.candidate.vertices, hb.candidate.bases, end, lower, l)
             if upper is None or upper - lower <= tolerance:
                 break
         delta /= 30
     return best
 
 
-def band(scheme: Scheme, l: int, lo: Fraction, hi: Fraction, pieces: int = 8,
+def band(scheme: Scheme, l: int | None, lo: Fraction, hi: Fraction, pieces: int = 8,
          tolerance: Fraction = Fraction(1, 100)) -> list[HolderPiece]:
     """Certified lower ends on ``pieces`` equal pieces of ``[lo, hi]`` (each valid for every
     parameter in its piece) and a bracket at each piece's midpoint; pieces where no polytope
-    closes (the JSR reaches 1, or the search fails) are left out."""
+    closes (the JSR reaches 1, or the search fails) are left out.  ``l`` None: the smoothness
+    is chosen per piece (:func:`default_smoothness` at its midpoint, then one less if that
+    fails; a heuristic choice, each piece states its ``l``), so that a piece where the scheme is
+    ``C²`` is bounded with ``ΔD²S`` and not capped at ``l + 1`` by a smaller ``l``."""
     m = scheme.arity
-    fam = family(scheme.symbol, l, m)
+    top = one_plus_z_multiplicity(scheme) - 1
+    families: dict[int, object] = {}
+    q = lambda x: fmpq(x.numerator, x.denominator)  # noqa: E731
     out = []
     for k in range(pieces):
-        a = fmpq(lo.numerator, lo.denominator) + (fmpq(hi.numerator, hi.denominator) - fmpq(lo.numerator, lo.denominator)) * fmpq(k, pieces)
-        b = fmpq(lo.numerator, lo.denominator) + (fmpq(hi.numerator, hi.denominator) - fmpq(lo.numerator, lo.denominator)) * fmpq(k + 1, pieces)
+        a = q(lo) + (q(hi) - q(lo)) * fmpq(k, pieces)
+        b = q(lo) + (q(hi) - q(lo)) * fmpq(k + 1, pieces)
         mid = (a + b) / 2
-        cand = None
-        for eta in (0.05, 0.25):  # λ = ρ̂ + eta (1 − ρ̂), ρ̂ the largest estimate over the piece
-            try:
-                cand = search_polytope(scheme.symbol, l, interval=(a, b), eta=eta, fam=fam, give_up_at=1.0, arity=m)
-            except (ValueError, ArithmeticError):
-                cand = None
-            if cand is not None and cand.closed:
+        if l is None:
+            first = default_smoothness(scheme, top, mid)
+            tries = [first] + ([first - 1] if first > 0 else [])
+        else:
+            tries = [l]
+        for lk in tries:
+            if lk not in families:
+                families[lk] = family(scheme.symbol, lk, m)
+            piece = _piece(scheme, lk, families[lk], a, b)
+            if piece is not None:
+                out.append(piece)
                 break
-        if cand is None or not cand.closed:
-            continue
-        try:
-            lam = _tidy_up(piece_bound(scheme.symbol, l, cand.vertices, cand.bases, a, b, fam), 1e-6)
-        except (ValueError, ArithmeticError):
-            continue
-        if not lam < 1:  # the theorem needs rho_l < 1 on the piece
-            continue
-        out.append(HolderPiece(a, b, mid, lam, cand.vertices, cand.bases, upper_end(scheme, mid),
-                               regularity_lower(l, lam, m)))
     return out
+
+
+def _piece(scheme: Scheme, l: int, fam, a: fmpq, b: fmpq) -> HolderPiece | None:
+    """The certified lower end of ``ΔDˡS`` on ``[a, b]`` and the upper end at its midpoint, or None."""
+    m = scheme.arity
+    cand = None
+    for eta in (0.05, 0.25):  # λ = ρ̂ + eta (1 − ρ̂), ρ̂ the largest estimate over the piece
+        try:
+            cand = search_polytope(scheme.symbol, l, interval=(a, b), eta=eta, fam=fam, give_up_at=1.0, arity=m)
+        except (ValueError, ArithmeticError):
+            cand = None
+        if cand is not None and cand.closed:
+            break
+    if cand is None or not cand.closed:
+        return None
+    try:
+        lam = _tidy_up(piece_bound(scheme.symbol, l, cand.vertices, cand.bases, a, b, fam), 1e-6)
+    except (ValueError, ArithmeticError):
+        return None
+    if not lam < 1:  # the theorem needs rho_l < 1 on the piece
+        return None
+    mid = (a + b) / 2
+    return HolderPiece(a, b, mid, lam, cand.vertices, cand.bases, upper_end(scheme, mid),
+                       regularity_lower(l, lam, m), l)
 
 
 def default_smoothness(scheme: Scheme, top: int, value=None) -> int:
