@@ -60,6 +60,7 @@ from flint import fmpq, fmpq_mat, fmpq_poly
 
 from prover.algebra.derive import control_matrices, derived_scheme, matmul, sigma_text, smoothness_conditions
 from prover.algebra.ratfunc import RatFunc, primitive_poly
+from prover.check.limits import MAX_EXPANSION_DIGITS
 from prover.errors import InputError
 from prover.algebra.scheme import ONE, ZERO, Scheme, poly_str
 
@@ -133,13 +134,17 @@ def binary_expansion(t: Fraction) -> tuple[list[int], list[int]]:
 
 def base_expansion(t: Fraction, base: int) -> tuple[list[int], list[int]]:
     """``(prefix, period)`` of the digits of ``0 <= t < 1`` in ``base`` (an m-adic ``t``
-    has the period ``[0]``)."""
+    has the period ``[0]``); an InputError beyond MAX_EXPANSION_DIGITS digits (the checker's limit)."""
     if not 0 <= t < 1:
         raise ValueError(f"{t} is not in [0, 1)")
     seen: dict[Fraction, int] = {}
     digits: list[int] = []
     x = t
     while x not in seen:
+        if len(digits) >= MAX_EXPANSION_DIGITS:
+            text = str(t) if len(str(t)) <= 60 else str(t)[:57] + "..."
+            raise InputError(f"the vertex's parameter t = {text} has more than {MAX_EXPANSION_DIGITS} digits in "
+                             f"base {base} (prefix and period; MAX_EXPANSION_DIGITS): its stencil is not computed")
         seen[x] = len(digits)
         x *= base
         d = int(x)  # floor: 0 <= x < base

@@ -279,18 +279,66 @@ def charpoly_at(C, v):
     return fmpq_mat(n, n, [e(v) for r in C for e in r]).charpoly() if n else ONE
 
 
-def matrix_work(where, evaluations, order):
-    """Refuse more than MAX_MATRIX_WORK: ``evaluations`` of a determinant of ``order``, then
-    an interpolation through them."""
-    within(where, f"{evaluations} evaluations of a {order}x{order} determinant: the work",
-           evaluations * (order ** 3 + evaluations), "MAX_MATRIX_WORK")
+def entry_bits(M, x_max):
+    """A bound on the bits (numerator plus denominator) of one entry of the polynomial
+    matrix ``M`` at an integer ``|x| <= x_max`` (read off the coefficients, no evaluation)."""
+    lx, out = int(x_max).bit_length(), 1
+    for r in M:
+        for e in r:
+            if not e.is_zero():
+                d = e.degree()
+                h = max(int(abs(c)).bit_length() for c in e.numer().coeffs())
+                out = max(out, h + d * lx + (d + 1).bit_length() + int(e.denom()).bit_length())
+    return out
+
+
+def degree_of(M):
+    return max([e.degree() for r in M for e in r] + [0])
+
+
+def work_count(evaluations, order, bits, interpolations=1):
+    """``(work, value_bits)`` of ``evaluations`` determinants of ``order`` whose entries have at
+    most ``bits`` bits, then ``interpolations`` interpolations through them, in 64-bit words:
+    ``evaluations x (order^3 + interpolations x evaluations) x words``, where a value has at most
+    ``order x bits + order log2(order)`` bits and the divided differences add
+    ``evaluations x log2(evaluations)`` bits of denominators."""
+    value_bits = order * bits + order * order.bit_length() + evaluations * evaluations.bit_length()
+    return evaluations * (order ** 3 + interpolations * evaluations) * (value_bits // 64 + 1), value_bits
+
+
+def charpoly_args(C):
+    """``(evaluations, order, bits, interpolations)`` of :func:`charpoly`: n d + 1 determinants
+    of order n, one interpolation per coefficient (none without a parameter)."""
+    n, d = len(C), degree_of(C)
+    return n * d + 1, n, entry_bits(C, n * d) + 1, (n + 1) * (d > 0)
+
+
+def critical_args(C):
+    """``(evaluations, order, bits, interpolations)`` of :func:`critical_polys`: 2 n^2 d + 1
+    Sylvester determinants of order 2n, whose entries (coefficients of chi) are sums of
+    products of n entries of ``lambda I - C``; three interpolations."""
+    n, d = len(C), degree_of(C)
+    return 2 * n * n * d + 1, 2 * n, n * (entry_bits(C, 2 * n * n * d) + 1) + n, 3 * (d > 0)
+
+
+def pair_args(P):
+    """``(evaluations, order, bits, interpolations)`` of ``det(I - Λ²P)`` (spectral-product):
+    n(n-1) d + 1 determinants of order n(n-1)/2 whose entries are 2 x 2 minors of ``P``."""
+    n, d = len(P), degree_of(P)
+    return n * (n - 1) * d + 1, n * (n - 1) // 2, 2 * entry_bits(P, n * (n - 1) * d) + 2, 1
+
+
+def matrix_work(where, evaluations, order, bits=1, interpolations=1):
+    """Refuse more than MAX_MATRIX_WORK (:func:`work_count`), before the work it bounds."""
+    work, value_bits = work_count(evaluations, order, bits, interpolations)
+    within(where, f"{evaluations} evaluations of a {order}x{order} determinant of {bits}-bit entries "
+                  f"(values of up to {value_bits} bits): the work in 64-bit words", work, "MAX_MATRIX_WORK")
 
 
 def charpoly_work(C, where):
     """Refuse :func:`charpoly` of ``C`` beyond MAX_MATRIX_WORK; return ``(n, d)``."""
-    n, d = len(C), max([e.degree() for r in C for e in r] + [0])
-    matrix_work(where, n * d + 1, n)
-    return n, d
+    matrix_work(where, *charpoly_args(C))
+    return len(C), degree_of(C)
 
 
 def charpoly(C, where):
@@ -333,8 +381,8 @@ def critical_polys(C, where):
     of degree <= n d and the 2n x 2n Sylvester determinant of degree <= 2 n^2 d:
     2 n^2 d + 1 exact evaluations determine all three.
     """
-    n, d = len(C), max([e.degree() for r in C for e in r] + [0])
-    matrix_work(where, 2 * n * n * d + 1, 2 * n)
+    n, d = len(C), degree_of(C)
+    matrix_work(where, *critical_args(C))
     xs = [fmpq(k) for k in range(2 * n * n * d + 1)]
     vals = [(chi(1), chi(-1), reciprocal_resultant(chi)) for chi in (charpoly_at(C, x) for x in xs)]
     return [interpolate(xs, [v[i] for v in vals]) for i in range(3)]

@@ -23,7 +23,8 @@ with its necessary condition ``spectral-product``):
    ``theorem`` must be the entry of :mod:`prover.check.conditions` (add one there);
    no condition may be known to fail on an undecided piece.
 4. Add one line to ``EVIDENCE`` per new evidence kind, and one to ``NECESSARY`` or
-   ``METHODS``.  Verifiers run in table order: all necessary conditions, then all
+   ``METHODS``; a verifier whose work can be large adds ``limits(claim, items)`` to
+   ``LIMITS``: the cheap work limits, run on every item before anything is evaluated.  Verifiers run in table order: all necessary conditions, then all
    proof methods.
 """
 
@@ -37,6 +38,7 @@ class Kinds(NamedTuple):
     evidence: dict       # evidence kind -> the name of the verifier that owns it
     necessary: dict      # condition name -> verify(claim, items, conditions) -> FailingSet
     methods: dict        # proof method -> verify(claim, items, conditions) -> Proved
+    limits: dict = {}    # verifier name -> limits(claim, items): the cheap work limits, run before any evaluation
 
 
 class Format(NamedTuple):
@@ -64,6 +66,11 @@ DGL = Kinds(
         "contractivity": contractivity.verify,
         "isolated": isolated.verify,
         "polytope": polytope.verify,
+    },
+    limits={
+        "spectral": spectral.limits,
+        "spectral-product": products.limits,
+        "polytope": polytope.limits,
     },
 )
 

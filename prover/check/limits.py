@@ -27,6 +27,11 @@ MAX_ARITY = 10                 # m of an m-ary scheme (its m rules; words of pro
 # Claims.
 MAX_SMOOTHNESS = 64            # l of C^l (DGL) and K of C^K (K98 ranges)
 
+# Limit and derivative stencils at a vertex (prover-properties-certificate).
+MAX_EXPANSION_DIGITS = 256     # digits (prefix + period) of the vertex's parameter t in base m: the period
+                               # product multiplies that many control matrices (t = 1/p with ord_p(2) huge
+                               # would loop ord_p(2) times)
+
 # Real algebraic numbers {minpoly, isolating} in certificates.
 MAX_MINPOLY_DEGREE = 512       # degree of a minimal polynomial
 MAX_MINPOLY_BITS = 20_000      # bits of one coefficient of a minimal polynomial
@@ -35,8 +40,13 @@ MAX_DISCRIMINANT_BITS = 160    # a quadratic's closed form needs its discriminan
 # DGL L-step operators, spectral conditions and rational covers.
 MAX_STEPS = 20                 # L: 2^L rows (L = 20: about 4 GB for the prover, 2^20 residues listed)
 MAX_RESIDUES = 2**MAX_STEPS    # m^L rows of an m-ary L-step operator (ternary: L <= 12, quaternary: L <= 10)
-MAX_MATRIX_WORK = 2 * 10**8    # determinants: evaluations x (order^3 + evaluations), for the characteristic
-                               # polynomials (n d + 1 evaluations) and the critical ones (2 n^2 d + 1, order 2n)
+MAX_MATRIX_WORK = 2 * 10**9    # determinants in 64-bit words: evaluations x (order^3 + evaluations) x words
+                               # of a value (its bits from the entries' degrees and coefficient sizes), for the
+                               # characteristic polynomials (n d + 1 evaluations), the critical ones (2 n^2 d + 1,
+                               # order 2n) and the pair determinants of products; about 3 ns a word (6 s)
+MAX_POLYTOPE_WORK = 10**7       # invariant polytopes (polytope, holder-polytope items; summed over a certificate):
+                               # (N^2 + 16) x (vertices + pairs + bases) x (degree + 1), plus len(word) x N^3 x
+                               # (degree + 1) for a holder-product; about 3 us a unit (30 s)
 MAX_COVER_DEPTH = 8            # 2^depth pieces per cover interval (the search uses at most 8)
 MAX_COVER_INTERVALS = 64       # intervals of one cover
 MAX_COVER_PIECES_PER_ROW = 16  # per item: sum over covered rows of (cover intervals x 2^depth) <= this x 2^L

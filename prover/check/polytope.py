@@ -29,10 +29,25 @@ from prover.check.algebraic import cmp_ext, show
 from prover.check.algebraic_json import alg_from_json
 from prover.check.contractivity import check_row
 from prover.check.evidence import Proved, item_fields
-from prover.check.exact import NONE, fail, field, only_fields, poly, rational
+from prover.check.exact import NONE, fail, field, only_fields, poly, rational, within
 from prover.check.regions import Interval, fmt, intersect, union
 
 ZERO = fmpq_poly([])
+
+
+def polytope_work(N, vertices, bases_per_pair, d):
+    """The work of verifying one polytope of ``vertices`` in ``R^N`` whose pairs name
+    ``bases_per_pair`` bases, for matrices of degree ``d`` in w (counted from the sizes alone,
+    before any parsing): ``(N^2 + 16) x (vertices + pairs + bases) x (d + 1)``.  The prover
+    counts its polytopes with the same function."""
+    return (N * N + 16) * (vertices + len(bases_per_pair) + sum(bases_per_pair)) * (d + 1)
+
+
+def item_work(item, where, N, d):
+    """:func:`polytope_work` of an evidence item, read from its list lengths only."""
+    vs, pairs = field(item, "vertices", where, list), field(item, "pairs", where, list)
+    return polytope_work(N, len(vs), [len(p["bases"]) if isinstance(p, dict) and isinstance(p.get("bases"), list)
+                                      else 1 for p in pairs], d)
 
 
 def vertices_of(ev, where, N):
@@ -147,14 +162,25 @@ def polytope_interval(item, where, claim, T):
 
 
 @J.rejecting
+def limits(claim, items):
+    """The work of all polytopes (:func:`item_work`, summed) within MAX_POLYTOPE_WORK, before
+    any is verified; returns the matrices (None without polytope items)."""
+    if not items["polytope"]:
+        return None
+    T = J.claim_matrices(claim, "evidence (polytope)")
+    N, d = len(T[0]), max(J.degree(X) for X in T)
+    within("evidence (polytope)", "the work of the invariant polytopes", sum(
+        item_work(item, f"evidence[{i}] (polytope)", N, d) for i, item in items["polytope"]), "MAX_POLYTOPE_WORK")
+    return T
+
+
+@J.rejecting
 def verify(claim, items, conditions):
     """The proof method ``polytope``: each item proves ``JSR < 1`` for ``ΔD^l S`` on its interval
     (DGL88 Theorems 3.4, 4.1: ``D^l S`` converges, ``S`` is ``C^l``)."""
-    T, region, lines = None, [], []
+    T, region, lines = limits(claim, items), [], []
     for i, item in items["polytope"]:
         where = f"evidence[{i}] (polytope)"
-        if T is None:
-            T = J.claim_matrices(claim, where)
         iv, line = polytope_interval(item, where, claim, T)
         region.append(iv)
         lines.append(line)

@@ -29,7 +29,7 @@ from prover.check import derive as D
 from prover.check import jsr_matrices as J
 from prover.check.algebraic import cmp_ext, count_roots, schur_cohn
 from prover.check.evidence import FailingSet, item_fields
-from prover.check.exact import fail, field, poly
+from prover.check.exact import fail, field, poly, within
 from prover.check.limits import MAX_PRODUCT_LENGTH
 from prover.check.regions import layout
 
@@ -37,7 +37,7 @@ from prover.check.regions import layout
 def critical_polys(P, chi, where):
     """``[χ(1), χ(−1), R]`` for the verified ``chi``; R interpolated at integers."""
     n, d = len(P), J.degree(P)
-    D.matrix_work(where, n * (n - 1) * d + 1, n * (n - 1) // 2)
+    D.matrix_work(where, *D.pair_args(P))
     xs = J.points(n * (n - 1) * d + 1)
     R = D.interpolate(xs, [J.pair_det(J.at(P, x)) for x in xs])
     return [sum(chi, D.ZERO), sum(((-1) ** k * c for k, c in enumerate(chi)), D.ZERO), R]
@@ -90,13 +90,39 @@ def merge(pieces):
     return out
 
 
-def check_word(item, where, T, rng):
-    """Verify one word's item; return (word, its refuted pieces)."""
-    item_fields(item, where, ("word", "charpoly", "critical", "breakpoints", "cells"))
+def word_limits(item, where, T):
+    """The cheap limits of one word's item, before its work: the word, the work of its
+    product, of chi and of R, and at most as many breakpoints as chi(1), chi(-1) and R can
+    have roots; returns ``(word, P)``."""
     w = J.word_of(field(item, "word", where, str), f"{where}.word", len(T))
     if len(w) > MAX_PRODUCT_LENGTH:
         fail(f"{where}.word", f"longer than the limit MAX_PRODUCT_LENGTH = {MAX_PRODUCT_LENGTH}")
+    N, dT = len(T[0]), max(J.degree(X) for X in T)
+    within(f"{where}.word", "the work of the product, len(word) x N^3 x (degree + 1),",
+           len(w) * N ** 3 * (dT + 1), "MAX_MATRIX_WORK")
     P = J.product(T, w)
+    D.charpoly_work(P, where)
+    D.matrix_work(where, *D.pair_args(P))
+    n, d = len(P), J.degree(P)
+    if len(field(item, "breakpoints", where, list)) > (2 * n + n * (n - 1)) * d:
+        fail(f"{where}.breakpoints", f"more than the {(2 * n + n * (n - 1)) * d} roots the critical polynomials "
+                                     "can have")
+    return w, P
+
+
+@J.rejecting
+def limits(claim, items):
+    """:func:`word_limits` of every item, before any of them is verified."""
+    if items["spectral-product"] and claim.exists:
+        T = J.claim_matrices(claim, "evidence (spectral-product)")
+        for i, item in items["spectral-product"]:
+            word_limits(item, f"evidence[{i}] (spectral-product)", T)
+
+
+def check_word(item, where, T, rng):
+    """Verify one word's item; return (word, its refuted pieces)."""
+    item_fields(item, where, ("word", "charpoly", "critical", "breakpoints", "cells"))
+    w, P = word_limits(item, where, T)
     chi = D.charpoly(P, where)
     given = field(item, "charpoly", where, list)
     if len(given) != len(chi) or any(poly(p, f"{where}.charpoly[{k}]") != c for k, (p, c) in enumerate(zip(given, chi))):

@@ -28,7 +28,8 @@ from math import comb
 from flint import fmpq, fmpq_mat
 
 from prover.check import derive as D
-from prover.check.exact import NONE, fail, field, integer, only_fields, poly, poly_gcd
+from prover.check.exact import NONE, fail, field, integer, only_fields, poly, poly_gcd, short
+from prover.check.limits import MAX_EXPANSION_DIGITS
 from prover.check.matrices import check_condition
 from prover.check.scheme import check_scheme
 
@@ -74,10 +75,14 @@ def _conditions(cl, key, alpha, polys_of, var, m):
     return [c["status"] for c in conds]
 
 
-def binary_expansion(t):
-    """``(prefix, period)`` of the binary digits of ``0 <= t < 1`` (a dyadic ``t``: period ``[0]``)."""
+def binary_expansion(t, where="claim.stencils"):
+    """``(prefix, period)`` of the binary digits of ``0 <= t < 1`` (a dyadic ``t``: period ``[0]``);
+    refused beyond MAX_EXPANSION_DIGITS digits (prefix and period together)."""
     seen, digits, x = {}, [], t
     while x not in seen:
+        if len(digits) >= MAX_EXPANSION_DIGITS:
+            fail(where, f"the binary expansion of t = {short(str(t))} has more than MAX_EXPANSION_DIGITS = "
+                        f"{MAX_EXPANSION_DIGITS} digits (prefix and period; prover/check/limits.py)")
         seen[x] = len(digits)
         x *= 2
         d = 1 if x >= 1 else 0
@@ -146,7 +151,7 @@ def _system_nonsingular(P):
     parameter values: its determinant, a polynomial of degree <= n d, is nonzero at one of
     n d + 1 sample values."""
     n, d = len(P), max([e.degree() for r in P for e in r] + [0])
-    D.matrix_work("claim.stencils", n * d + 1, n)
+    D.matrix_work("claim.stencils", n * d + 1, n, D.entry_bits(P, n * d) + 1)
     rows = [[P[j][i] - (ONE if i == j else ZERO) for j in range(n)] for i in range(n - 1)] + [[ONE] * n]
     return any(fmpq_mat(n, n, [e(fmpq(x)) for r in rows for e in r]).det() != 0 for x in range(n * d + 1))
 
@@ -177,7 +182,7 @@ def check_stencil(st, where, alpha):
     if not poly_gcd(generation_polys(alpha, K)).is_zero():
         fail(f"{where}.derivative", f"D^{K} S needs alpha(1) = 2 and (1+z)^{K + 1} | alpha identically")
     tau, v, t = natural_point(alpha)
-    prefix, period = binary_expansion(t)
+    prefix, period = binary_expansion(t, f"{where}.point")
     shift = field(st, "shift", where, str, NONE)
     if (None if tau is None else str(tau)) != shift:
         fail(f"{where}.shift", f"must be {None if tau is None else str(tau)!r} (tau = alpha'(1)/2 when it is "

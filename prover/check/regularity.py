@@ -23,9 +23,9 @@ from flint import arb, ctx, fmpq, fmpq_poly
 from prover.check import derive as D
 from prover.check import jsr_matrices as J
 from prover.check.algebraic import schur_cohn
-from prover.check.exact import NONE, decimal, fail, field, integer, only_fields, rational, top_level
+from prover.check.exact import NONE, decimal, fail, field, integer, only_fields, rational, top_level, within
 from prover.check.limits import MAX_PRODUCT_LENGTH
-from prover.check.polytope import representation, vertices_of
+from prover.check.polytope import item_work, representation, vertices_of
 from prover.check.scheme import check_scheme
 
 FORMAT, VERSION = "prover-regularity-certificate", 2
@@ -113,6 +113,19 @@ def _interpolatory(rule):
     return len(nonzero) == 1 and nonzero[0] == D.ONE
 
 
+def check_work(items, T):
+    """Refuse beyond MAX_POLYTOPE_WORK, from the items' sizes, before any of them is verified."""
+    N, d, work = len(T[0]), max(J.degree(t) for t in T), 0
+    for k, item in enumerate(items):
+        if not isinstance(item, dict):
+            fail(f"evidence[{k}]", "must be an object")
+        if item.get("kind") == "holder-polytope":
+            work += item_work(item, f"evidence[{k}]", N, d)
+        elif isinstance(item.get("word"), str):
+            work += len(item["word"]) * N ** 3 * (d + 1)
+    within("evidence", "the work of the polytopes and products", work, "MAX_POLYTOPE_WORK")
+
+
 def check_regularity(cert, version=VERSION, kinds=None):
     lines = [f"format {FORMAT}, version {version}"]
     top_level(cert, _TOP)
@@ -135,6 +148,7 @@ def check_regularity(cert, version=VERSION, kinds=None):
     items = field(cert, "evidence", "top level", list)
     if len(items) != 2 * len(pieces):
         fail("evidence", f"{len(items)} items for {len(pieces)} pieces (one holder-polytope and one holder-product each)")
+    check_work(items, T)
     for k, pc in enumerate(pieces):
         w = f"claim.pieces[{k}]"
         only_fields(pc, w, ("lower_end", "upper_end", "value", "lower", "upper"))

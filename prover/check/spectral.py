@@ -27,7 +27,7 @@ def spectral_region(item, where, claim):
     item_fields(item, where, ("smoothness", "breakpoints", "cells"))
     if field(item, "smoothness", where, int) != claim.l:
         fail(f"{where}.smoothness", f"is not the claim's {claim.l}")
-    Cs = D.control_matrices(D.difference_symbol(claim.alpha, claim.l, 1, claim.arity), claim.arity)
+    Cs = item_limits(item, where, claim)
     crit = [p for C in Cs for p in D.critical_polys(C, where) if not p.is_zero()]
     bps, cells = layout(item, where, claim.rng, ("inside",))
     for i, b in enumerate(bps):
@@ -46,6 +46,25 @@ def spectral_region(item, where, claim):
             region.append(Interval(cell.lo, cell.hi))
     return region, bps, f"spectral P({claim.l}): {len(Cs[0])}x{len(Cs[0])} control matrices, {len(bps)} breakpoints, " \
                         f"P = {fmt(region)}"
+
+
+def item_limits(item, where, claim):
+    """The cheap limits of a ``spectral`` item, before its work: the work of every critical
+    polynomial, and at most as many breakpoints as they can have roots; returns the C_e."""
+    Cs = D.control_matrices(D.difference_symbol(claim.alpha, claim.l, 1, claim.arity), claim.arity)
+    for C in Cs:
+        D.matrix_work(where, *D.critical_args(C))
+    roots = sum(2 * len(C) * D.degree_of(C) + 2 * len(C) ** 2 * D.degree_of(C) for C in Cs)
+    if len(field(item, "breakpoints", where, list)) > roots:
+        fail(f"{where}.breakpoints", f"more than the {roots} roots the critical polynomials can have")
+    return Cs
+
+
+def limits(claim, items):
+    """:func:`item_limits` of the ``spectral`` item, before anything else is verified."""
+    if claim.exists:
+        for i, item in items["spectral"][:1]:
+            item_limits(item, f"evidence[{i}] (spectral l={claim.l})", claim)
 
 
 def inside_at(Cs, v):

@@ -88,12 +88,14 @@ def check(cert, version, kinds):
     counts = "+".join(str(len(r)) for r in info.rules)
     lines.append(f"scheme {info.name!r}" + (f" (arity {m})" if m != 2 else "") + f": {counts} coefficients parsed, "
                  f"parameter {info.param}; source and name verified")
-    lines.append(check_matrices(cert, alpha, info.param, m))
     cl, claim = read_claim(cert, alpha, info.param, m)
+    items = evidence_items(cert, kinds)
+    for name, limits in kinds.limits.items():  # the cheap work limits, before anything is evaluated
+        limits(claim, owned(items, kinds, name))
+    lines.append(check_matrices(cert, alpha, info.param, m))
     sigma = "(1+z)" if m == 2 else f"sigma_{m}"
     lines.append(f"alpha(1) = {m} {'identically' if claim.consistent else 'not identically'}, {sigma}^{claim.k} | "
                  f"alpha identically: applicable t = {claim.ts}")
-    items = evidence_items(cert, kinds)
     check_conditions(cert, claim, info.name)
     lines.append("conditions: consistency, sum rules and derived rules restated correctly")
 

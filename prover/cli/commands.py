@@ -102,8 +102,11 @@ def cmd_decide(args, interactive: bool) -> CommandRun:
 
 
 def cmd_regularity(args, interactive: bool) -> CommandRun:
-    res = regularity.run_regularity(regularity.RegularityOptions(
-        args.scheme, _sets(args), args.smoothness, args.tolerance, args.param_range, args.points, args.out, args.plot))
+    opts = regularity.RegularityOptions(args.scheme, _sets(args), args.smoothness, args.tolerance, args.param_range,
+                                        args.points, args.out, args.plot, args.time_limit)
+    with _progress(args, args.points if args.param_range is not None else None,
+                   "pieces" if args.param_range is not None else "searching", interactive) as bar:
+        res = regularity.run_regularity(opts, tick=bar.step)
     if args.json:
         return CommandRun("regularity", 0, json_text(regularity_json(res)), res)
     return CommandRun("regularity", 0, regularity_text(res), res)

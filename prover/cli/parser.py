@@ -238,6 +238,7 @@ def build_parser() -> argparse.ArgumentParser:
     reg.add_argument("--plot", metavar="PNG", help="draw the band next to the float bracket")
     reg.add_argument("--out", default="certificates", metavar="DIR", help="directory for the certificate")
     reg.add_argument("--json", action="store_true", help="print one JSON object")
+    _add_time(reg, " (the search stops then and certifies the pieces found so far)")
 
     rpt = sub.add_parser("report", help="a paper-ready report on a scheme: C^k ranges, regularity, reproduction, "
                                         "stencils, plots (Markdown + LaTeX, every result certified)",

@@ -34,8 +34,9 @@ class Progress:
         self.drawn = 0.0
 
     def text(self) -> str:
-        if self.total is None:
-            return f"{self.done} {self.label}  {time.monotonic() - self.start:.1f} s"
+        if self.total is None:  # nothing counted yet: the label alone ("searching")
+            what = f"{self.done} {self.label}" if self.done else self.label
+            return f"{what}  {time.monotonic() - self.start:.1f} s"
         frac = self.done / self.total if self.total else 1.0
         n = int(round(frac * self.width))
         return (f"[{'#' * n}{'.' * (self.width - n)}] {self.done}/{self.total} {self.label}  "

@@ -227,7 +227,7 @@ def regularity_json(res) -> dict:
                       (None if res.upper is None else max(d, key=lambda p: Fraction(p["upper"]))["upper"])),
             "interpolatory": res.cert["claim"]["interpolatory"],
             "band": None if res.band is None else d,
-            "certificate": res.path, "plot": res.plot}
+            "certificate": res.path, "plot": res.plot, "stopped": getattr(res, "stopped", None)}
 
 
 def regularity_text(res) -> str:
@@ -241,6 +241,8 @@ def regularity_text(res) -> str:
         for p in j["band"]:
             lines.append(f"    [{p['lower_end']}, {p['upper_end']}]: >= {p['lower']}"
                          + (f", <= {p['upper']} at {p['value']}" if p["upper"] else ""))
+    if getattr(res, "stopped", None):
+        lines.append(f"  stopped: {res.stopped}")
     if res.plot:
         lines.append(f"  plot: {res.plot}")
     lines.append(f"  certificate: {res.path} (+ .md)")

@@ -14,6 +14,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 
+from prover.algebra.matrices import paper_matrices
+from prover.algebra.work import refuse_charpolys
 from prover.certificates.dgl import build_certificate, dumps
 from prover.certificates.files import certificate_stem, write_certificate_files
 from prover.input.spec import SchemeSpec, load_scheme
@@ -57,6 +59,9 @@ def load(options: CertifyOptions) -> SchemeSpec:
     check_residues("--max-steps" if options.max_steps else "--steps", options.steps, spec.scheme.arity)
     require_parameter(spec, options.param_range)
     fmpq_range(options.param_range)
+    pm = paper_matrices(spec.scheme)
+    refuse_charpolys({f"{x}_{e}": ms[e] for x, ms in (("A", pm.A_eps), ("C", pm.C_eps or ())) for e in range(len(ms))},
+                     "DGL's matrices")
     return spec
 
 

@@ -22,14 +22,16 @@ from prover.certificates.common import dumps
 from prover.certificates.files import file_stem, write_certificate_files
 from prover.certificates.regularity import regularity_certificate
 from prover.check import check_certificate
-from prover.check.limits import MAX_GRID_POINTS
+from prover.check.limits import MAX_GRID_POINTS, MAX_POLYTOPE_WORK
+from prover.check.polytope import polytope_work
 from prover.errors import InputError, Undecided
 from prover.input.spec import SchemeSpec, load_scheme
 from prover.methods.explore.numeric import regularity_bracket, steps_for_arity
 from prover.methods.jsr.holder import band, bracket_at, default_smoothness, interpolatory
+from prover.methods.jsr.matrices import family
 from prover.render.figures import plot_regularity
 from prover.render.regularity import regularity_markdown
-from prover.workflows.common import at_most, check_plot_path, draw
+from prover.workflows.common import at_most, check_plot_path, deadline, draw, time_limit_text
 
 __all__ = ["RegularityOptions", "RegularityResult", "run_regularity"]
 
@@ -44,6 +46,7 @@ class RegularityOptions:
     points: int = 9                        # pieces of the band
     out: str = "certificates"
     plot: str | None = None
+    time_limit: float | None = None        # seconds for the search (None: no limit)
 
 
 @dataclass
@@ -56,6 +59,7 @@ class RegularityResult:
     path: str
     band: list | None = None        # [(a, b, lower, upper or None)] per piece, None at a value
     plot: str | None = None
+    stopped: str | None = None      # why the run ended early, and what it claims
 
 
 def _smoothness(spec: SchemeSpec, asked: int | None, value=None) -> int:
@@ -71,7 +75,30 @@ def _smoothness(spec: SchemeSpec, asked: int | None, value=None) -> int:
     return asked
 
 
-def run_regularity(options: RegularityOptions) -> RegularityResult:
+def check_polytope_work(s, l: int) -> None:
+    """Refuse up front when even the smallest polytope (N vertices spanning R^N, one basis per
+    pair) and a product of length 1 cost the checker more than MAX_POLYTOPE_WORK."""
+    fam = family(s.symbol, l, s.arity)
+    N, d = fam.size, fam.degree
+    least = polytope_work(N, N, [1] * (s.arity * N), d) + N ** 3 * (d + 1)
+    if least > MAX_POLYTOPE_WORK:
+        raise InputError(f"ΔD^{l}S of {s.name} has {s.arity} matrices of order {N}: the checker's work for a polytope "
+                         f"of at least {N} vertices is {least:.3g}, above MAX_POLYTOPE_WORK = {MAX_POLYTOPE_WORK:.3g} "
+                         "(prover/check/limits.py); try a larger --smoothness")
+
+
+def pieces_work(s, l: int, pieces) -> int:
+    """The checker's MAX_POLYTOPE_WORK count of the certificate's polytopes and products."""
+    fam = family(s.symbol, l, s.arity)
+    N, d = fam.size, fam.degree
+    return sum(polytope_work(N, len(p.vertices), [len(r.bases) for r in p.bases.values()], d)
+               + len(p.word) * N ** 3 * (d + 1) for p in pieces)
+
+
+def run_regularity(options: RegularityOptions, *, tick=None) -> RegularityResult:
+    """Search, certify, check and write; ``tick(k)``: progress, ``k`` pieces (or tries) done.
+    With ``options.time_limit`` the search stops at the deadline and certifies the pieces
+    found so far (the rest left out and said in ``stopped``)."""
     check_plot_path(options.plot)
     at_most("--points", options.points, MAX_GRID_POINTS, "MAX_GRID_POINTS")
     if not options.tolerance > 0:
@@ -80,23 +107,43 @@ def run_regularity(options: RegularityOptions) -> RegularityResult:
     mid = None if options.param_range is None else sum(options.param_range) / 2
     l = _smoothness(spec, options.smoothness, mid)
     s = spec.scheme
+    check_polytope_work(s, l)
+    stop = deadline(options.time_limit)
+
+    def should_stop() -> bool:  # asked before every LP of the search: also the progress heartbeat
+        if tick is not None:
+            tick(0)
+        return stop is not None and stop()
+
     if s.param is None:
         if options.param_range is not None:
             raise InputError("--param-range given but the scheme has no free parameter")
-        piece = bracket_at(s, l, None, options.tolerance)
+        piece = bracket_at(s, l, None, options.tolerance, should_stop=should_stop)
         if piece is None:
-            raise Undecided(f"no invariant polytope found for ΔD^{l}S of {s.name}: the joint spectral radius "
-                            "may be 1 or the search failed; nothing certified")
+            why = (f"{time_limit_text(options.time_limit)} before an invariant polytope was found"
+                   if should_stop() else "the joint spectral radius may be 1 or the "
+                                                                      "search failed")
+            raise Undecided(f"no invariant polytope found for ΔD^{l}S of {s.name}: {why}; nothing certified")
         pieces = [piece]
     else:
         if options.param_range is None:
             raise InputError(f"{s.name} has the free parameter {s.param}: fix it with --set {s.param}=VALUE "
                              "or give --param-range LO,HI for a band")
         lo, hi = options.param_range
-        pieces = band(s, l, lo, hi, options.points)
+        pieces = band(s, l, lo, hi, options.points, should_stop=should_stop, tick=tick)
         if not pieces:
-            raise Undecided(f"no piece of [{lo}, {hi}] got a certified bound (the joint spectral radius of "
-                            f"ΔD^{l}S may reach 1 there)")
+            why = (time_limit_text(options.time_limit) if should_stop() else
+                   f"the joint spectral radius of ΔD^{l}S may reach 1 there")
+            raise Undecided(f"no piece of [{lo}, {hi}] got a certified bound ({why})")
+    stopped = None
+    if should_stop():
+        stopped = (f"{time_limit_text(options.time_limit)}; " +
+                   (f"{len(pieces)} of {options.points} pieces certified, the rest left out" if s.param is not None
+                    else "the bracket is as narrow as the search got"))
+    work = pieces_work(s, l, pieces)
+    if work > MAX_POLYTOPE_WORK:
+        raise InputError(f"the polytopes found for ΔD^{l}S of {s.name} cost the checker {work:.3g}, above "
+                         f"MAX_POLYTOPE_WORK = {MAX_POLYTOPE_WORK:.3g} (prover/check/limits.py); nothing written")
     interp = interpolatory(s)
     cert = regularity_certificate(spec, l, pieces, interp)
     check_certificate(cert)  # what is written and shown has been verified
@@ -116,4 +163,4 @@ def run_regularity(options: RegularityOptions) -> RegularityResult:
         grid = np.linspace(float(lo), float(hi), 201)
         est = regularity_bracket(s, l, grid, max_steps=steps_for_arity(16, s.arity))
         plot = draw(options.plot, lambda: plot_regularity(options.plot, spec, l, bnd, grid, est.holder))
-    return RegularityResult(spec, l, lower, upper, cert, path, bnd, plot)
+    return RegularityResult(spec, l, lower, upper, cert, path, bnd, plot, stopped)

@@ -21,6 +21,7 @@ from flint import fmpq, fmpq_poly
 
 from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
 from prover.algebra.derive import charpoly, control_matrices, derived_symbol
+from prover.algebra.work import refuse_critical
 from prover.exact.region import Interval
 from prover.exact.serial import algebraic_json, q_str
 from prover.algebra.scheme import ZERO, Laurent
@@ -96,7 +97,9 @@ def spectral_region(symbol: Laurent, smoothness: int,
     """``P(l) = {w : ρ(C_ε) < 1 for every ε}`` for the control-point matrices of
     ``ΔD^l S`` (DGL Corollary 3.3), inside ``(lower, upper)``."""
     beta = derived_symbol(symbol, smoothness, 1, arity)
-    chis = tuple(charpoly(m) for m in control_matrices(beta, arity))
+    mats = control_matrices(beta, arity)
+    refuse_critical(mats, f"the spectral condition of ΔD^{smoothness}S")
+    chis = tuple(charpoly(m) for m in mats)
     crit = [p for chi in chis for p in critical_polynomials(chi)]
     # A critical polynomial that vanishes identically makes P(l) empty; the
     # cells are still cut at the roots of the others, as the checker expects.

@@ -44,6 +44,8 @@ from fractions import Fraction
 
 from flint import fmpq, fmpq_poly
 
+from prover.check.limits import MAX_POLYTOPE_WORK
+from prover.check.polytope import polytope_work
 from prover.exact.algebraic import RealAlgebraic, rational_between
 from prover.exact.lineset import LineSet, Piece
 from prover.exact.region import Interval
@@ -156,6 +158,7 @@ def prove_gaps(symbol: Laurent, l: int, universe: LineSet, lower=None, upper=Non
     thetas: dict[tuple, float] = {}
     stuck: set[tuple] = set()
     soft = list(known)
+    work = [0]  # the checker's MAX_POLYTOPE_WORK, summed over the proved polytopes
 
     def attempt(target, probe) -> ProvedInterval | None:
         t = time.perf_counter()
@@ -163,16 +166,21 @@ def prove_gaps(symbol: Laurent, l: int, universe: LineSet, lower=None, upper=Non
         try:
             if target is None:
                 cand = search_polytope(symbol, l, None if fam.degree == 0 else probe, eta=eta, max_length=search_length,
-                                       max_vertices=max_vertices, fam=fam)
+                                       max_vertices=max_vertices, fam=fam, should_stop=should_stop)
             else:
                 cand = search_polytope(symbol, l, interval=target, eta=eta, max_length=search_length,
-                                       max_vertices=max_vertices, fam=fam, give_up_at=1.0)
+                                       max_vertices=max_vertices, fam=fam, give_up_at=1.0, should_stop=should_stop)
             entry.update(vertices=len(cand.vertices), closed=cand.closed, lam=cand.lam, rho=cand.estimate.rho)
             result = None
-            if cand.closed and cand.lam < 1:
+            cost = polytope_work(fam.size, len(cand.vertices), [len(r.bases) for r in cand.bases.values()], fam.degree)
+            if cand.closed and cand.lam < 1 and work[0] + cost > MAX_POLYTOPE_WORK:
+                entry["error"] = f"the checker's work {work[0] + cost} would exceed MAX_POLYTOPE_WORK"
+                work[0] = MAX_POLYTOPE_WORK + 1  # no further polytope fits
+            elif cand.closed and cand.lam < 1:
                 proof = prove_polytope(symbol, l, cand.vertices, cand.bases, lower, upper, probe, fam)
                 if proof.interval is not None:
                     result = ProvedInterval(proof.interval, cand, proof, target)
+                    work[0] += cost
         except (ValueError, ArithmeticError, ZeroDivisionError) as exc:  # a bad candidate proves nothing
             entry["error"] = f"{type(exc).__name__}: {exc}"
             result = None
@@ -191,7 +199,7 @@ def prove_gaps(symbol: Laurent, l: int, universe: LineSet, lower=None, upper=Non
         return proved, attempts
 
     while len(attempts) < max_polytopes:
-        if should_stop is not None and should_stop():
+        if (should_stop is not None and should_stop()) or work[0] > MAX_POLYTOPE_WORK:
             break
         pieces = [p for p in universe.minus(proved_set).pieces()
                   if piece_length(p) >= float(gap) and _key(p) not in stuck]
@@ -383,20 +391,23 @@ class ProductBound:
 
 
 def holder_lower_bound(symbol: Laurent, l: int, value=None, *, delta: float = 1e-5, max_length: int = 10,
-                       max_vertices: int = 400, tries: int = 6, arity: int = 2) -> HolderBound | None:
+                       max_vertices: int = 400, tries: int = 6, arity: int = 2,
+                       should_stop=None) -> HolderBound | None:
     """A rational ``λ`` with an exact polytope proof of ``JSR(T(value)) ≤ λ``.
 
     The search uses ``λ_float = ρ̂(1 + delta)`` (``delta`` multiplied by 8 after a
     failure, ``tries`` times); the returned ``lam`` is the exact bound
     ``max Σ|c_k|`` rounded up to a short dyadic rational.  None if every try fails.
-    ``arity``: the scheme's m (m matrices)."""
+    ``arity``: the scheme's m (m matrices); ``should_stop()`` (a deadline) ends the search: None."""
     fam = family(symbol, l, arity)
     v = as_rational(value)
     est = estimate_jsr(fam.floats(0.0 if v is None else float(v)), max_length)
     d = delta
     for _ in range(tries):
+        if should_stop is not None and should_stop():
+            return None
         cand = search_polytope(symbol, l, v, lam=est.rho * (1 + d), max_length=max_length,
-                               max_vertices=max_vertices, fam=fam, arity=arity)
+                               max_vertices=max_vertices, fam=fam, arity=arity, should_stop=should_stop)
         if cand.closed:
             bound = norm_bound_at(symbol, l, cand.vertices, cand.bases, v, fam)
             lam = _round_up(bound, d)

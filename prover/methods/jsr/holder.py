@@ -159,16 +159,19 @@ def _tidy_up(x: fmpq, rel: float) -> fmpq:
 
 
 def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fraction = Fraction(1, 1000),
-               tries: int = 4) -> HolderPiece | None:
+               tries: int = 4, should_stop=None) -> HolderPiece | None:
     """A certified bracket at ``value`` (None: a scheme without parameter), narrowed until its
-    width is at most ``tolerance`` (when the upper end exists) or ``tries`` are used."""
+    width is at most ``tolerance`` (when the upper end exists), ``tries`` are used or
+    ``should_stop()`` (a deadline) says yes."""
     m = scheme.arity
     interp = interpolatory(scheme)
     product = product_lower_bound(scheme.symbol, l, value, arity=m)
     upper = regularity_upper(l, product.mu, m) if interp and product.mu > 0 else None
     delta, best = 1e-4, None
     for _ in range(tries):
-        hb = holder_lower_bound(scheme.symbol, l, value, delta=delta, arity=m)
+        if should_stop is not None and should_stop():
+            break
+        hb = holder_lower_bound(scheme.symbol, l, value, delta=delta, arity=m, should_stop=should_stop)
         if hb is not None and hb.lam < 1:
             lower = regularity_lower(l, hb.lam, m)
             best = HolderPiece(None, None, value, hb.lam, hb.candidate.vertices, hb.candidate.bases,
@@ -180,7 +183,7 @@ def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fra
 
 
 def band(scheme: Scheme, l: int, lo: Fraction, hi: Fraction, pieces: int = 8,
-         tolerance: Fraction = Fraction(1, 100)) -> list[HolderPiece]:
+         tolerance: Fraction = Fraction(1, 100), should_stop=None, tick=None) -> list[HolderPiece]:
     """Certified lower ends on ``pieces`` equal pieces of ``[lo, hi]`` (each valid for every
     parameter in its piece) and a bracket at each piece's midpoint; pieces where no polytope
     closes (the JSR reaches 1, or the search fails) are left out."""
@@ -189,6 +192,8 @@ def band(scheme: Scheme, l: int, lo: Fraction, hi: Fraction, pieces: int = 8,
     interp = interpolatory(scheme)
     out = []
     for k in range(pieces):
+        if should_stop is not None and should_stop():  # a deadline: the pieces certified so far
+            break
         a = fmpq(lo.numerator, lo.denominator) + (fmpq(hi.numerator, hi.denominator) - fmpq(lo.numerator, lo.denominator)) * fmpq(k, pieces)
         b = fmpq(lo.numerator, lo.denominator) + (fmpq(hi.numerator, hi.denominator) - fmpq(lo.numerator, lo.denominator)) * fmpq(k + 1, pieces)
         mid = (a + b) / 2
@@ -197,11 +202,14 @@ def band(scheme: Scheme, l: int, lo: Fraction, hi: Fraction, pieces: int = 8,
         cand = None
         for eta in (0.05, 0.25):  # λ = ρ̂ + eta (1 − ρ̂), ρ̂ the largest estimate over the piece
             try:
-                cand = search_polytope(scheme.symbol, l, interval=(a, b), eta=eta, fam=fam, give_up_at=1.0, arity=m)
+                cand = search_polytope(scheme.symbol, l, interval=(a, b), eta=eta, fam=fam, give_up_at=1.0, arity=m,
+                                       should_stop=should_stop)
             except (ValueError, ArithmeticError):
                 cand = None
             if cand is not None and cand.closed:
                 break
+        if tick is not None:
+            tick(1)
         if cand is None or not cand.closed:
             continue
         try:

@@ -237,10 +237,11 @@ class Gauge:
 
 
 def invariant_polytope(mats: tuple[np.ndarray, ...], start: list[np.ndarray], lam: float,
-                       max_vertices: int = 300, small: float = 1e-3) -> FloatPolytope:
+                       max_vertices: int = 300, small: float = 1e-3, should_stop=None) -> FloatPolytope:
     """Guglielmi–Protasov: a symmetric polytope ``absco(V)`` with
     ``T absco(V) ⊆ λ absco(V)`` for every matrix ``T`` of ``mats``, in floats
-    (module docstring)."""
+    (module docstring).  ``should_stop()`` is asked before every LP: yes ends the search
+    with a polytope that is not closed."""
     n = mats[0].shape[0]
     V: list[np.ndarray] = [np.asarray(v, dtype=float) for v in start]
     gauge = Gauge(V)
@@ -248,6 +249,8 @@ def invariant_polytope(mats: tuple[np.ndarray, ...], start: list[np.ndarray], la
     steps = 0
     closed = False
     while len(V) <= max_vertices:
+        if should_stop is not None and should_stop():
+            break
         if not new:
             rank = np.linalg.matrix_rank(np.array(V).T, tol=1e-10) if V else 0
             if rank == n:
@@ -260,6 +263,9 @@ def invariant_polytope(mats: tuple[np.ndarray, ...], start: list[np.ndarray], la
         images = [m @ x / lam for x in new for m in mats]
         new = []
         for y in images:
+            if should_stop is not None and should_stop():
+                new = []
+                break
             if np.max(np.abs(y)) < 1e-300:
                 continue
             if not gauge.at_most(y, 1 + INSIDE_TOL):
@@ -314,16 +320,19 @@ def lp_basis(A: np.ndarray, x: np.ndarray) -> list[int]:
 
 
 def choose_bases(V: np.ndarray, controls: list[tuple[np.ndarray, np.ndarray]], bound: float = 1.0,
-                 bernstein: tuple[fmpq, fmpq] | None = None) -> dict[tuple[int, int], Representation]:
+                 bernstein: tuple[fmpq, fmpq] | None = None,
+                 should_stop=None) -> dict[tuple[int, int], Representation] | None:
     """For every ``(i, j)`` and every matrix pair of ``controls`` (one value, or the
     Bernstein coefficients on ``bernstein = (a, b)``): a basis in which
     ``T_i v_j`` has ``Σ|c| ≤ bound`` if a cached one does (see :class:`Gauge`),
-    else the LP basis (floats)."""
+    else the LP basis (floats).  None when ``should_stop()`` says yes (asked per pair)."""
     A = V.T
     gauge = Gauge([v for v in V])
     out = {}
     for i in range(len(controls[0])):
         for j in range(V.shape[0]):
+            if should_stop is not None and should_stop():
+                return None
             bases = []
             for m in controls:
                 x = m[i] @ V[j]
@@ -372,7 +381,7 @@ def as_rational(x) -> fmpq | None:
 def search_polytope(symbol: Laurent, l: int, value=None, *, interval=None, eta: float = 0.5,
                     lam: float | None = None, max_length: int = 10, max_vertices: int = 300,
                     bits: int | None = None, fam: MatrixFamily | None = None,
-                    give_up_at: float | None = None, arity: int = 2) -> CandidatePolytope:
+                    give_up_at: float | None = None, arity: int = 2, should_stop=None) -> CandidatePolytope:
     """A candidate polytope for ``ΔD^l S`` (heuristic), built at the rational ``value``
     or, with ``interval = (a, b)``, for the Bernstein coefficients of ``T_0, T_1`` on
     ``[a, b]`` together (for affine ``T(w)``: ``T(a)`` and ``T(b)``).  Every
@@ -386,7 +395,8 @@ def search_polytope(symbol: Laurent, l: int, value=None, *, interval=None, eta: 
     proves contractivity with margin ``≈ (1 − eta)(1 − ρ̂)``.  ``bits`` (default
     from the margin) sets the rounding grid ``2^-bits``.  With ``give_up_at``
     (e.g. 1) no search is run when ``λ ≥ give_up_at``: an empty, not closed
-    candidate."""
+    candidate.  ``should_stop()`` (a deadline) ends the float search early: a candidate
+    that is not closed."""
     fam = fam or family(symbol, l, arity)
     bern = None
     if interval is not None and fam.degree > 0:
@@ -413,12 +423,17 @@ def search_polytope(symbol: Laurent, l: int, value=None, *, interval=None, eta: 
             for x in leading_vectors(word_product_float(mats, w), lam ** len(w)):
                 if not _in_span(start, x):
                     start.append(x)
-    fp = invariant_polytope(tuple(m for ms in controls for m in ms), start, lam, max_vertices)
+    fp = invariant_polytope(tuple(m for ms in controls for m in ms), start, lam, max_vertices,
+                            should_stop=should_stop)
+    if not fp.closed and should_stop is not None and should_stop():  # stopped: no bases, it proves nothing
+        return CandidatePolytope(built_at, lam, est, [], {}, False, {"stopped": True, "vertices": len(fp.vertices)})
     if bits is None:
         margins = [x for x in (1 - lam, lam - est.rho) if x > 0]
         bits = max(32, int(math.ceil(-math.log2(min(margins)))) + 24) if margins else 32
     verts = round_vertices(fp.vertices, bits)
     Vr = np.array([[float(x) for x in row] for row in verts])
-    bases = choose_bases(Vr, controls, lam * (1 + INSIDE_TOL), bern)
+    bases = choose_bases(Vr, controls, lam * (1 + INSIDE_TOL), bern, should_stop)
+    if bases is None:  # stopped: it proves nothing
+        return CandidatePolytope(built_at, lam, est, [], {}, False, {"stopped": True, "vertices": len(verts)})
     return CandidatePolytope(built_at, lam, est, verts, bases, fp.closed,
                              {"steps": fp.steps, "bits": bits, "vertices": len(verts), "lps": fp.lps})
