@@ -210,17 +210,23 @@ _STURM: dict[str, tuple] = {}
 
 
 def _sturm_sequence(p: fmpz_poly) -> tuple:
-    """The Sturm sequence of ``p`` (cached by its exact text)."""
+    """The Sturm sequence of ``p`` (cached by its exact text), each term scaled by a positive
+    rational to a primitive integer polynomial (the signs, all a Sturm count uses, are those of
+    the rational remainders; the coefficients stay small: a primitive remainder sequence)."""
     key = str(p)
     seq = _STURM.get(key)
     if seq is None:
         if len(_STURM) > 50_000:
             _STURM.clear()
-        q = fmpq_poly(p)
+        q = fmpz_poly(p)
         chain = [q, q.derivative()]
         while not chain[-1].is_zero():
-            chain.append(-(chain[-2] % chain[-1]))
-        chain.pop()
+            r = -(fmpq_poly(chain[-2]) % fmpq_poly(chain[-1]))
+            if r.is_zero():
+                break
+            n = r.numer()  # r = n / d with d > 0
+            c = n.content()  # > 0
+            chain.append(fmpz_poly([x // c for x in n.coeffs()]))
         seq = _STURM[key] = tuple(chain)
     return seq
 
