@@ -115,8 +115,8 @@ def cmd_regularity(args, interactive: bool) -> CommandRun:
 def cmd_report(args, interactive: bool) -> CommandRun:
     opts = report.ReportOptions(args.scheme, _sets(args), args.param_range, args.max_smoothness, args.gap,
                                 args.max_length, args.steps, args.time_limit, args.out)
-    with _progress(args, None, "polytopes", interactive) as bar:
-        res = report.run_report(opts, log=lambda line: bar.step(1))
+    with _progress(args, None, "steps", interactive) as bar:  # polytopes tried, stages done, band pieces
+        res = report.run_report(opts, log=lambda line: bar.step(1), tick=bar.step)
     return CommandRun("report", 0, report_text(res), res)
 
 

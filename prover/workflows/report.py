@@ -24,7 +24,8 @@ derivative at a few parameter values proved ``C^0`` resp. ``C^1``
 Everything is built in a temporary directory and moved into ``--out`` at the end, so a
 failed or refused run writes nothing there.  ``--time-limit`` is a budget for the whole
 run, shared out between the ``C^k`` decisions (each is stopped between polytopes; what
-is proved by then stays proved and the rest is undecided).
+is proved by then stays proved and the rest is undecided) and the Hölder band (the
+pieces certified by then).
 """
 
 from __future__ import annotations
@@ -54,7 +55,7 @@ from prover.render.scheme_report import LimitCurve, ReportData, render_scheme_re
 from prover.render.report_figures import limit_figure, regularity_figure, smoothness_figure
 from prover.workflows.bracket import BracketOptions, run_bracket
 from prover.workflows.check import ACCEPTED, check_files
-from prover.workflows.common import at_most
+from prover.workflows.common import at_most, time_limit_text
 from prover.workflows.decide import DEFAULT_GAP, DecideOptions, DecideResult, run_decide
 from prover.workflows.certify import CertifyOptions, load
 
@@ -124,10 +125,11 @@ def check_options(options: ReportOptions) -> SchemeSpec:
 
 
 def _budget(end: float | None, parts: int) -> float | None:
-    """An equal share of the time left for the next of ``parts`` runs (at least a second)."""
+    """An equal share of the time left for the next of ``parts`` runs (0 once it is up: a run
+    then does only its first, cheapest step)."""
     if end is None:
         return None
-    return max((end - time.monotonic()) / max(parts, 1), 1.0)
+    return max((end - time.monotonic()) / max(parts, 1), 0.0)
 
 
 def _decide(options: ReportOptions, k: int, staging: str, end: float | None, log) -> DecideResult:
@@ -136,13 +138,22 @@ def _decide(options: ReportOptions, k: int, staging: str, end: float | None, log
     base = DecideOptions(options.scheme, k, sets=options.sets, param_range=options.param_range, gap=_NO_GAP,
                          max_length=1, steps=options.steps, out=os.path.join(staging, "norms"),
                          time_limit=_budget(end, 2 * (options.max_smoothness - k) + 2))
-    first = run_decide(base, log=log)
+    first = _said(run_decide(base, log=log), base, options)
     if not first.analysis.undecided or (options.max_length == 1 and options.gap >= _NO_GAP):
+        return first
+    if end is not None and time.monotonic() >= end:  # the time is up: the norms' answer stands
         return first
     full = DecideOptions(options.scheme, k, sets=options.sets, param_range=options.param_range, gap=options.gap,
                          max_length=options.max_length, steps=options.steps, out=os.path.join(staging, "decide"),
                          time_limit=_budget(end, options.max_smoothness - k + 1))
-    return run_decide(full, log=log)
+    return _said(run_decide(full, log=log), full, options)
+
+
+def _said(res, run_options, options: ReportOptions):
+    """A run stopped by its share of the time says so with the report's own time limit."""
+    if res.stopped and run_options.time_limit is not None and options.time_limit is not None:
+        res.stopped = res.stopped.replace(time_limit_text(run_options.time_limit), time_limit_text(options.time_limit))
+    return res
 
 
 def _inside(pieces: list[dict], points: list[dict], value: Fraction) -> bool:
@@ -228,7 +239,10 @@ def _curves(spec: SchemeSpec, values: list[Fraction], proved: dict) -> list[Limi
 def run_report(options: ReportOptions, *, log=None, tick=None) -> ReportResult:
     """Decide, certify, check, draw and render; move everything into ``options.out``.
 
-    ``log(line)`` gets a line per polytope tried; ``tick(k)`` one per finished stage."""
+    ``log(line)`` gets a line per polytope tried; ``tick(k)`` one per finished stage (and
+    ``tick(0)``, a heartbeat, during the Hölder band).  ``options.time_limit`` bounds the
+    decisions and the band (the band gets what is left); checking,
+    numerics and rendering come after it (their time depends on what was found)."""
     spec = check_options(options)
     end = None if options.time_limit is None else time.monotonic() + options.time_limit
     seconds: dict = {}
@@ -264,15 +278,22 @@ def run_report(options: ReportOptions, *, log=None, tick=None) -> ReportResult:
 
         t0 = time.monotonic()
         regularity = regularity_index = regularity_note = None
+        share = _budget(end, 1)
         try:  # the certified Hölder band
             regularity = run_regularity(RegularityOptions(options.scheme, sets=options.sets,
                                                           param_range=options.param_range,
-                                                          points=REGULARITY_PIECES, out=final))
+                                                          points=REGULARITY_PIECES, out=final,
+                                                          time_limit=share), tick=tick)
         except (Undecided, InputError) as e:  # nothing certified (e.g. no polytope): the report says why
             regularity_note = " ".join(str(e).split())
+            if share is not None:
+                regularity_note = regularity_note.replace(time_limit_text(share), time_limit_text(options.time_limit))
         else:
             regularity_index = len(certificate_paths)
             certificate_paths.append(regularity.path)
+            if regularity.stopped:  # the time was up before every piece was tried
+                notes.append("Hölder band: " + regularity.stopped.replace(time_limit_text(share),
+                                                                          time_limit_text(options.time_limit)))
         seconds["regularity"] = time.monotonic() - t0
 
         t0 = time.monotonic()
