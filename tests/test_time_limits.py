@@ -88,3 +88,14 @@ def test_regularity_time_limit_is_an_option(tmp_path):
     code, out, err = run_cli(["regularity", "four-point", "--smoothness", "1", "--time-limit", "0",
                               "--param-range=1/32,1/8", "--out", tmp_path])
     assert code == 2 and "--time-limit must be a positive number of seconds" in err
+
+
+def test_progress_heartbeat_shows_the_label_and_the_time(monkeypatch):
+    # regularity at a value counts nothing: its bar is "searching" and the time, redrawn by step(0)
+    import io
+    from prover.cli import progress
+    monkeypatch.setattr(progress, "DELAY", 0.0)
+    buf = io.StringIO()
+    with progress.Progress(None, "searching", enabled=True, stream=buf) as bar:
+        bar.step(0)
+    assert buf.getvalue().startswith("\rsearching  0.") and buf.getvalue().endswith(" s\n")
