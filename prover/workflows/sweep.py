@@ -167,10 +167,15 @@ def _points_outside(rows: list[SweepRow], region: list[Interval]) -> list[RealAl
     return sorted(out)
 
 
+class _RowStopped(Exception):
+    """The deadline passed inside a row (not the first): the row is not run."""
+
+
 def run_sweep(options: SweepOptions, *, spec: SchemeSpec | None = None, executor=None, tick=None,
               should_stop=None) -> SweepResult:
     """Run ``certify`` for every ``(t, L)``; rows ordered by L, then t.  ``tick(1)`` after
-    each row of ``diffs``; ``should_stop()`` asked between rows (default: from
+    each row of ``diffs``; ``should_stop()`` asked between rows and, after the first row,
+    after every residue (a row stopped half-way is not run; default: from
     ``options.time_limit``)."""
     spec = spec or load(options)
     diffs, extra = plan(options, spec)
@@ -179,6 +184,11 @@ def run_sweep(options: SweepOptions, *, spec: SchemeSpec | None = None, executor
     rows: list[SweepRow] = []
     not_run: list[tuple[int, int]] = []
     prange = fmpq_range(options.param_range)
+
+    def row_tick(k: int) -> None:  # after every residue of a row: a row running at the deadline is dropped
+        if should_stop is not None and rows and should_stop():
+            raise _RowStopped
+
     for L in range(options.steps[0], options.steps[1] + 1):
         for t in diffs + extra:
             if should_stop is not None and rows and should_stop():
@@ -186,14 +196,22 @@ def run_sweep(options: SweepOptions, *, spec: SchemeSpec | None = None, executor
                     not_run.append((t, L))
                 continue
             if t in diffs:
-                res = run_certify(CertifyOptions(options.scheme, options.smoothness, L, diff=t, sets=options.sets,
-                                                 param_range=options.param_range, out=options.out),
-                                  spec=spec, executor=executor)
+                try:
+                    res = run_certify(CertifyOptions(options.scheme, options.smoothness, L, diff=t, sets=options.sets,
+                                                     param_range=options.param_range, out=options.out),
+                                      spec=spec, executor=executor, tick=row_tick)
+                except _RowStopped:
+                    not_run.append((t, L))
+                    continue
                 rows.append(SweepRow(t, L, res.analysis, res.path))
                 if tick is not None:
                     tick(1)
                 continue
-            a = analyse_smoothness(spec.scheme, options.smoothness, L, diff=t, param_range=prange, executor=executor)
+            try:
+                a = analyse_smoothness(spec.scheme, options.smoothness, L, diff=t, param_range=prange,
+                                       executor=executor, tick=row_tick)
+            except _RowStopped:
+                continue
             covered = union([r.analysis.region for r in rows])
             old = [v for r in rows for v in r.analysis.points]
             if all(contains(covered, v) or any(v == w for w in old) for v in a.points):

@@ -366,16 +366,28 @@ def _binding(x: RealAlgebraic | None, rows: list[RowAnalysis], spectral_points, 
             "range": any(p == x for p in range_points)}
 
 
+class _Stopped(Exception):
+    """The deadline passed inside an L-step operator (not the first): drop it."""
+
+
 def contractivity_evidence(problem: Problem, facts: Facts) -> list[Contribution]:
     """DGL88 Theorem 3.4 / Corollary 3.4 for every applicable t and every L tried:
     the exact region where the L-step operator of ``Δᵗ Dˡ S`` has norm < 1
     (inside ``P(l)`` for ``t >= 2``).
 
-    L runs outermost, so a stop (``problem.should_stop``, asked between operators,
-    after the first) leaves whole step counts done; the problem and facts are then
-    narrowed to what was completed (:func:`completed`)."""
+    L runs outermost, so a stop (``problem.should_stop``, asked between operators and,
+    after the first operator, after every row) leaves whole step counts done (an operator
+    stopped half-way is dropped); the problem and facts are then narrowed to what was
+    completed (:func:`completed`)."""
     out: list[Contribution] = []
     stopped = False
+
+    def tick(k: int) -> None:
+        if problem.tick is not None:
+            problem.tick(k)
+        if out and problem.stopped():
+            raise _Stopped
+
     for L in problem.steps_used:
         for t in facts.applicable:
             if out and problem.stopped():
@@ -383,9 +395,13 @@ def contractivity_evidence(problem: Problem, facts: Facts) -> list[Contribution]
                 break
             gamma = derived_symbol(problem.scheme.symbol, problem.smoothness, t, problem.scheme.arity)
             within = facts.spectral.region if t >= 2 else None
-            c = contractivity_region(gamma, L, problem.lower, problem.upper, within=within,
-                                     cover_above=problem.cover_above, executor=problem.executor,
-                                     tick=problem.tick, arity=problem.scheme.arity)
+            try:
+                c = contractivity_region(gamma, L, problem.lower, problem.upper, within=within,
+                                         cover_above=problem.cover_above, executor=problem.executor,
+                                         tick=tick, arity=problem.scheme.arity)
+            except _Stopped:  # the deadline inside this operator: it is dropped
+                stopped = True
+                break
             out.append(Contribution(t, L, c, c.region))
         if stopped:
             break
