@@ -99,3 +99,20 @@ def test_progress_heartbeat_shows_the_label_and_the_time(monkeypatch):
     with progress.Progress(None, "searching", enabled=True, stream=buf) as bar:
         bar.step(0)
     assert buf.getvalue().startswith("\rsearching  0.") and buf.getvalue().endswith(" s\n")
+
+
+def test_certify_stopped_inside_an_operator_drops_it(tmp_path):
+    # a deadline that passes during the L-step operators (asked after every row once one operator
+    # is done): the operator running then is dropped, the claim is the step counts completed
+    from prover.workflows.certify import CertifyOptions, run_certify
+    calls = [0]
+
+    def stop():
+        calls[0] += 1
+        return calls[0] > 60
+
+    res = run_certify(CertifyOptions("four-point", 0, 8, max_steps=True, out=str(tmp_path)), should_stop=stop)
+    used = res.cert["claim"]["steps_used"]
+    assert used == list(range(1, len(used) + 1)) and 1 <= len(used) < 8
+    assert res.stopped.startswith("stopped; proved with L <= ")
+    _checked([res.path])
