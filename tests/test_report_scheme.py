@@ -186,11 +186,12 @@ class FakeRegularity:
     def __init__(self, path, band):
         self.path, self.band = path, band
         self.lower, self.upper, self.smoothness, self.cert, self.spec = Fraction(1), None, 1, None, None
+        self.stopped = None  # not stopped by a time limit
 
 
 def test_no_certified_band(tmp_path, monkeypatch):
     # When prover regularity certifies nothing (Undecided), the report says why and shows the bracket.
-    def undecided(opts):
+    def undecided(opts, **kw):
         raise Undecided("no piece of the range got a certified bound")
 
     monkeypatch.setattr(report, "run_regularity", undecided)
@@ -203,7 +204,7 @@ def test_no_certified_band(tmp_path, monkeypatch):
 def test_refuses_a_rejected_certificate(tmp_path, monkeypatch):
     # A certificate the checker rejects (here: a properties certificate with a wrong τ) stops the report:
     # exit 1, nothing written into --out.
-    def fake_run(opts):
+    def fake_run(opts, **kw):
         cert = json.loads((Path(opts["out"]) / "dd-6-properties.json").read_text())
         cert["claim"]["tau"] = ["-3"]
         dst = Path(opts["out"]) / "bogus-regularity.json"

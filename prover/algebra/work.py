@@ -13,7 +13,7 @@ from prover.check import derive as checker
 from prover.check.limits import MAX_MATRIX_WORK
 from prover.errors import InputError
 
-__all__ = ["refuse_matrix_work", "refuse_charpolys", "refuse_critical", "refuse_product"]
+__all__ = ["refuse_matrix_work", "refuse_charpolys", "refuse_critical", "refuse_product", "refuse_word"]
 
 
 def refuse_matrix_work(what: str, args: tuple, hint: str = "") -> None:
@@ -41,8 +41,16 @@ def refuse_critical(matrices, what: str) -> None:
                            "; the coefficients' degree in the parameter or their size is too large")
 
 
+def refuse_word(mats, word: str) -> None:
+    """The product of ``word`` over ``mats``: ``len(word) x N^3 x (degree + 1)`` (``spectral-product``)."""
+    n, d = len(mats[0]), max(checker.degree_of(m) for m in mats)
+    if len(word) * n ** 3 * (d + 1) > MAX_MATRIX_WORK:
+        raise InputError(f"the product {word}: {len(word)} products of {n}x{n} matrices of degree {d} are above "
+                         f"MAX_MATRIX_WORK = {MAX_MATRIX_WORK:.3g} (prover/check/limits.py); use a smaller --max-length")
+
+
 def refuse_product(P, word: str) -> None:
-    """The characteristic and pair polynomials of the product of ``word`` (``spectral-product``)."""
+    """The characteristic and pair polynomials of the product ``P`` of ``word`` (``spectral-product``)."""
     hint = "; use a smaller --max-length"
     refuse_matrix_work(f"the product {word}", checker.charpoly_args(P), hint)
     refuse_matrix_work(f"the product {word}", checker.pair_args(P), hint)

@@ -28,7 +28,7 @@ from math import comb
 from flint import fmpq, fmpq_mat
 
 from prover.check import derive as D
-from prover.check.exact import NONE, fail, field, integer, only_fields, poly, poly_gcd, short
+from prover.check.exact import NONE, fail, field, integer, only_fields, poly, poly_gcd, short, within
 from prover.check.limits import MAX_EXPANSION_DIGITS
 from prover.check.matrices import check_condition
 from prover.check.scheme import check_scheme
@@ -198,6 +198,9 @@ def check_stencil(st, where, alpha):
         if field(st, "cycle_eigenvector", where, list, NONE) is not None:
             fail(f"{where}.cycle_eigenvector", "must be null for a dyadic point")
     else:
+        n, deg = len(A0), max(D.degree_of(A0), D.degree_of(A1))
+        within(f"{where}.period", "the work of the period product, len(period) x n^3 x (degree + 1),",
+               len(period) * n ** 3 * (deg + 1), "MAX_MATRIX_WORK")
         P = _identity(len(A0))
         for d in period:
             P = D.matmul(A1 if d else A0, P)

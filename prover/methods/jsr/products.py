@@ -41,7 +41,7 @@ from flint import fmpq, fmpq_mat, fmpq_poly
 
 from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
 from prover.algebra.derive import charpoly
-from prover.algebra.work import refuse_product
+from prover.algebra.work import refuse_product, refuse_word
 from prover.exact.lineset import LineSet, Piece
 from prover.exact.serial import algebraic_json, poly_json
 from prover.algebra.scheme import ZERO, Laurent
@@ -197,6 +197,7 @@ def analyse_word(mats: tuple[PolyMatrix, ...], word: str, lower=None, upper=None
     check_word(word, len(mats))
     lower, upper = as_endpoint(lower), as_endpoint(upper)
     fam = fam or MatrixFamily.of(mats)
+    refuse_word(mats, word)
     P = word_product(mats, word)
     refuse_product(P, word)
     chi = charpoly(P)
