@@ -142,6 +142,8 @@ def _decide(options: ReportOptions, k: int, staging: str, end: float | None, log
     if not first.analysis.undecided or (options.max_length == 1 and options.gap >= _NO_GAP):
         return first
     if end is not None and time.monotonic() >= end:  # the time is up: the norms' answer stands
+        first.stopped = first.stopped or (f"{time_limit_text(options.time_limit)} before products and invariant "
+                                          "polytopes were tried; the undecided pieces stay undecided")
         return first
     full = DecideOptions(options.scheme, k, sets=options.sets, param_range=options.param_range, gap=options.gap,
                          max_length=options.max_length, steps=options.steps, out=os.path.join(staging, "decide"),
