@@ -30,9 +30,9 @@ from flint import arb, ctx, fmpq, fmpq_poly
 from prover.check import derive as D
 from prover.check import jsr_matrices as J
 from prover.check.algebraic import schur_cohn
-from prover.check.exact import NONE, decimal, fail, field, integer, only_fields, rational, top_level
+from prover.check.exact import NONE, decimal, fail, field, integer, only_fields, rational, top_level, within
 from prover.check.limits import MAX_PRODUCT_LENGTH
-from prover.check.polytope import representation, vertices_of
+from prover.check.polytope import item_work, representation, vertices_of
 from prover.check.scheme import check_scheme
 
 FORMAT, VERSION = "prover-regularity-certificate", 3
@@ -133,6 +133,20 @@ def _interpolatory(rule):
     return len(nonzero) == 1 and nonzero[0] == D.ONE
 
 
+def check_work(items, T):
+    """Refuse beyond MAX_POLYTOPE_WORK, from the items' sizes, before any of them is verified
+    (``T``: the largest matrices any item uses)."""
+    N, d, work = len(T[0]), max(J.degree(t) for t in T), 0
+    for k, item in enumerate(items):
+        if not isinstance(item, dict):
+            fail(f"evidence[{k}]", "must be an object")
+        if item.get("kind") == "holder-polytope":
+            work += item_work(item, f"evidence[{k}]", N, d)
+        elif isinstance(item.get("word"), str):
+            work += len(item["word"]) * N ** 3 * (d + 1)
+    within("evidence", "the work of the polytopes and products", work, "MAX_POLYTOPE_WORK")
+
+
 def check_regularity(cert, version=VERSION, kinds=None):
     lines = [f"format {FORMAT}, version {version}"]
     previous = None
@@ -188,6 +202,7 @@ def check_regularity(cert, version=VERSION, kinds=None):
             fail(f"evidence[{n}]", f"must be the {kind!r} item of piece {k} (per piece: polytope, then the product "
                                    "when the piece has an upper end)")
     at = {(k, kind): (n, item) for n, (item, (k, kind)) in enumerate(zip(items, expected))}
+    check_work(items, matrices_of(l0, "claim.smoothness"))  # the largest matrices: l0 is the smallest l
     for k, pc in enumerate(pieces):
         w = f"claim.pieces[{k}]"
         only_fields(pc, w, ("lower_end", "upper_end", "value", "smoothness", "lower", "upper"))

@@ -124,8 +124,11 @@ def cmd_regularity(args, interactive: bool) -> CommandRun:
     from prover.workflows import regularity
     from prover.workflows.reproduce import CommandRun
 
-    res = regularity.run_regularity(regularity.RegularityOptions(
-        args.scheme, _sets(args), args.smoothness, args.tolerance, args.param_range, args.points, args.out, args.plot))
+    opts = regularity.RegularityOptions(args.scheme, _sets(args), args.smoothness, args.tolerance, args.param_range,
+                                        args.points, args.out, args.plot, args.time_limit)
+    with _progress(args, args.points if args.param_range is not None else None,
+                   "pieces" if args.param_range is not None else "searching", interactive) as bar:
+        res = regularity.run_regularity(opts, tick=bar.step)
     if args.json:
         return CommandRun("regularity", 0, json_text(regularity_json(res)), res)
     return CommandRun("regularity", 0, regularity_text(res), res)
@@ -138,8 +141,8 @@ def cmd_report(args, interactive: bool) -> CommandRun:
 
     opts = report.ReportOptions(args.scheme, _sets(args), args.param_range, args.max_smoothness, args.gap,
                                 args.max_length, args.steps, args.time_limit, args.out)
-    with _progress(args, None, "polytopes", interactive) as bar:
-        res = report.run_report(opts, log=lambda line: bar.step(1))
+    with _progress(args, None, "steps", interactive) as bar:  # polytopes tried, stages done, band pieces
+        res = report.run_report(opts, log=lambda line: bar.step(1), tick=bar.step)
     return CommandRun("report", 0, report_text(res), res)
 
 

@@ -277,7 +277,7 @@ def regularity_json(res) -> dict:
             "interpolatory": res.cert["claim"]["interpolatory"],
             "band": None if res.band is None else d,
             "missing": [[str(a), str(b)] for a, b in missing_pieces(res.cert)],
-            "certificate": res.path, "plot": res.plot}
+            "certificate": res.path, "plot": res.plot, "stopped": getattr(res, "stopped", None)}
 
 
 def _outward(q, side: str) -> str:
@@ -311,6 +311,8 @@ def regularity_text(res) -> str:
                          f">= {p['lower']}" + (f", <= {p['upper']} at {p['value']}" if p["upper"] else ""))
         if j["missing"]:
             lines.append("  not certified (no polytope closed): " + ", ".join(f"[{a}, {b}]" for a, b in j["missing"]))
+    if getattr(res, "stopped", None):
+        lines.append(f"  stopped: {res.stopped}")
     if res.plot:
         lines.append(f"  plot: {res.plot}")
     lines.append(f"  certificate: {res.path} (+ .md, .tex)")

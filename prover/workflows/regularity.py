@@ -22,14 +22,16 @@ from prover.certificates.common import dumps
 from prover.certificates.files import file_stem, write_certificate_files
 from prover.certificates.regularity import regularity_certificate
 from prover.check import check_certificate
-from prover.check.limits import MAX_GRID_POINTS
+from prover.check.limits import MAX_GRID_POINTS, MAX_POLYTOPE_WORK
+from prover.check.polytope import polytope_work
 from prover.errors import InputError, Undecided
 from prover.input.spec import SchemeSpec, load_scheme
 from prover.methods.explore.numeric import regularity_bracket, steps_for_arity
 from prover.methods.jsr.holder import band, bracket_at, default_smoothness, interpolatory
+from prover.methods.jsr.matrices import family
 from prover.render.figures import plot_regularity
-from prover.render.regularity import missing_pieces, regularity_documents
-from prover.workflows.common import at_most, check_plot_path, draw
+from prover.render.regularity import regularity_documents
+from prover.workflows.common import at_most, check_plot_path, deadline, draw, time_limit_text
 
 __all__ = ["RegularityOptions", "RegularityResult", "BandPiece", "run_regularity"]
 
@@ -44,6 +46,7 @@ class RegularityOptions:
     points: int = 9                        # pieces of the band
     out: str = "certificates"
     plot: str | None = None
+    time_limit: float | None = None        # seconds for the search (None: no limit)
 
 
 @dataclass(frozen=True)
@@ -69,6 +72,7 @@ class RegularityResult:
     path: str
     band: list | None = None        # [BandPiece] per certified piece, None at a value
     plot: str | None = None
+    stopped: str | None = None      # why the run ended early, and what it claims
 
 
 def _smoothness(spec: SchemeSpec, asked: int | None, value=None) -> int:
@@ -84,7 +88,35 @@ def _smoothness(spec: SchemeSpec, asked: int | None, value=None) -> int:
     return asked
 
 
-def run_regularity(options: RegularityOptions) -> RegularityResult:
+def check_polytope_work(s, l: int) -> None:
+    """Refuse up front when even the smallest polytope (N vertices spanning R^N, one basis per
+    pair) and a product of length 1 cost the checker more than MAX_POLYTOPE_WORK."""
+    fam = family(s.symbol, l, s.arity)
+    N, d = fam.size, fam.degree
+    least = polytope_work(N, N, [1] * (s.arity * N), d) + N ** 3 * (d + 1)
+    if least > MAX_POLYTOPE_WORK:
+        raise InputError(f"ΔD^{l}S of {s.name} has {s.arity} matrices of order {N}: the checker's work for a polytope "
+                         f"of at least {N} vertices is {least:.3g}, above MAX_POLYTOPE_WORK = {MAX_POLYTOPE_WORK:.3g} "
+                         "(prover/check/limits.py); try a larger --smoothness")
+
+
+def pieces_work(s, pieces) -> int:
+    """The checker's MAX_POLYTOPE_WORK count of the certificate's polytopes and products (each piece
+    with the matrices of its own ``ΔD^l S``; products bounded by the largest matrices)."""
+    work = 0
+    for p in pieces:
+        fam = family(s.symbol, p.smoothness, s.arity)
+        N, d = fam.size, fam.degree
+        work += polytope_work(N, len(p.vertices), [len(r.bases) for r in p.bases.values()], d)
+        if p.end is not None:
+            work += len(p.end.word) * N ** 3 * (d + 1)
+    return work
+
+
+def run_regularity(options: RegularityOptions, *, tick=None) -> RegularityResult:
+    """Search, certify, check and write; ``tick(k)``: progress, ``k`` pieces (or tries) done.
+    With ``options.time_limit`` the search stops at the deadline and certifies the pieces
+    found so far (the rest left out and said in ``stopped``)."""
     check_plot_path(options.plot)
     at_most("--points", options.points, MAX_GRID_POINTS, "MAX_GRID_POINTS")
     if not options.tolerance > 0:
@@ -92,25 +124,44 @@ def run_regularity(options: RegularityOptions) -> RegularityResult:
     spec = load_scheme(options.scheme, list(options.sets))
     s = spec.scheme
     l = _smoothness(spec, options.smoothness, None)  # validates alpha(1) = m and --smoothness first
+    check_polytope_work(s, l)
     if s.param is not None and options.smoothness is None:
         l = None  # over a range without --smoothness: chosen per piece
+    stop = deadline(options.time_limit)
+
+    def should_stop() -> bool:  # asked before every LP of the search: also the progress heartbeat
+        if tick is not None:
+            tick(0)
+        return stop is not None and stop()
+
     if s.param is None:
         if options.param_range is not None:
             raise InputError("--param-range given but the scheme has no free parameter")
-        piece = bracket_at(s, l, None, options.tolerance)
+        piece = bracket_at(s, l, None, options.tolerance, should_stop=should_stop)
         if piece is None:
-            raise Undecided(f"no invariant polytope found for ΔD^{l}S of {s.name}: the joint spectral radius "
-                            "may be 1 or the search failed; nothing certified")
+            why = (f"{time_limit_text(options.time_limit)} before an invariant polytope was found"
+                   if should_stop() else "the joint spectral radius may be 1 or the search failed")
+            raise Undecided(f"no invariant polytope found for ΔD^{l}S of {s.name}: {why}; nothing certified")
         pieces = [piece]
     else:
         if options.param_range is None:
             raise InputError(f"{s.name} has the free parameter {s.param}: fix it with --set {s.param}=VALUE "
                              "or give --param-range LO,HI for a band")
         lo, hi = options.param_range
-        pieces = band(s, l, lo, hi, options.points)
+        pieces = band(s, l, lo, hi, options.points, should_stop=should_stop, tick=tick)
         if not pieces:
-            raise Undecided(f"no piece of [{lo}, {hi}] got a certified bound (the joint spectral radius of "
-                            f"ΔD^{'l' if l is None else l}S may reach 1 there, or the search failed)")
+            why = (time_limit_text(options.time_limit) if should_stop() else
+                   f"the joint spectral radius of ΔD^{'l' if l is None else l}S may reach 1 there, or the search failed")
+            raise Undecided(f"no piece of [{lo}, {hi}] got a certified bound ({why})")
+    stopped = None
+    if should_stop():
+        stopped = (f"{time_limit_text(options.time_limit)}; " +
+                   (f"{len(pieces)} of {options.points} pieces certified, the rest left out" if s.param is not None
+                    else "the bracket is as narrow as the search got"))
+    work = pieces_work(s, pieces)
+    if work > MAX_POLYTOPE_WORK:
+        raise InputError(f"the polytopes found for {s.name} cost the checker {work:.3g}, above "
+                         f"MAX_POLYTOPE_WORK = {MAX_POLYTOPE_WORK:.3g} (prover/check/limits.py); nothing written")
     interp = interpolatory(s)
     cert = regularity_certificate(spec, pieces, interp, options.param_range)
     l = cert["claim"]["smoothness"]
@@ -134,4 +185,4 @@ def run_regularity(options: RegularityOptions) -> RegularityResult:
         top = max(p.smoothness for p in pieces)  # the float estimate with the largest l used (capped at top + 1)
         est = regularity_bracket(s, top, grid, max_steps=steps_for_arity(16, s.arity))
         plot = draw(options.plot, lambda: plot_regularity(options.plot, spec, top, bnd, grid, est.holder))
-    return RegularityResult(spec, l, lower, upper, cert, path, bnd, plot)
+    return RegularityResult(spec, l, lower, upper, cert, path, bnd, plot, stopped)

@@ -202,16 +202,19 @@ def _tidy_up(x: fmpq, rel: float) -> fmpq:
 
 
 def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fraction = Fraction(1, 1000),
-               tries: int = 4) -> HolderPiece | None:
+               tries: int = 4, should_stop=None) -> HolderPiece | None:
     """A certified bracket at ``value`` (None: a scheme without parameter), narrowed until its
-    width is at most ``tolerance`` (when the upper end exists) or ``tries`` are used."""
+    width is at most ``tolerance`` (when the upper end exists), ``tries`` are used or
+    ``should_stop()`` (a deadline) says yes."""
     m = scheme.arity
     end = upper_end(scheme, value)
     upper = None if end is None else end.upper
     delta, best = 1e-4, None
     for _ in range(tries):
+        if should_stop is not None and should_stop():
+            break
         try:
-            hb = holder_lower_bound(scheme.symbol, l, value, delta=delta, arity=m)
+            hb = holder_lower_bound(scheme.symbol, l, value, delta=delta, arity=m, should_stop=should_stop)
         except (ValueError, ArithmeticError):  # the float search found no spanning polytope
             hb = None
         if hb is not None and hb.lam < 1:
@@ -224,7 +227,7 @@ def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fra
 
 
 def band(scheme: Scheme, l: int | None, lo: Fraction, hi: Fraction, pieces: int = 8,
-         tolerance: Fraction = Fraction(1, 100)) -> list[HolderPiece]:
+         tolerance: Fraction = Fraction(1, 100), should_stop=None, tick=None) -> list[HolderPiece]:
     """Certified lower ends on ``pieces`` equal pieces of ``[lo, hi]`` (each valid for every
     parameter in its piece) and a bracket at each piece's midpoint; pieces where no polytope
     closes (the JSR reaches 1, or the search fails) are left out.  ``l`` None: the smoothness
@@ -237,6 +240,8 @@ def band(scheme: Scheme, l: int | None, lo: Fraction, hi: Fraction, pieces: int 
     q = lambda x: fmpq(x.numerator, x.denominator)  # noqa: E731
     out = []
     for k in range(pieces):
+        if should_stop is not None and should_stop():  # a deadline: the pieces certified so far
+            break
         a = q(lo) + (q(hi) - q(lo)) * fmpq(k, pieces)
         b = q(lo) + (q(hi) - q(lo)) * fmpq(k + 1, pieces)
         mid = (a + b) / 2
@@ -248,20 +253,23 @@ def band(scheme: Scheme, l: int | None, lo: Fraction, hi: Fraction, pieces: int 
         for lk in tries:
             if lk not in families:
                 families[lk] = family(scheme.symbol, lk, m)
-            piece = _piece(scheme, lk, families[lk], a, b)
+            piece = _piece(scheme, lk, families[lk], a, b, should_stop)
             if piece is not None:
                 out.append(piece)
                 break
+        if tick is not None:
+            tick(1)
     return out
 
 
-def _piece(scheme: Scheme, l: int, fam, a: fmpq, b: fmpq) -> HolderPiece | None:
+def _piece(scheme: Scheme, l: int, fam, a: fmpq, b: fmpq, should_stop=None) -> HolderPiece | None:
     """The certified lower end of ``ΔDˡS`` on ``[a, b]`` and the upper end at its midpoint, or None."""
     m = scheme.arity
     cand = None
     for eta in (0.05, 0.25):  # λ = ρ̂ + eta (1 − ρ̂), ρ̂ the largest estimate over the piece
         try:
-            cand = search_polytope(scheme.symbol, l, interval=(a, b), eta=eta, fam=fam, give_up_at=1.0, arity=m)
+            cand = search_polytope(scheme.symbol, l, interval=(a, b), eta=eta, fam=fam, give_up_at=1.0, arity=m,
+                                   should_stop=should_stop)
         except (ValueError, ArithmeticError):
             cand = None
         if cand is not None and cand.closed:

@@ -283,10 +283,11 @@ class Gauge:
 
 
 def invariant_polytope(mats: tuple[np.ndarray, ...], start: list[np.ndarray], lam: float,
-                       max_vertices: int = 300, small: float = 1e-3) -> FloatPolytope:
+                       max_vertices: int = 300, small: float = 1e-3, should_stop=None) -> FloatPolytope:
     """Guglielmi–Protasov: a symmetric polytope ``absco(V)`` with
     ``T absco(V) ⊆ λ absco(V)`` for every matrix ``T`` of ``mats``, in floats
-    (module docstring)."""
+    (module docstring).  ``should_stop()`` is asked before every LP: yes ends the search
+    with a polytope that is not closed."""
     n = mats[0].shape[0]
     V: list[np.ndarray] = [np.asarray(v, dtype=float) for v in start]
     gauge = Gauge(V)
@@ -294,6 +295,8 @@ def invariant_polytope(mats: tuple[np.ndarray, ...], start: list[np.ndarray], la
     steps = 0
     closed = False
     while len(V) <= max_vertices:
+        if should_stop is not None and should_stop():
+            break
         if not new:
             rank = np.linalg.matrix_rank(np.array(V).T, tol=1e-10) if V else 0
             if rank == n:
@@ -306,6 +309,9 @@ def invariant_polytope(mats: tuple[np.ndarray, ...], start: list[np.ndarray], la
         images = [m @ x / lam for x in new for m in mats]
         new = []
         for y in images:
+            if should_stop is not None and should_stop():
+                new = []
+                break
             if np.max(np.abs(y)) < 1e-300:
                 continue
             if not gauge.at_most(y, 1 + INSIDE_TOL):
@@ -466,16 +472,20 @@ def vertex_floats(vertices: list[list[fmpq]]) -> np.ndarray:
 
 
 def choose_bases(vertices: list[list[fmpq]], controls: list[tuple[fmpq_mat, ...]], bound: fmpq,
-                 bernstein: tuple[fmpq, fmpq] | None = None) -> dict[tuple[int, int], Representation]:
+                 bernstein: tuple[fmpq, fmpq] | None = None,
+                 should_stop=None) -> dict[tuple[int, int], Representation] | None:
     """For every ``(i, j)`` and every matrix tuple of ``controls`` (exact: the matrices at
     one value, or their Bernstein coefficients on ``bernstein = (a, b)``): the first recent
     basis in which ``T_i v_j`` has ``Σ|c| ≤ bound`` (exactly), else the LP's support made
     independent and completed exactly (:class:`ExactBases`).  The LP sees the correctly
-    rounded floats of the exact image, so the proposal does not depend on BLAS."""
+    rounded floats of the exact image, so the proposal does not depend on BLAS.  None when
+    ``should_stop()`` says yes (asked per pair)."""
     eb = ExactBases(vertices)
     out = {}
     for i in range(len(controls[0])):
         for j in range(eb.n):
+            if should_stop is not None and should_stop():
+                return None
             bases = []
             for m in controls:
                 x = m[i] * column(vertices[j])
@@ -503,7 +513,7 @@ def as_rational(x) -> fmpq | None:
 def search_polytope(symbol: Laurent, l: int, value=None, *, interval=None, eta: float = 0.5,
                     lam: float | None = None, max_length: int = 10, max_vertices: int = 300,
                     bits: int | None = None, fam: MatrixFamily | None = None,
-                    give_up_at: float | None = None, arity: int = 2) -> CandidatePolytope:
+                    give_up_at: float | None = None, arity: int = 2, should_stop=None) -> CandidatePolytope:
     """A candidate polytope for ``ΔD^l S`` (heuristic), built at the rational ``value``
     or, with ``interval = (a, b)``, for the Bernstein coefficients of ``T_0, T_1`` on
     ``[a, b]`` together (for affine ``T(w)``: ``T(a)`` and ``T(b)``).  Every
@@ -517,7 +527,8 @@ def search_polytope(symbol: Laurent, l: int, value=None, *, interval=None, eta: 
     proves contractivity with margin ``≈ (1 − eta)(1 − ρ̂)``.  ``bits`` (default
     from the margin) sets the rounding grid ``2^-bits``.  With ``give_up_at``
     (e.g. 1) no search is run when ``λ ≥ give_up_at``: an empty, not closed
-    candidate."""
+    candidate.  ``should_stop()`` (a deadline) ends the float search early: a candidate
+    that is not closed."""
     fam = fam or family(symbol, l, arity)
     bern = None
     if interval is not None and fam.degree > 0:
@@ -540,7 +551,10 @@ def search_polytope(symbol: Laurent, l: int, value=None, *, interval=None, eta: 
         return CandidatePolytope(built_at, lam, est, [], {}, False, {"skipped": True, "vertices": 0})
     start = canonical_start([leading_vectors(word_product_float(mats, w), lam ** len(w))
                              for mats, e in zip(probes, estimates) for w in e.ties or (e.word,)])
-    fp = invariant_polytope(tuple(m for ms in controls for m in ms), start, lam, max_vertices)
+    fp = invariant_polytope(tuple(m for ms in controls for m in ms), start, lam, max_vertices,
+                            should_stop=should_stop)
+    if not fp.closed and should_stop is not None and should_stop():  # stopped: no bases, it proves nothing
+        return CandidatePolytope(built_at, lam, est, [], {}, False, {"stopped": True, "vertices": len(fp.vertices)})
     if bits is None:
         margins = [x for x in (1 - lam, lam - est.rho) if x > 0]
         bits = max(32, int(math.ceil(-math.log2(min(margins)))) + 24) if margins else 32
@@ -549,6 +563,9 @@ def search_polytope(symbol: Laurent, l: int, value=None, *, interval=None, eta: 
         exact_controls = [tuple(exact[e][m] for e in range(fam.count)) for m in range(fam.degree + 1)]
     else:
         exact_controls = [fam.at(fmpq(0) if v is None else v)]
-    bases = choose_bases(verts, exact_controls, dyadic_above(lam * (1 + INSIDE_TOL)), bern) if verts else {}
+    bases = choose_bases(verts, exact_controls, dyadic_above(lam * (1 + INSIDE_TOL)), bern, should_stop) \
+        if verts else {}
+    if bases is None:  # stopped: it proves nothing
+        return CandidatePolytope(built_at, lam, est, [], {}, False, {"stopped": True, "vertices": len(verts)})
     return CandidatePolytope(built_at, lam, est, verts, bases, fp.closed,
                              {"steps": fp.steps, "bits": bits, "vertices": len(verts), "lps": fp.lps})
