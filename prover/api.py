@@ -470,10 +470,11 @@ def decide(scheme, smoothness: int, *, sets=(), param_range=None, gap=DEFAULT_GA
 
 
 def regularity(scheme, *, sets=(), smoothness: int | None = None, tolerance=DEFAULT_TOLERANCE, param_range=None,
-               points: int = 9, plot: bool | str = False, out=None) -> Regularity:
+               points: int = 9, plot: bool | str = False, out=None, time_limit=None) -> Regularity:
     """``prover regularity``: a certified bracket of the Hölder regularity at a value (a
     scheme without free parameter, or fixed with ``sets``), narrowed to width ``tolerance``;
-    with ``param_range`` a band over ``points`` pieces.  ``plot``: True draws the band next
+    with ``param_range`` a band over ``points`` pieces (the smoothness ``l`` chosen per piece
+    unless ``smoothness`` is given); ``time_limit`` seconds bound the search.  ``plot``: True draws the band next
     to the float bracket (kept in memory, :attr:`Regularity.png`), a ``.png`` path also
     writes it there (``--plot``).  Nothing certified raises :class:`~prover.errors.Undecided`."""
     from prover.workflows import regularity as wf
@@ -485,7 +486,8 @@ def regularity(scheme, *, sets=(), smoothness: int | None = None, tolerance=DEFA
     plot_path = check_plot_path(os.fspath(plot)) if isinstance(plot, (str, os.PathLike)) else None
     options = wf.RegularityOptions(_scheme(scheme), _sets(sets),
                                    None if smoothness is None else _integer("--smoothness", smoothness),
-                                   _positive("--tolerance", tolerance), prange, _integer("--points", points, 1))
+                                   _positive("--tolerance", tolerance), prange, _integer("--points", points, 1),
+                                   time_limit=_seconds(time_limit))
     with _directory(out) as directory, tempfile.TemporaryDirectory(prefix="prover-plot-") as scratch:
         if plot and plot_path is None:
             plot_path = os.path.join(scratch, "regularity.png")
