@@ -158,11 +158,12 @@ def _identity_polytope_certificate():
     N, m = 576, 10  # ΔS of the 10-ary B-spline of degree 64: 10 matrices of order 576
     V = [["1" if k == j else "0" for k in range(N)] for j in range(N)]
     pairs = [{"matrix": i, "vertex": j, "bases": [list(range(N))], "bernstein": None} for i in range(m) for j in range(N)]
-    piece = {"lower_end": None, "upper_end": None, "value": None, "lower": "1.000000", "upper": None}
+    piece = {"lower_end": None, "upper_end": None, "value": None, "smoothness": 0, "lower": "1.000000",
+             "upper": None}
     return {"format": REG_FORMAT, "version": REG_VERSION, "scheme": dict(scheme_json(spec), arity=m),
-            "claim": {"smoothness": 0, "theorem": THEOREM, "interpolatory": False, "pieces": [piece]},
-            "evidence": [{"kind": "holder-polytope", "piece": 0, "lambda": "1/10", "vertices": V, "pairs": pairs},
-                         {"kind": "holder-product", "piece": 0, "word": "0", "mu": "1/10"}],
+            "claim": {"smoothness": 0, "theorem": THEOREM, "interpolatory": False, "param_range": None,
+                      "pieces": [piece]},
+            "evidence": [{"kind": "holder-polytope", "piece": 0, "lambda": "1/10", "vertices": V, "pairs": pairs}],
             "notes": [], "generator": generator_info()}
 
 
@@ -171,8 +172,8 @@ def test_identity_vertices_of_order_576_are_rejected_unread(tmp_path):
     path.write_text(json.dumps(_identity_polytope_certificate(), separators=(",", ":")))
     code, out, err = _check(path)
     assert code == 1 and err == ""
-    # (576^2 + 16) x (576 vertices + 5760 pairs + 5760 bases) x 1, plus 576^3 for the word "0"
-    assert f"the work of the polytopes and products {(576**2 + 16) * (576 + 2 * 5760) + 576**3}" in out
+    # (576^2 + 16) x (576 vertices + 5760 pairs + 5760 bases) x 1 (no product: no upper end)
+    assert f"the work of the polytopes and products {(576**2 + 16) * (576 + 2 * 5760)}" in out
     assert "MAX_POLYTOPE_WORK" in out
 
 
