@@ -39,9 +39,9 @@ def test_band_stopped_after_two_pieces_certifies_those(monkeypatch, tmp_path):
     res = run_regularity(RegularityOptions("four-point", smoothness=1, param_range=(Fraction(1, 32), Fraction(1, 8)),
                                            points=4, out=str(tmp_path), time_limit=5),
                          tick=lambda k: done.extend([1] * k))
-    assert [(str(p[0]), str(p[1])) for p in res.band] == [("1/32", "7/128"), ("7/128", "5/64")]
+    assert [(str(p.a), str(p.b)) for p in res.band] == [("1/32", "7/128"), ("7/128", "5/64")]
     assert res.stopped == "the time limit of 5 s was reached; 2 of 4 pieces certified, the rest left out"
-    assert all(p[2] > 1 for p in res.band)  # C^1 with a Hölder exponent of the derivative > 0
+    assert all(p.lower > 1 and p.smoothness == 1 for p in res.band)  # C^1 with a Hölder exponent of the derivative > 0
     _checked([res.path])
 
 
