@@ -7,6 +7,8 @@ when the scheme is interpolatory (the stability hypothesis, JSR.md §4).  Eviden
 per piece one ``holder-polytope`` (``ρ_l ≤ λ``) and, when it has an upper end, one
 ``holder-product`` (``ρ(P) ≥ μ^k`` for the matrices of ``ΔD^{K−1} S`` at the value, ``K``
 the exact order of the sum rules there: :func:`prover.methods.jsr.holder.upper_end`).
+A piece whose two ends meet (``λ = ρ_l`` from an exactly invariant polytope, ``λ·m^{K−1−l} = μ``,
+``λ ≥ 1/m``) also states ``exact = {smoothness: l, rho: λ}``: the regularity is ``l − log_m λ``.
 Version 3 (version 2 used ``ΔDˡS`` at the claim's ``l`` for the upper end: unsound).
 """
 
@@ -41,6 +43,8 @@ def regularity_certificate(spec, pieces: list[HolderPiece], interpolatory: bool,
         claim_pieces.append({"lower_end": _q(p.a), "upper_end": _q(p.b), "value": _q(p.value),
                              "smoothness": p.smoothness,
                              "lower": _dec(p.lower), "upper": None if p.upper is None else _dec(p.upper)})
+        if p.exact:  # optional: the ends meet, the regularity is l - log_m rho exactly
+            claim_pieces[-1]["exact"] = {"smoothness": p.smoothness, "rho": str(p.lam)}
         evidence.append({"kind": "holder-polytope", "piece": k, "lambda": str(p.lam),
                          "vertices": [[str(x) for x in v] for v in p.vertices],
                          "pairs": [{"matrix": i, "vertex": j, "bases": [list(map(int, b)) for b in rep.bases],

@@ -17,6 +17,8 @@ Re-derives from ``scheme`` (arity m, ``scheme.arity``) the m matrices ``T_0, …
   factor ``σ_m^{K−1−l}`` left in their symbol), which say nothing about the smoothness;
 * the decimals: ``lower ≤ min(l − log_m λ, l + 1)`` and ``upper ≥ (K − 1) − log_m μ``, decided with arb
   balls (a comparison a ball cannot decide rejects), and ``lower ≤ upper``;
+* ``exact`` (optional, only with an upper end): ``{smoothness: l, rho: λ}`` with ``λ`` the polytope's,
+  ``λ ≥ 1/m`` and ``λ·m^{(K−1)−l} = μ`` exactly, so both ends are ``l − log_m λ``: the regularity;
 * ``upper`` is given only when the scheme is interpolatory (rule 0 is ``f_{mi} = f_{i+s}``),
   the stability hypothesis of the theorem, which the checker decides from the coefficients.
 
@@ -123,6 +125,23 @@ def _product(item, where, alpha, m, v, param):
     return top, word, mu
 
 
+def _exact(exact, where, l, lam, m, top, mu):
+    """The regularity is exactly ``l − log_m λ``: the lower end ``min(l − log_m λ, l + 1)`` is
+    ``l − log_m λ`` when ``λ ≥ 1/m``, and the upper end ``top − log_m μ`` equals it when
+    ``λ·m^{top − l} = μ`` (exact rationals)."""
+    only_fields(exact, where, ("smoothness", "rho"))
+    if integer(exact, "smoothness", where, 0, "MAX_SMOOTHNESS") != l:
+        fail(f"{where}.smoothness", f"must be the piece's smoothness {l}")
+    rho = rational(field(exact, "rho", where, str), f"{where}.rho")
+    if rho != lam:
+        fail(f"{where}.rho", f"{rho} is not the lambda {lam} of the piece's holder-polytope")
+    if not lam >= fmpq(1, m):
+        fail(f"{where}.rho", f"{lam} < 1/{m}: the lower end is capped at {l} + 1, so the ends do not meet")
+    if lam * fmpq(m) ** (top - l) != mu:
+        fail(where, f"lambda * {m}^({top} - {l}) = {lam * fmpq(m) ** (top - l)} is not mu = {mu}: "
+                    f"the ends {l} - log_{m}({lam}) and {top} - log_{m}({mu}) do not meet")
+
+
 def _decimal(s, where):
     x = decimal(s, where)[0]
     return fmpq(x.numerator, x.denominator)
@@ -205,7 +224,7 @@ def check_regularity(cert, version=VERSION, kinds=None):
     check_work(items, matrices_of(l0, "claim.smoothness"))  # the largest matrices: l0 is the smallest l
     for k, pc in enumerate(pieces):
         w = f"claim.pieces[{k}]"
-        only_fields(pc, w, ("lower_end", "upper_end", "value", "smoothness", "lower", "upper"))
+        only_fields(pc, w, ("lower_end", "upper_end", "value", "smoothness", "lower", "upper", "exact"))
         l = integer(pc, "smoothness", w, 0, "MAX_SMOOTHNESS")
         if l < l0:
             fail(f"{w}.smoothness", f"{l} is below claim.smoothness = {l0} (the smallest l of the pieces)")
@@ -249,5 +268,11 @@ def check_regularity(cert, version=VERSION, kinds=None):
                 fail(f"{w}.upper", f"{upper} is below the lower end {pc['lower']}: a contradictory bracket")
             line += (f"; rho(P({word})) >= {mu}^{len(word)} for ΔD^{top} S so <= {upper}"
                      + ("" if param is None else f" at {v}"))
+        if "exact" in pc:  # optional; when present an object
+            exact = field(pc, "exact", w, dict)
+            if upper is None:
+                fail(f"{w}.exact", "needs an upper end: without one the regularity is only bounded below")
+            _exact(exact, f"{w}.exact", l, lam, m, top, mu)
+            line += f"; the ends meet: exactly {l} - log_{m}({lam})" + ("" if param is None else f" at {v}")
         lines.append(line)
     return lines

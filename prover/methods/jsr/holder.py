@@ -46,12 +46,12 @@ from flint import arb, ctx, fmpq, fmpq_poly
 from prover.algebra.derive import one_plus_z_multiplicity
 from prover.algebra.scheme import Scheme
 from prover.errors import SchemeError
-from prover.methods.jsr.decide import holder_lower_bound, product_lower_bound
-from prover.methods.jsr.matrices import family
+from prover.methods.jsr.decide import holder_lower_bound, product_lower_bound, spectral_radius_at_least
+from prover.methods.jsr.matrices import family, word_product_at
 from prover.methods.jsr.polytope import BasisCache, column, representation_polys
 from prover.methods.jsr.polytope_search import estimate_jsr, search_polytope
 
-__all__ = ["HolderPiece", "UpperEnd", "interpolatory", "upper_end", "bracket_at", "band", "DIGITS",
+__all__ = ["HolderPiece", "UpperEnd", "interpolatory", "upper_end", "exact_piece", "bracket_at", "band", "DIGITS",
            "regularity_lower", "regularity_upper"]
 
 DIGITS = 6  # decimals of the printed bracket (rounded outward)
@@ -154,6 +154,8 @@ class HolderPiece:
     end: UpperEnd | None
     lower: Fraction
     smoothness: int = 0             # the l of ΔDˡS whose polytope gives ``lower``
+    exact: bool = False             # ``lam = ρ_l`` and ``lam·m^{top−l} = end.mu``, ``lam ≥ 1/m``: the
+    #                                 regularity is ``l − log_m lam`` exactly (:func:`exact_piece`)
 
     @property
     def upper(self) -> Fraction | None:
@@ -201,13 +203,49 @@ def _tidy_up(x: fmpq, rel: float) -> fmpq:
     return fmpq(-((-x.p * 2**bits) // x.q), 2**bits)
 
 
+def exact_piece(scheme: Scheme, l: int, value: fmpq | None, end: UpperEnd | None,
+                should_stop=None) -> HolderPiece | None:
+    """The piece at ``value`` from an exactly invariant polytope (:mod:`prover.methods.jsr.extremal`:
+    ``ρ_l = λ`` exactly, so ``lam = λ``), or None when there is none with ``λ < 1``.  It is *exact*
+    when also ``λ ≥ 1/m`` (no cap at ``l + 1``) and ``ρ(P) ≥ μ^k`` holds for ``μ = λ·m^{top−l}`` and a
+    product ``P`` of the matrices of ``ΔD^{top} S`` (decided by Schur–Cohn; the upper end is then
+    ``top − log_m μ = l − log_m λ``, the lower end's value): the regularity is ``l − log_m λ``."""
+    from prover.methods.jsr.extremal import extremal_polytope  # only the regularity command needs it
+
+    m = scheme.arity
+    try:
+        ext = extremal_polytope(family(scheme.symbol, l, m), value, should_stop=should_stop)
+    except (ValueError, ArithmeticError):
+        ext = None
+    if ext is None or not ext.rho < 1:
+        return None
+    exact = False
+    if end is not None and ext.rho >= fmpq(1, m) and end.top >= l:
+        mu = ext.rho * fmpq(m) ** (end.top - l)
+        if end.mu == mu:
+            exact = True
+        else:  # the canonical μ of the product search fell short of ρ(P)^{1/k}: try μ itself
+            at_value = scheme if value is None else scheme.at(value)
+            mats = family(at_value.symbol, end.top, m).at(fmpq(0))
+            for word in dict.fromkeys((end.word, ext.word)):
+                if spectral_radius_at_least(word_product_at(mats, word).charpoly(), mu ** len(word)):
+                    end = UpperEnd(end.top, word, mu, regularity_upper(end.top, mu, m))
+                    exact = True
+                    break
+    return HolderPiece(None, None, value, ext.rho, ext.vertices, ext.bases, end, regularity_lower(l, ext.rho, m), l,
+                       exact)
+
+
 def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fraction = Fraction(1, 1000),
                tries: int = 4, should_stop=None) -> HolderPiece | None:
-    """A certified bracket at ``value`` (None: a scheme without parameter), narrowed until its
-    width is at most ``tolerance`` (when the upper end exists), ``tries`` are used or
-    ``should_stop()`` (a deadline) says yes."""
+    """A certified bracket at ``value`` (None: a scheme without parameter): the exact piece when
+    :func:`exact_piece` finds one, else narrowed until its width is at most ``tolerance`` (when the
+    upper end exists), ``tries`` are used or ``should_stop()`` (a deadline) says yes."""
     m = scheme.arity
     end = upper_end(scheme, value)
+    exact = exact_piece(scheme, l, value, end, should_stop)
+    if exact is not None:
+        return exact
     upper = None if end is None else end.upper
     delta, best = 1e-4, None
     for _ in range(tries):
