@@ -63,8 +63,9 @@ def rejects(cert, fragment):
 
 
 def test_lambda_too_small(dd6):
+    # rho_2 = 9/16 exactly (the polytope is exactly invariant, prover/methods/jsr/extremal.py): below it, no
     c = copy.deepcopy(dd6)
-    c["evidence"][0]["lambda"] = "9/16"
+    c["evidence"][0]["lambda"] = "17/32"
     rejects(c, "lambda")
 
 
@@ -99,7 +100,7 @@ def test_a_contradictory_bracket_is_rejected(dd6):
 
 def test_lower_raised(dd6):
     c = copy.deepcopy(dd6)
-    c["claim"]["pieces"][0]["lower"] = "2.830000"
+    c["claim"]["pieces"][0]["lower"] = "2.830080"  # above log2(64/9) = 2.8300749...
     rejects(c, "lower")
 
 

@@ -7,7 +7,8 @@ digest, its free-text name only as a quoted label); the theorem is the checker's
 ``min(l − log_m λ, l + 1)`` with ``ρ_l ≤ λ`` (an invariant polytope) and, for interpolatory schemes,
 at most ``l − log_m μ`` with ``ρ(P) ≥ μ^k`` (a product of ``k`` matrices), both shown in closed
 form (``log_2(64/9)``) beside the certified decimals, which are re-derived from the file (read
-exactly, rounded outward to six digits) and never shown as written.
+exactly, rounded outward to six digits) and never shown as written.  A piece with ``exact`` (the
+checker verified that both ends meet) says "exactly ``l − log_m ρ``" in closed form.
 """
 
 from __future__ import annotations
@@ -23,7 +24,8 @@ from prover.render.provenance import checked_with, package_text
 from prover.render.scheme_view import file_scheme_line, scheme_view
 from prover.render.style import LATEX, MARKDOWN
 
-__all__ = ["regularity_markdown", "regularity_latex", "regularity_documents", "log_closed_form", "missing_pieces"]
+__all__ = ["regularity_markdown", "regularity_latex", "regularity_documents", "log_closed_form", "exact_form",
+           "missing_pieces"]
 
 
 def missing_pieces(cert: dict) -> list[tuple[Fraction, Fraction]]:
@@ -65,6 +67,17 @@ def log_closed_form(l: int, x: Fraction, m: int) -> tuple[str, str]:
     return f"\\log_{{{m}}} {rational_latex(q)}", f"log_{m}({q})"
 
 
+def exact_form(cert: dict, k: int = 0) -> tuple[str, str] | None:
+    """The exact regularity ``l − log_m ρ`` of piece ``k`` of a checked certificate, as (LaTeX, plain
+    text) (``log_2(64/9)``), when the piece states ``exact`` (the checker verified that both ends
+    meet there); else None."""
+    pieces = cert["claim"]["pieces"]
+    exact = pieces[k].get("exact") if k < len(pieces) else None
+    if not exact:
+        return None
+    return log_closed_form(exact["smoothness"], Fraction(exact["rho"]), cert["scheme"].get("arity", 2))
+
+
 def _evidence(cert: dict, k: int, kind: str) -> dict:
     return next((e for e in cert.get("evidence") or [] if e.get("kind") == kind and e.get("piece") == k), {})
 
@@ -87,6 +100,7 @@ def _pieces(doc: Doc) -> list[dict]:
         low_form = log_closed_form(lp, lam, m)[0] if lam else None
         top = prod.get("smoothness", l)  # the upper end is K - 1 - log_m mu (ΔD^(K-1) S at the value)
         up_form = log_closed_form(top, mu, m)[0] if (mu and upper is not None) else None
+        exact = exact_form(cert, k)
         where = at = None
         if p.get("lower_end") is not None:
             where = st.m(f"{rational_latex(p['lower_end'])} \\le {var} \\le {rational_latex(p['upper_end'])}")
@@ -94,6 +108,7 @@ def _pieces(doc: Doc) -> list[dict]:
         out.append({
             "where": where, "at": at,
             "lower": st.m(lower), "upper": st.m(upper) if upper is not None else None,
+            "exact": st.m(exact[0]) if exact else None,
             "lower_form": st.m(f"\\min\\left({low_form}, {lp + 1}\\right) \\ge {lower}") if low_form else None,
             "upper_form": st.m(f"{up_form} \\le {upper}") if up_form else None,
             "bracket": st.m(f"[{lower}, {upper}]" if upper is not None else f"[{lower}, \\infty)"),

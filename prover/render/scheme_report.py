@@ -242,10 +242,12 @@ def _band_rows(st, data, var) -> list[dict]:
         if p["lower_end"] is None:
             where, at = st.text(data.spec_name), ""
             # without a parameter: the upper end in closed form too (log_2(64/9) for the DD 6-point scheme)
-            mu = next((e.get("mu") for e in cert.get("evidence") or []
-                       if e.get("kind") == "holder-product" and e.get("piece") == k), None)
-            if mu and p["upper"] is not None:
-                form = log_closed_form(cert["claim"]["smoothness"], Fraction(mu), cert["scheme"].get("arity", 2))[0]
+            prod = next((e for e in cert.get("evidence") or []
+                         if e.get("kind") == "holder-product" and e.get("piece") == k), {})
+            mu = prod.get("mu")
+            if mu and p["upper"] is not None:  # K - 1 - log_m mu, with K - 1 the product item's smoothness
+                form = log_closed_form(prod.get("smoothness", cert["claim"]["smoothness"]), Fraction(mu),
+                                       cert["scheme"].get("arity", 2))[0]
                 out.append({"where": where, "lower": st.m(p["lower_text"]), "has_upper": True, "at": at,
                             "upper": st.m(f"{form} \\le {p['upper_text']}")})
                 continue

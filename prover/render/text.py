@@ -29,7 +29,7 @@ from prover.methods import registry
 from prover.methods.explore.numeric import NOTE, product_length
 from prover.render.numbers import bound_decimal
 from prover.render.provenance import provenance_line
-from prover.render.regularity import log_closed_form, missing_pieces
+from prover.render.regularity import exact_form, log_closed_form, missing_pieces
 from prover.render.show import rules_text, symbol_text
 
 __all__ = ["short_rationals", "not_c0_text", "interval_text", "region_text", "piece_text", "pieces_text", "proved_text", "refuted_pieces",
@@ -268,12 +268,14 @@ def decide_text(res) -> str:
 # -- regularity --------------------------------------------------------------
 
 def regularity_json(res) -> dict:
-    """``prover regularity --json``: decimals rounded outward (strings); ``band`` per piece."""
+    """``prover regularity --json``: decimals rounded outward (strings); ``exact`` the closed form of
+    the exact regularity at a value (``log_2(64/9)``) when the ends meet, else null; ``band`` per piece."""
     d = res.cert["claim"]["pieces"]
     return {"scheme": res.spec.scheme.name, "smoothness": res.smoothness,
             "lower": d[0]["lower"] if res.band is None else min(d, key=lambda p: Fraction(p["lower"]))["lower"],
             "upper": (d[0]["upper"] if res.band is None else
                       (None if res.upper is None else max(d, key=lambda p: Fraction(p["upper"]))["upper"])),
+            "exact": (exact_form(res.cert) or (None, None))[1] if res.band is None else None,
             "interpolatory": res.cert["claim"]["interpolatory"],
             "band": None if res.band is None else d,
             "missing": [[str(a), str(b)] for a, b in missing_pieces(res.cert)],
@@ -303,7 +305,10 @@ def regularity_text(res) -> str:
     if res.band is None:
         up = j["upper"] if j["upper"] is not None else "inf (no upper end: not interpolatory)"
         form = _upper_form(res.cert) if j["upper"] is not None else None
-        lines.append(f"  regularity in [{j['lower']}, {up}]" + (f" (exact upper end {form})" if form else ""))
+        if j["exact"]:
+            lines.append(f"  regularity = {j['exact']} exactly, in [{j['lower']}, {up}] (the ends meet)")
+        else:
+            lines.append(f"  regularity in [{j['lower']}, {up}]" + (f" (exact upper end {form})" if form else ""))
     else:
         lines.append(f"  band over {len(j['band'])} pieces (lower end on the whole piece, upper end at its value):")
         for p in j["band"]:
@@ -362,6 +367,8 @@ def report_text(res) -> str:
         low = _outward(r.lower, "down")
         if r.band is None:
             upper = "" if r.upper is None else f", at most {_outward(r.upper, 'up')}"
+            exact = exact_form(r.cert)
+            upper += f" (exactly {exact[1]})" if exact else ""
             lines.append(f"  Hölder regularity (certified, ΔD^{r.smoothness}S): at least {low}{upper}")
         else:  # a lower end holds on its whole piece, an upper end only at its piece's value
             values = sum(1 for piece in r.band if piece.upper is not None)
