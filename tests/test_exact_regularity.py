@@ -43,10 +43,12 @@ EXACT = [
     # issue 18; HIDS02 (Hassan-Ivrissimtzis-Dodgson-Sabin, CAGD 19 (2002)): the ternary 4-point scheme at
     # mu = 1/11 has regularity log_3 11 (rho_2 = 9/11)
     (["ternary-four-point", "--set", "mu=1/11"], "log_3(11)", math.log(11, 3), 2, "9/11"),
+    # issue 16: at mu = 1/12 the regularity is 2 + log_3(8/7) = 2.1215... (rho_2 = 7/8, from T_1)
+    (["ternary-four-point", "--set", "mu=1/12"], "log_3(72/7)", 2 + math.log(8 / 7, 3), 2, "7/8"),
 ]
 
 
-@pytest.mark.parametrize("args,form,value,l,rho", EXACT, ids=[e[0][0] for e in EXACT])
+@pytest.mark.parametrize("args,form,value,l,rho", EXACT, ids=[" ".join(e[0]) for e in EXACT])
 def test_exact_regularity(tmp_path, args, form, value, l, rho):
     j, cert = regularity(tmp_path, *args)
     assert j["exact"] == form and Fraction(j["lower"]) <= value <= Fraction(j["upper"])
@@ -156,3 +158,13 @@ def test_a_product_of_length_two():
     fam = MatrixFamily.of(([[c[0], c[1]], [c[0], c[0]]], [[c[0], c[0]], [c[1], c[0]]]))
     ext = extremal_polytope(fam)
     assert ext is not None and ext.rho == fmpq(1, 4) and len(ext.word) == 2 and len(ext.vertices) == 2
+
+
+def test_the_report_says_exactly(tmp_path):
+    # prover report on dd-6 (parameter-free): its Hölder section gives the exact value (log2(64/9), DL92)
+    code, out, err = run_cli(["report", "dd-6", "--max-smoothness", "0", "--out", str(tmp_path)])
+    assert code == 0, err
+    assert "at least 2.830074, at most 2.830075 (exactly log_2(64/9))" in out
+    md = (tmp_path / "dd-6-report.md").read_text(encoding="utf-8")
+    assert ("at most $\\log_{2} \\frac{64}{9} \\le 2.830075$: the two ends meet, it is exactly "
+            "$\\log_{2} \\frac{64}{9}$") in md

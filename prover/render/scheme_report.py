@@ -25,7 +25,7 @@ from prover.render.expr import rational_latex
 from prover.render.jinja import ENV, tidy
 from prover.render.numbers import Numbers, bound_decimal, decimal_of
 from prover.render.properties import properties_view
-from prover.render.regularity import log_closed_form
+from prover.render.regularity import exact_form, log_closed_form
 from prover.render.provenance import checked_with
 from prover.render.scheme_view import condition_status, scheme_view
 from prover.render.style import LATEX, MARKDOWN
@@ -248,15 +248,18 @@ def _band_rows(st, data, var) -> list[dict]:
             if mu and p["upper"] is not None:  # K - 1 - log_m mu, with K - 1 the product item's smoothness
                 form = log_closed_form(prod.get("smoothness", cert["claim"]["smoothness"]), Fraction(mu),
                                        cert["scheme"].get("arity", 2))[0]
+                exact = exact_form(cert, k)  # the checker verified that the ends meet
                 out.append({"where": where, "lower": st.m(p["lower_text"]), "has_upper": True, "at": at,
-                            "upper": st.m(f"{form} \\le {p['upper_text']}")})
+                            "upper": st.m(f"{form} \\le {p['upper_text']}"),
+                            "exact": st.m(exact[0]) if exact else None})
                 continue
         else:
             where = st.m(f"{rational_latex(p['lower_end'])} \\le {var} \\le {rational_latex(p['upper_end'])}")
             at = st.m(f"{var} = {rational_latex(p['value'])}")
         out.append({"where": where, "lower": st.m(p["lower_text"]), "has_upper": p["upper"] is not None,
                     "upper": st.m(p["upper_text"]) if p["upper"] is not None else st.text("none"),
-                    "at": at, "l": st.m(str(p["smoothness"])), "proves": st.m(f"C^{{{p['smoothness']}}}"),
+                    "at": at, "exact": None, "l": st.m(str(p["smoothness"])),
+                    "proves": st.m(f"C^{{{p['smoothness']}}}"),
                     "ceiling": st.m(str(p["smoothness"] + 1))})
     return out
 

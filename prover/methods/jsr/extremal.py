@@ -4,8 +4,8 @@
 For matrices ``T_0, …, T_{m−1}`` (rational, at one value) and a product ``Π = T_{w_1}⋯T_{w_p}``:
 ``ρ(Π)^{1/p} ≤ JSR`` always, and if a symmetric polytope ``K = absco(V)`` spanning ``R^N`` has
 ``T_i K ⊆ λK`` for every ``i`` then ``JSR ≤ λ``.  With ``λ = ρ(Π)^{1/p}`` both meet: the JSR is
-``λ`` exactly (Guglielmi–Protasov, Found. Comput. Math. 13 (2013); Möller–Reif, J. Comput. Appl.
-Math. 2014).  Such a ``K`` is built from the leading eigenvector of ``Π`` and its images under
+``λ`` exactly (Guglielmi–Protasov, Found. Comput. Math. 13 (2013); Möller–Reif 2014; JSR.md §3).
+Such a ``K`` is built from the leading eigenvector of ``Π`` and its images under
 ``T_i / λ`` (the invariant-polytope algorithm), which closes when ``Π`` is a *dominant*
 spectrum-maximising product (its leading eigenvalue simple, every other product strictly smaller).
 
@@ -112,8 +112,13 @@ class _Hull:
         self.columns.append(_floats(v))
         return len(self.vertices) - 1
 
+    def matrix(self, columns: list[int], extra: list[list[fmpq]] = ()) -> fmpq_mat:
+        """The ``N × k`` matrix of the vertices ``columns`` (then the vectors ``extra``)."""
+        vs = [self.vertices[c] for c in columns] + list(extra)
+        return fmpq_mat(self.N, len(vs), [v[r] for r in range(self.N) for v in vs])
+
     def rank(self) -> int:
-        return fmpq_mat(self.N, len(self.vertices), [v[r] for r in range(self.N) for v in self.vertices]).rank()
+        return self.matrix(list(range(len(self.vertices)))).rank()
 
     def inside(self, x: list[fmpq]) -> list[int] | None:
         """A support ``S`` (independent vertices) with ``x = Σ_{k∈S} c_k v_k`` and ``Σ|c_k| ≤ 1``
@@ -125,10 +130,9 @@ class _Hull:
             return None
         chosen: list[int] = []
         for k in support:  # independent, exactly
-            cols = chosen + [k]
-            if fmpq_mat(self.N, len(cols), [self.vertices[c][r] for r in range(self.N) for c in cols]).rank() == len(cols):
+            if self.matrix(chosen + [k]).rank() == len(chosen) + 1:
                 chosen.append(k)
-        A = fmpq_mat(self.N, len(chosen), [self.vertices[c][r] for r in range(self.N) for c in chosen])
+        A = self.matrix(chosen)
         At = A.transpose()
         xc = fmpq_mat(self.N, 1, x)
         c = (At * A).inv() * (At * xc)
@@ -177,7 +181,7 @@ def _closure(mats: tuple[fmpq_mat, ...], lam: fmpq, start: list[list[fmpq]], max
                 return hull.vertices, support
             for r in range(N):  # the missing directions, small
                 e = [SMALL if k == r else fmpq(0) for k in range(N)]
-                if fmpq_mat(N, len(hull.vertices) + 1, [v[q] for q in range(N) for v in hull.vertices + [e]]).rank() > rank:
+                if hull.matrix(list(range(len(hull.vertices))), [e]).rank() > rank:
                     queue.append(hull.add(e))
                     rank += 1
 
