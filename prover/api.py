@@ -311,7 +311,8 @@ class Regularity:
 
     ``lower`` / ``upper`` are exact (``upper`` None without the stability hypothesis);
     over a parameter range they are the smallest lower and the largest upper end of the
-    ``band`` ``[(a, b, lower, upper or None)]``.  ``png`` is the band plot (float estimate
+    ``band`` ``[(a, b, lower, upper or None)]``; ``exact`` the exact value in closed form
+    (``"log_2(64/9)"``) at a value where the checker verified that both ends meet, else None.  ``png`` is the band plot (float estimate
     beside the certified band, labelled numerical) when one was drawn, ``plot`` its file."""
 
     smoothness: int
@@ -321,6 +322,7 @@ class Regularity:
     band: list | None = None
     png: bytes | None = None
     plot: str | None = None
+    exact: str | None = None        # at a value where both ends meet: the exact value, "log_2(64/9)"
 
     @property
     def path(self) -> str | None:
@@ -343,6 +345,7 @@ class Regularity:
         name = self.certificate["scheme"]["name"]
         hi = "(no upper end)" if self.upper is None else f"<= {_up(self.upper)}"
         band = f", band of {len(self.band)} pieces" if self.band is not None else ""
+        band += f", exactly {self.exact}" if self.exact else ""
         return f"<Regularity {name}, l = {self.smoothness}: {_down(self.lower)} <= Hölder {hi}{band}; path={self.path!r}>"
 
 
@@ -503,8 +506,10 @@ def _regularity(res, path: str, keep: bool, keep_plot: bool = False) -> Regulari
     png = _read_bytes(res.plot) if res.plot else None
     band = None if res.band is None else [(_fraction(p.a), _fraction(p.b), _fraction(p.lower), _fraction(p.upper))
                                           for p in res.band]
+    from prover.render.regularity import exact_form
+    exact = exact_form(res.cert) if band is None else None
     return Regularity(res.smoothness, _fraction(res.lower), _fraction(res.upper), _certificate(res.cert, path, keep),
-                      band, png, res.plot if keep_plot else None)
+                      band, png, res.plot if keep_plot else None, exact[1] if exact else None)
 
 
 def report(scheme, *, sets=(), param_range=None, max_smoothness: int = 2, gap=DEFAULT_GAP, max_length: int = 2,

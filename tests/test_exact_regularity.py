@@ -168,3 +168,24 @@ def test_the_report_says_exactly(tmp_path):
     md = (tmp_path / "dd-6-report.md").read_text(encoding="utf-8")
     assert ("at most $\\log_{2} \\frac{64}{9} \\le 2.830075$: the two ends meet, it is exactly "
             "$\\log_{2} \\frac{64}{9}$") in md
+
+
+def test_the_python_api_gives_the_exact_value():
+    import prover
+    r = prover.regularity("quaternary-four-point")  # issue 18: log_4(32/3)
+    assert r.exact == "log_4(32/3)" and r.lower <= math.log(32 / 3, 4) <= r.upper and "exactly log_4(32/3)" in repr(r)
+    assert prover.regularity("dd-4").exact is None  # DL92: 2, not attained
+
+
+def test_a_short_upper_end_is_raised_to_the_exact_mu():
+    # when the product search's canonical mu falls short of rho(P)^(1/k), the exact piece decides
+    # rho(T_0) >= 9/2 for ΔD^5 S itself (Schur-Cohn), so the ends still meet at log2(64/9) (DL92)
+    from prover.input.spec import load_scheme
+    from prover.methods.jsr.holder import UpperEnd, exact_piece, regularity_upper
+    s = load_scheme("dd-6").scheme
+    short = UpperEnd(5, "0", fmpq(4), regularity_upper(5, fmpq(4)))
+    piece = exact_piece(s, 2, None, short)
+    assert piece.exact and piece.lam == fmpq(9, 16) and piece.end.mu == fmpq(9, 2) and piece.end.word == "0"
+    # the cubic B-spline: rho_2 = 1/2 exactly (regularity 3), but no upper end (not interpolatory): not exact
+    b3 = exact_piece(load_scheme("bspline-3").scheme, 2, None, None)
+    assert b3.lam == fmpq(1, 2) and not b3.exact
