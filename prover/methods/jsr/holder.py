@@ -45,6 +45,8 @@ from flint import arb, ctx, fmpq, fmpq_poly
 
 from prover.algebra.derive import one_plus_z_multiplicity
 from prover.algebra.scheme import Scheme
+from prover.check.limits import MAX_POLYTOPE_WORK, MAX_RATIONAL_LENGTH
+from prover.check.polytope import polytope_work
 from prover.errors import SchemeError
 from prover.methods.jsr.decide import holder_lower_bound, product_lower_bound, spectral_radius_at_least
 from prover.methods.jsr.matrices import family, word_product_at
@@ -213,12 +215,16 @@ def exact_piece(scheme: Scheme, l: int, value: fmpq | None, end: UpperEnd | None
     from prover.methods.jsr.extremal import extremal_polytope  # only the regularity command needs it
 
     m = scheme.arity
+    fam = family(scheme.symbol, l, m)
     try:
-        ext = extremal_polytope(family(scheme.symbol, l, m), value, should_stop=should_stop)
+        ext = extremal_polytope(fam, value, should_stop=should_stop)
     except (ValueError, ArithmeticError):
         ext = None
     if ext is None or not ext.rho < 1:
         return None
+    if (polytope_work(fam.size, len(ext.vertices), [1] * len(ext.bases), fam.degree) > MAX_POLYTOPE_WORK // 2
+            or any(len(str(x)) > MAX_RATIONAL_LENGTH // 4 for v in ext.vertices for x in v)):
+        return None  # more than the checker's limits allow beside the product: the float search's polytope
     exact = False
     if end is not None and ext.rho >= fmpq(1, m) and end.top >= l:
         mu = ext.rho * fmpq(m) ** (end.top - l)
