@@ -85,7 +85,8 @@ def test_holder_bracket_dd6():
     s = load_scheme("dd-6").scheme
     piece = bracket_at(s, 2)
     assert piece.end.top == 5 and piece.end.word == "0" and piece.end.mu == fmpq(9, 2)
-    assert piece.lam > fmpq(9, 16)
+    # ρ_2 = ρ(T_0) = 9/16 is attained by an exactly invariant polytope (issue 18): λ is the JSR itself
+    assert piece.lam == fmpq(9, 16) and piece.exact
     assert piece.lower <= math.log2(64 / 9) <= piece.upper
     assert piece.upper - piece.lower <= Fraction(1, 1000)
 
