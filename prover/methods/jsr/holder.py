@@ -49,6 +49,7 @@ from prover.check.limits import MAX_POLYTOPE_WORK, MAX_RATIONAL_LENGTH
 from prover.check.polytope import polytope_work
 from prover.errors import SchemeError
 from prover.methods.jsr.decide import holder_lower_bound, product_lower_bound, spectral_radius_at_least
+from prover.methods.jsr.extremal import extremal_polytope
 from prover.methods.jsr.matrices import family, word_product_at
 from prover.methods.jsr.polytope import BasisCache, column, representation_polys
 from prover.methods.jsr.polytope_search import estimate_jsr, search_polytope
@@ -212,7 +213,6 @@ def exact_piece(scheme: Scheme, l: int, value: fmpq | None, end: UpperEnd | None
     when also ``λ ≥ 1/m`` (no cap at ``l + 1``) and ``ρ(P) ≥ μ^k`` holds for ``μ = λ·m^{top−l}`` and a
     product ``P`` of the matrices of ``ΔD^{top} S`` (decided by Schur–Cohn; the upper end is then
     ``top − log_m μ = l − log_m λ``, the lower end's value): the regularity is ``l − log_m λ``."""
-    from prover.methods.jsr.extremal import extremal_polytope  # only the regularity command needs it
 
     m = scheme.arity
     fam = family(scheme.symbol, l, m)
