@@ -31,7 +31,7 @@ with its necessary condition ``spectral-product``):
 from typing import Callable, NamedTuple
 
 from prover.check import (contractivity, fourier, fourier_range, isolated, necessary, polytope, products, properties,
-                          regularity, spectral, walk)
+                          regularity, spectral, variety, walk)
 
 
 class Kinds(NamedTuple):
@@ -81,4 +81,5 @@ FORMATS = {
     fourier_range.FORMAT: Format(fourier_range.VERSION, fourier_range.check_fourier_range, None),
     regularity.FORMAT: Format(regularity.VERSION, regularity.check_regularity, None, regularity.RETIRED),
     properties.FORMAT: Format(properties.VERSION, properties.check_properties, None),
+    variety.FORMAT: Format(variety.VERSION, variety.check_variety, None),
 }

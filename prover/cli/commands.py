@@ -112,6 +112,15 @@ def cmd_decide(args, interactive: bool) -> CommandRun:
     opts = decide.DecideOptions(args.scheme, args.smoothness, sets=_sets(args), param_range=args.param_range,
                                 gap=args.gap, max_length=args.max_length, steps=args.steps, out=args.out,
                                 time_limit=args.time_limit)
+    from prover.workflows import decide_curve
+    plane = decide_curve.plane_spec(opts)
+    if plane is not None:  # two free parameters: the curve of the sum rules, then decide on it
+        from prover.render.variety import curve_json, curve_text
+        with _executor(args.jobs) as executor, _progress(args, None, "polytopes", interactive) as bar:
+            curve = decide_curve.run_decide_on_curve(opts, plane, executor=executor, log=lambda line: bar.step(1))
+        if args.json:
+            return CommandRun("decide", 0, json_text(curve_json(curve)), curve)
+        return CommandRun("decide", 0, curve_text(curve), curve)
     with _executor(args.jobs) as executor, _progress(args, None, "polytopes", interactive) as bar:
         res = decide.run_decide(opts, executor=executor, log=lambda line: bar.step(1))
     if args.json:

@@ -57,7 +57,7 @@ from prover.errors import InputError, SchemeError
 from prover.input import catalog
 from prover.input.grammar import Poly, format_expression, normalise, parse_expression
 
-__all__ = ["SchemeSpec", "load_scheme", "RESERVED", "Poly", "parse_expression", "format_expression"]
+__all__ = ["SchemeSpec", "PlaneSpec", "load_scheme", "RESERVED", "Poly", "parse_expression", "format_expression"]
 
 RESERVED = {
     "z": "the symbol variable of α(z)",
@@ -262,7 +262,8 @@ def _substituted(poly: Poly, substitutions: dict[str, Poly], label: str) -> Poly
     return out
 
 
-def load_scheme(ref: str, sets: Sequence[str] = (), implicit: bool = False) -> SchemeSpec:
+def load_scheme(ref: str, sets: Sequence[str] = (), implicit: bool = False,
+                plane: bool = False) -> "SchemeSpec | PlaneSpec":
     """Load a scheme from a catalog name or a TOML file and apply ``--set`` values.
 
     ``ref`` is a file if it names an existing file or ends in ``.toml``,
@@ -276,6 +277,9 @@ def load_scheme(ref: str, sets: Sequence[str] = (), implicit: bool = False) -> S
     ``implicit = [beta_o, ...]`` with ``implicit_offset = o`` instead of the rules
     gives an implicit scheme (K98 (2), :class:`prover.algebra.implicit.ImplicitScheme`);
     only callers passing ``implicit=True`` (``prover fourier``) accept one.
+
+    ``plane=True`` (``prover decide`` only): a scheme with exactly two declared parameters
+    and no ``--set`` is returned as a :class:`PlaneSpec` (its mask in both parameters).
     """
     table, source = _resolve(ref)
     where = source.removeprefix("file:")
@@ -326,6 +330,8 @@ def load_scheme(ref: str, sets: Sequence[str] = (), implicit: bool = False) -> S
 
     substitutions = _parse_sets(sets, name, params)
     free = [p for p in params if p not in substitutions]
+    if plane and len(free) == 2 and not substitutions and not implicit_rule:
+        return _plane_spec(table, name, params, arity, listed, rules, where, source)
     if len(free) > 1:
         raise SchemeError(
             f"scheme {name!r} has {len(free)} free parameters ({', '.join(free)}); "
@@ -363,3 +369,58 @@ def load_scheme(ref: str, sets: Sequence[str] = (), implicit: bool = False) -> S
         substitutions=tuple((k, format_expression(v)) for k, v in substitutions.items()),
         source=source,
     )
+
+
+# -- two free parameters (prover decide only) -----------------------------
+
+
+@dataclass(frozen=True)
+class PlaneSpec:
+    """A scheme with two free parameters: its normalised mask ``alpha_n``, ``n = low..m-1``,
+    with coefficients in Q[p1, p2] (:class:`Poly` in ``params``), and where it came from."""
+
+    name: str
+    params: tuple[str, str]
+    arity: int
+    low: int
+    mask: tuple[Poly, ...]
+    source: str
+
+    def rules(self) -> list[list[Poly]]:
+        """The m rules ``r_e[j] = alpha_{e - m j}``, ``j = 0..(m - 1 - low) // m``."""
+        m, zero = self.arity, Poly.constant(self.params, 0)
+
+        def at(n: int) -> Poly:
+            return self.mask[n - self.low] if 0 <= n - self.low < len(self.mask) else zero
+        return [[at(e - m * j) for j in range((m - 1 - self.low) // m + 1)] for e in range(m)]
+
+
+def _plane_spec(table: dict, name: str, params: tuple[str, ...], arity: int, listed: bool, rules: bool,
+                where: str, source: str) -> PlaneSpec:
+    """The :class:`PlaneSpec` of a validated table with two free parameters."""
+    zero = Poly.constant(params, 0)
+    if listed or rules:
+        keys = [f"rules[{e}]" for e in range(arity)] if listed else ["even", "odd"]
+        lists = [_entries(table, k, params, where) for k in keys]
+        if len({len(r) for r in lists}) > 1:
+            raise InputError(f"{where}: the rules have different lengths {[len(r) for r in lists]}")
+        n = len(lists[0])
+        cs = [zero] * (arity * n)
+        for e, rule in enumerate(lists):
+            for j, c in enumerate(rule):
+                cs[e - arity * j + arity * (n - 1)] = c
+        low = -arity * (n - 1)
+    else:
+        offset = table["offset"]
+        if isinstance(offset, bool) or not isinstance(offset, int):
+            raise InputError(f"{where}: 'offset' must be an integer, not {offset!r}")
+        cs, low = _entries(table, "mask", params, where), offset
+    while cs and not cs[-1].terms:
+        cs.pop()
+    while cs and not cs[0].terms:
+        cs.pop(0)
+        low += 1
+    if not cs:
+        raise SchemeError(f"{where}: the mask is identically zero")
+    low = arity - len(cs)  # normalised: the highest exponent is m - 1
+    return PlaneSpec(name, (params[0], params[1]), arity, low, tuple(cs), source)

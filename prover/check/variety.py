@@ -1,0 +1,177 @@
+"""``prover-variety-certificate``: C^l of a two-parameter scheme can only hold on a curve f = 0.
+
+Re-derived from the ``scheme`` section (two free parameters, no substitutions; a catalog
+scheme equal to the checker's catalog entry, a file scheme by its digest):
+
+* the condition polynomials over Q[p1, p2] of C^l (DGL88 (2.21), (4.18), (4.22)):
+  ``alpha(1) - m`` and the remainders of ``l + 1`` long divisions of the mask by
+  ``sigma_m = 1 + z + ... + z^(m-1)`` (binary ``1 + z``);
+* ``claim.curve.polynomial`` f is not constant, every condition is a rational multiple of f
+  and at least one a nonzero multiple: the conditions hold exactly on f = 0, so C^l is
+  refuted off it;
+* ``claim.curve.substitution`` s (in the other parameter) solves f = 0 for
+  ``claim.curve.solved_for`` x: f has degree 1 in x with a nonzero constant coefficient
+  (so the solution is unique) and f(x := s) = 0 identically.
+
+``on_curve.certificate`` names (a plain ``.json`` file name) the one-parameter certificate
+of the restriction, which ``prover check`` verifies on its own.
+"""
+
+from flint import fmpq
+
+from prover.check.catalog import catalog_scheme
+from prover.check.exact import fail, field, integer, only_fields, short, strings, within
+from prover.check.grammar import MPoly, parse_multi
+from prover.check.limits import MAX_ARITY
+from prover.check.scheme import scheme_digest
+
+FORMAT, VERSION = "prover-variety-certificate", 1
+_TOP = {"format", "version", "scheme", "claim", "on_curve", "generator"}
+_SCHEME = {"name", "source", "params", "declared_params", "substitutions", "arity", "even", "odd", "rules", "digest"}
+
+
+def _mask(rules, names):
+    """The normalised mask ``alpha_{e - m j} = rules[e][j]`` (ascending exponents up to m - 1)."""
+    m, n = len(rules), len(rules[0])
+    cs = [MPoly(names, {})] * (m * n)
+    for e, rule in enumerate(rules):
+        for j, c in enumerate(rule):
+            cs[e - m * j + m * (n - 1)] = c
+    while cs and not cs[0].terms:
+        cs.pop(0)
+    return cs
+
+
+def _table_mask(table, names, m):
+    """The normalised mask of the checker's catalog entry ``table``, or of mask/offset."""
+    def parsed(key):
+        return [parse_multi(c, names, f"catalog {key}[{i}]") for i, c in enumerate(table[key])]
+    if "even" in table:
+        return _mask([parsed("even"), parsed("odd")], names)
+    if "rules" in table:
+        return _mask([[parse_multi(c, names, "catalog rules") for c in r] for r in table["rules"]], names)
+    cs = parsed("mask")
+    while cs and not cs[0].terms:
+        cs.pop(0)
+    while cs and not cs[-1].terms:
+        cs.pop()
+    return cs
+
+
+def _same(p, q):
+    return p.terms == q.terms
+
+
+def read_scheme(cert):
+    """The verified two-parameter scheme: ``(name, (p1, p2), m, normalised mask)``."""
+    sch = field(cert, "scheme", "top level", dict)
+    only_fields(sch, "scheme", _SCHEME)
+    name, source = field(sch, "name", "scheme", str), field(sch, "source", "scheme", str)
+    params = strings(sch, "params", "scheme", "MAX_PARAMS")
+    if len(params) != 2 or len(set(params)) != 2 or not all(p.isidentifier() for p in params):
+        fail("scheme.params", f"must be two distinct parameter names, got {short(params)}")
+    if field(sch, "declared_params", "scheme", list) != params or field(sch, "substitutions", "scheme", list):
+        fail("scheme", "the two declared parameters must both be free (declared_params = params, no substitutions)")
+    names = tuple(params)
+    m = integer(sch, "arity", "scheme", 2, "MAX_ARITY") if "arity" in sch else 2
+    if m > MAX_ARITY or (m == 2) != ("even" in sch):
+        fail("scheme.arity", "a binary scheme has even/odd, an m-ary one (m > 2) arity and rules")
+    texts = [strings(sch, "even", "scheme", "MAX_RULE_LENGTH"), strings(sch, "odd", "scheme", "MAX_RULE_LENGTH")] \
+        if m == 2 else field(sch, "rules", "scheme", list)
+    if len(texts) != m or any(not isinstance(r, list) or len(r) != len(texts[0]) or not r for r in texts):
+        fail("scheme.rules", f"must be {m} nonempty coefficient lists of equal length")
+    within("scheme.rules", "length", len(texts[0]), "MAX_RULE_LENGTH")
+    rules = [[parse_multi(c, names, f"scheme.rules[{e}][{j}]") for j, c in enumerate(r)] for e, r in enumerate(texts)]
+    if not rules[m - 1][0].terms:
+        fail("scheme", "the last rule's first coefficient is identically zero (the scheme is not normalised)")
+    alpha = _mask(rules, names)
+    if source.startswith("catalog:"):
+        table = catalog_scheme(source[len("catalog:"):])
+        if table is None or name != source[len("catalog:"):] or table["params"] != params:
+            fail("scheme.source", f"{short(source)} is not a two-parameter entry {short(name)} of the checker's catalog")
+        want = _table_mask(table, names, m)
+        if table.get("arity", 2) != m or len(want) != len(alpha) or not all(map(_same, want, alpha)):
+            fail("scheme.even/odd" if m == 2 else "scheme.rules", f"differ from the catalog's {name}")
+        if "digest" in sch:
+            fail("scheme.digest", "a catalog scheme has no digest")
+    elif source.startswith("file:"):
+        coeffs = {"even": texts[0], "odd": texts[1]} if m == 2 else {"arity": m, "rules": texts}
+        if field(sch, "digest", "scheme", str) != scheme_digest(coeffs):
+            fail("scheme.digest", "is not the digest of the coefficient lists")
+    else:
+        fail("scheme.source", f"{short(source)} is neither 'catalog:NAME' nor 'file:PATH'")
+    return name, names, m, alpha
+
+
+def conditions(alpha, names, m, l):
+    """``alpha(1) - m`` and the remainders of ``l + 1`` long divisions by ``sigma_m``."""
+    total = MPoly(names, {})
+    for c in alpha:
+        total = total + c
+    out, cs = [total - MPoly.constant(names, m)], list(alpha)
+    for _ in range(l + 1):
+        if len(cs) < m:
+            out += cs + [MPoly(names, {})] * (m - 1 - len(cs))
+            cs = []
+            continue
+        q = [None] * (len(cs) - m + 1)
+        for k in range(len(cs) - 1, m - 2, -1):
+            c = cs[k]
+            q[k - m + 1] = c
+            for i in range(k - m + 1, k + 1):
+                cs[i] = cs[i] - c
+        out += cs[:m - 1]
+        cs = q
+    return out
+
+
+def multiple(p, f):
+    """The rational r with p = r f, or None."""
+    mono, c = next(iter(f.terms.items()))
+    r = p.terms.get(mono, fmpq(0)) / c
+    return r if _same(p, MPoly.constant(f.names, r) * f) else None
+
+
+def check_variety(cert, version, kinds=None):
+    only_fields(cert, "top level", _TOP)
+    field(cert, "generator", "top level", dict)
+    name, names, m, alpha = read_scheme(cert)
+    cl = field(cert, "claim", "top level", dict)
+    only_fields(cl, "claim", {"smoothness", "curve"})
+    l = integer(cl, "smoothness", "claim", 0, "MAX_SMOOTHNESS")
+    curve = field(cl, "curve", "claim", dict)
+    only_fields(curve, "claim.curve", {"polynomial", "solved_for", "substitution"})
+    f = parse_multi(field(curve, "polynomial", "claim.curve", str), names, "claim.curve.polynomial")
+    if f.constant_value() is not None:
+        fail("claim.curve.polynomial", "must not be a constant")
+    ratios = [multiple(p, f) for p in conditions(alpha, names, m, l)]
+    if None in ratios:
+        fail("claim.curve.polynomial", f"condition {ratios.index(None)} of C^{l} (alpha(1) = {m}, sigma_{m}^{l + 1} | "
+                                       "alpha) is not a rational multiple of it")
+    if not any(ratios):
+        fail("claim.curve.polynomial", f"the conditions of C^{l} hold identically, not only on the curve")
+    x = field(curve, "solved_for", "claim.curve", str)
+    if x not in names:
+        fail("claim.curve.solved_for", f"{short(x)} is not a parameter {list(names)}")
+    k = names.index(x)
+    if any(e[k] > 1 or (e[k] == 1 and sum(e) > 1) for e in f.terms) or not any(e[k] for e in f.terms):
+        fail("claim.curve.solved_for", f"the polynomial is not of degree 1 in {x} with a constant coefficient")
+    text = field(curve, "substitution", "claim.curve", str)
+    s = parse_multi(text, names, "claim.curve.substitution")
+    if any(e[k] for e in s.terms):
+        fail("claim.curve.substitution", f"must not contain {x}")
+    images = [s if n == x else MPoly.variable(names, n) for n in names]
+    if f.substitute(images, "claim.curve.substitution").terms:
+        fail("claim.curve.substitution", f"{x} = {short(text)} does not solve {short(curve['polynomial'])} = 0")
+    on = field(cert, "on_curve", "top level", dict)
+    only_fields(on, "on_curve", {"certificate"})
+    link = field(on, "certificate", "on_curve", str)
+    if not link.endswith(".json") or "/" in link or "\\" in link or link.startswith("."):
+        fail("on_curve.certificate", f"{short(link)} is not a plain .json file name")
+    return [f"format {FORMAT}, version {version}",
+            f"scheme {name!r}: {'binary' if m == 2 else str(m) + '-ary'}, parameters {', '.join(names)}; source and coefficients verified",
+            f"the {len(ratios)} conditions of C^{l} are rational multiples of f = {curve['polynomial']}, "
+            f"{sum(1 for r in ratios if r)} nonzero",
+            f"{x} = {text} solves f = 0",
+            f"C^{l} is refuted off the curve {curve['polynomial']} = 0 (sum rules, DGL88 (2.21), (4.22)); "
+            f"on it, see {link}"]
