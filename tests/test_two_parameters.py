@@ -1,0 +1,148 @@
+"""Two free parameters: ``prover decide`` finds the curve of the sum rules and decides on it.
+
+DGL88 §5.1, corner cutting S(α, β) ((5.1)–(5.9)): f_{2i} = a f_i + (1-a) f_{i+1},
+f_{2i+1} = b f_i + (1-b) f_{i+1}; C^1 needs (1+z)^2 | α, i.e. a = b + 1/2 ((5.7), (5.8)),
+and there it is C^1 exactly for 0 < b < 1/2 (5.9).
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+
+from cli_helpers import run_cli
+from prover.algebra.variety import sum_rule_variety
+from prover.check import check_certificate
+from prover.errors import CheckFailure
+from prover.input.grammar import format_expression
+from prover.input.spec import PlaneSpec, load_scheme
+
+
+@pytest.fixture(scope="module")
+def corner(tmp_path_factory):
+    out = tmp_path_factory.mktemp("corner")
+    code, text, err = run_cli(["decide", "corner-cutting", "--smoothness", "1", "--out", out, "--json"])
+    assert code == 0, err
+    return out, json.loads(text)
+
+
+def test_variety_of_corner_cutting():
+    spec = load_scheme("corner-cutting", plane=True)
+    assert isinstance(spec, PlaneSpec) and spec.params == ("a", "b")
+    # C^0: alpha(1) = 2 and (1+z) | alpha hold for all a, b (DGL88 (5.2))
+    assert sum_rule_variety(spec.mask, spec.params, 2, 0).status == "identically"
+    # C^1: (1+z)^2 | alpha exactly on a = b + 1/2 (DGL88 (5.7), (5.8))
+    v = sum_rule_variety(spec.mask, spec.params, 2, 1)
+    assert (v.status, format_expression(v.f), v.solved_for, format_expression(v.solution)) == \
+        ("curve", "-1/2 + a - b", "a", "1/2 + b")
+    # C^2: (1+z)^3 | alpha only at Chaikin's a = 3/4, b = 1/4 (DGL88 (2.3)); C^3: nowhere
+    v2 = sum_rule_variety(spec.mask, spec.params, 2, 2)
+    assert (v2.status, v2.point) == ("point", (Fraction(3, 4), Fraction(1, 4)))
+    assert sum_rule_variety(spec.mask, spec.params, 2, 3).status == "nowhere"
+
+
+def test_decide_corner_cutting_c1_on_the_line(corner):
+    out, data = corner
+    assert data["curve"] == {"equation": "a - b - 1/2 = 0", "solved_for": "a", "substitution": "a = 1/2 + b"}
+    on = data["on_curve"]
+    # DGL88 (5.9): C^1 exactly for 0 < b < 1/2 on a = b + 1/2; both ends refuted
+    cert = json.loads(Path(data["certificates"][1]).read_text())
+    assert on["certificate"] == data["certificates"][1]
+    region = cert["claim"]["region"]
+    assert [(r["lower"]["isolating"], r["upper"]["isolating"]) for r in region] == [(["0", "0"], ["1/2", "1/2"])]
+    ends = [(r["lower"] and r["lower"]["isolating"], r["lower_closed"], r["upper"] and r["upper"]["isolating"],
+             r["upper_closed"]) for r in cert["claim"]["refuted"]]
+    assert ends == [(None, False, ["0", "0"], True), (["1/2", "1/2"], True, None, False)]  # b <= 0, b >= 1/2
+    assert cert["claim"]["undecided"] == []
+    assert cert["scheme"]["substitutions"] == [["a", "1/2 + b"]]
+    variety = json.loads(Path(data["certificates"][0]).read_text())
+    assert variety["on_curve"]["certificate"] == Path(data["certificates"][1]).name
+    for path in data["certificates"]:
+        code, text, err = run_cli(["check", path])
+        assert code == 0 and "ACCEPTED" in text, err
+    md = Path(data["certificates"][0]).with_suffix(".md").read_text()
+    assert "a - b - \\frac{1}{2} = 0" in md and variety["on_curve"]["certificate"] in md
+
+
+def test_decide_text(tmp_path):
+    code, text, err = run_cli(["decide", "corner-cutting", "--smoothness", "1", "--out", tmp_path])
+    assert code == 0, err
+    assert text.startswith("corner-cutting: C^1 only on the line a - b - 1/2 = 0 (the sum rules fail off it")
+    assert "proved: 0 < b < 1/2" in text and "undecided: nowhere" in text
+
+
+def _tampered(corner, change):
+    cert = json.loads(Path(corner[1]["certificates"][0]).read_text())
+    check_certificate(cert)  # the original is accepted
+    bad = copy.deepcopy(cert)
+    change(bad)
+    with pytest.raises(CheckFailure) as e:
+        check_certificate(bad)
+    return str(e.value)
+
+
+def test_variety_certificate_rejects_another_curve(corner):
+    def change(c):
+        c["claim"]["curve"]["polynomial"] = "a - b - 1/3"
+        c["claim"]["curve"]["substitution"] = "1/3 + b"
+    assert "not a rational multiple" in _tampered(corner, change)
+
+
+def test_variety_certificate_rejects_a_wrong_substitution(corner):
+    def change(c):
+        c["claim"]["curve"]["substitution"] = "1/3 + b"
+    assert "does not solve" in _tampered(corner, change)
+
+
+def test_variety_certificate_rejects_a_non_solvable_parameter(corner):
+    def change(c):
+        c["claim"]["curve"]["polynomial"] = "2*a - 2*b - 1"
+        c["claim"]["curve"]["solved_for"] = "z"
+    assert "claim.curve.solved_for" in _tampered(corner, change)
+
+
+def test_variety_certificate_rejects_another_scheme(corner):
+    def change(c):  # a file scheme (digest right) whose C^1 conditions are not multiples of a - b - 1/2
+        c["scheme"].update(source="file:x.toml", name="x", even=["a", "1-a"], odd=["b", "1-b-a^2"])
+        from prover.check.scheme import scheme_digest
+        c["scheme"]["digest"] = scheme_digest({"even": ["a", "1-a"], "odd": ["b", "1-b-a^2"]})
+    assert "not a rational multiple" in _tampered(corner, change)
+
+
+def test_variety_certificate_rejects_changed_coefficients(corner):
+    def change(c):
+        c["scheme"]["odd"] = ["b", "1 - 2*b"]
+    assert "differ from the catalog" in _tampered(corner, change)
+
+
+def test_smoothness_zero_is_a_plane_region(tmp_path):
+    # C^0 of corner cutting: consistency holds identically in (a, b) (DGL88 (5.2)): a 2-D region
+    code, out, err = run_cli(["decide", "corner-cutting", "--smoothness", "0", "--out", tmp_path])
+    assert code == 2 and out == "" and "\n" not in err.strip() and "2-D regions are not supported yet" in err
+    assert not list(tmp_path.iterdir())
+
+
+def test_point_and_nowhere_are_refused(tmp_path):
+    code, _, err = run_cli(["decide", "corner-cutting", "--smoothness", "2", "--out", tmp_path])
+    assert code == 2 and "hold only at a = 3/4, b = 1/4" in err
+    code, _, err = run_cli(["decide", "corner-cutting", "--smoothness", "3", "--out", tmp_path])
+    assert code == 2 and "hold nowhere" in err
+    assert not list(tmp_path.iterdir())
+
+
+def test_curve_not_parametrised(tmp_path):
+    # odd = (b, 1 - b - a^2 + ...): the C^1 condition 1 - 2a + 2b - ... is quadratic in both
+    toml = tmp_path / "q.toml"
+    toml.write_text('name = "q"\nparams = ["a", "b"]\neven = ["a", "1-a"]\nodd = ["b+a^2-b^2", "1-b-a^2+b^2"]\n')
+    code, _, err = run_cli(["decide", toml, "--smoothness", "1", "--out", tmp_path / "o"])
+    assert code == 2 and "cannot parametrise the variety" in err
+    assert not (tmp_path / "o").exists()
+
+
+def test_other_commands_keep_their_error():
+    code, _, err = run_cli(["certify", "corner-cutting", "--smoothness", "1", "--steps", "1"])
+    assert code == 2 and "fix all but one with --set NAME=EXPR (2-D regions are not supported yet)" in err
