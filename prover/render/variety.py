@@ -8,8 +8,9 @@ from __future__ import annotations
 
 from prover.check import check_certificate
 from prover.render.expr import expr_latex
+from prover.render.text import decide_json, decide_text
 
-__all__ = ["variety_markdown"]
+__all__ = ["variety_markdown", "curve_text", "curve_json"]
 
 
 def variety_markdown(cert: dict) -> str:
@@ -43,8 +44,6 @@ def variety_markdown(cert: dict) -> str:
 def curve_text(res) -> str:
     """The ``prover decide`` report for a two-parameter scheme: the curve, then the usual
     one-parameter report on it (``res``: a :class:`prover.workflows.decide_curve.CurveResult`)."""
-    from prover.render.text import decide_text
-
     c = res.cert["claim"]
     shape = "line" if res.variety.f.degree() == 1 else "curve"
     head = (f"{res.spec.name}: C^{c['smoothness']} only on the {shape} {res.equation} (the sum rules fail off it, "
@@ -54,8 +53,6 @@ def curve_text(res) -> str:
 
 def curve_json(res) -> dict:
     """The ``prover decide --json`` object for a two-parameter scheme."""
-    from prover.render.text import decide_json
-
     return {"curve": {"equation": res.equation, "solved_for": res.variety.solved_for,
                       "substitution": res.substitution},
             "on_curve": decide_json(res.on_curve),
