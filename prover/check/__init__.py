@@ -54,6 +54,7 @@ Module map:
 * ``polytope``        proof method ``polytope``: invariant polytope norms, JSR < 1
 * ``regularity``      ``prover-regularity-certificate`` (certified Hölder brackets)
 * ``properties``      ``prover-properties-certificate`` (support, generation, reproduction, stencils)
+* ``variety``         ``prover-variety-certificate`` (C^l of a two-parameter scheme only on a curve f = 0)
 
     check_certificate(cert) -> list of lines verified, or raises CheckFailure
     check_file(path)        -> the same for a JSON file (InputError if unreadable)
