@@ -146,3 +146,28 @@ def test_curve_not_parametrised(tmp_path):
 def test_other_commands_keep_their_error():
     code, _, err = run_cli(["certify", "corner-cutting", "--smoothness", "1", "--steps", "1"])
     assert code == 2 and "fix all but one with --set NAME=EXPR (2-D regions are not supported yet)" in err
+
+
+TERNARY = ('name = "tern3"\nparams = ["u", "v"]\narity = 3\n'
+           # alpha = sigma_3(z) beta(z), beta = (u, v, 1/3, 2/3-u-v): sigma_3 | beta exactly when v = 1/3
+           'mask = ["u", "u+v", "u+v+1/3", "1-u", "1-u-v", "2/3-u-v"]\noffset = -3\n')
+
+
+def test_ternary_file_scheme_on_a_line(tmp_path):
+    toml = tmp_path / "tern3.toml"
+    toml.write_text(TERNARY)
+    runs = []
+    for d in ("o1", "o2"):
+        code, text, err = run_cli(["decide", toml, "--smoothness", "1", "--out", tmp_path / d, "--json"])
+        assert code == 0, err
+        runs.append(json.loads(text))
+    assert runs[0]["curve"] == {"equation": "v - 1/3 = 0", "solved_for": "v", "substitution": "v = 1/3"}
+    texts = [Path(r["certificates"][0]).read_bytes() for r in runs]
+    assert texts[0] == texts[1]  # deterministic
+    cert = json.loads(texts[0])
+    assert cert["scheme"]["arity"] == 3 and cert["scheme"]["rules"][0] == ["1 - u", "u"]  # r_e[j] = alpha_{e-3j}
+    check_certificate(cert)
+    bad = copy.deepcopy(cert)
+    bad["scheme"]["rules"][0] = ["1 - u", "2*u"]
+    with pytest.raises(CheckFailure, match="scheme.digest"):
+        check_certificate(bad)
