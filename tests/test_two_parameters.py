@@ -171,3 +171,21 @@ def test_ternary_file_scheme_on_a_line(tmp_path):
     bad["scheme"]["rules"][0] = ["1 - u", "2*u"]
     with pytest.raises(CheckFailure, match="scheme.digest"):
         check_certificate(bad)
+
+
+def test_check_file_verifies_the_linked_certificate(tmp_path):
+    code, text, err = run_cli(["decide", "corner-cutting", "--smoothness", "1", "--out", tmp_path, "--json"])
+    assert code == 0, err
+    variety, on_curve = map(Path, json.loads(text)["certificates"])
+    code, out, _ = run_cli(["check", variety])
+    assert code == 0 and "the scheme restricted to a = 1/2 + b" in out
+    # another one-parameter certificate under the link's name: a = 1/2 (b free), not the curve
+    code, _, err = run_cli(["decide", "corner-cutting", "--smoothness", "1", "--set", "a=1/2", "--out", tmp_path / "x"])
+    assert code == 0, err
+    other = next((tmp_path / "x").glob("*.json"))
+    on_curve.write_bytes(other.read_bytes())
+    code, out, _ = run_cli(["check", variety])
+    assert code == 1 and "on_curve.certificate" in out and "is not the C^1 certificate" in out
+    on_curve.unlink()
+    code, out, _ = run_cli(["check", variety])
+    assert code == 1 and "on_curve.certificate" in out and "cannot read" in out

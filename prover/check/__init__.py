@@ -7,7 +7,8 @@ Trust base — what a verdict of this package relies on, and nothing else:
   ``fractions.Fraction``, ``decimal`` (rounding of printed decimals), ``hashlib``
   (sha256 of file schemes), ``math`` (``comb``, ``gcd``; ``sqrt`` and ``nextafter`` only
   for floats that are then checked or rounded outward in the Fourier recursions),
-  ``re``, ``unicodedata`` (NFKC names, as ``ast`` reads them);
+  ``re``, ``unicodedata`` (NFKC names, as ``ast`` reads them), ``os.path`` (the certificate a
+  variety certificate links, beside it);
 * python-flint exact arithmetic: ``fmpq``, ``fmpq_poly``, ``fmpz_poly`` (+, -, *, divmod,
   gcd, derivative, evaluation, composition, content), ``fmpz_poly.factor``
   (irreducibility of minimal polynomials), ``fmpq_poly.factor`` (rational roots of a
@@ -62,7 +63,7 @@ Module map:
 
 import json
 
-from prover.check import kinds, limits
+from prover.check import kinds, limits, variety
 from prover.check.exact import fail, field, short, within
 from prover.errors import CheckFailure, InputError
 
@@ -164,4 +165,7 @@ def check_file(path) -> list[str]:
             f"a JSON {'object' if isinstance(name, dict) else 'array'}, not a string"
         raise InputError(f"{path} is not a certificate of a known format ({', '.join(kinds.FORMATS)}); "
                          f"format is {shown}")
-    return check_certificate(cert)
+    lines = check_certificate(cert)
+    if name == variety.FORMAT:  # the certificate it links, beside it
+        lines = lines + variety.check_linked(cert, path, check_certificate, read_certificate)
+    return lines

@@ -13,9 +13,12 @@ scheme equal to the checker's catalog entry, a file scheme by its digest):
   ``claim.curve.solved_for`` x: f has degree 1 in x with a nonzero constant coefficient
   (so the solution is unique) and f(x := s) = 0 identically.
 
-``on_curve.certificate`` names (a plain ``.json`` file name) the one-parameter certificate
-of the restriction, which ``prover check`` verifies on its own.
+``on_curve.certificate`` (a plain ``.json`` file name): checking a file (``check_file``) also
+verifies it, beside this one (:func:`check_linked`): the same source and l, the substitution
+``[x, s]``, its normalised mask equal to this mask with x := s.
 """
+
+import os
 
 from flint import fmpq
 
@@ -24,6 +27,7 @@ from prover.check.exact import fail, field, integer, only_fields, short, strings
 from prover.check.grammar import MPoly, parse_multi
 from prover.check.limits import MAX_ARITY
 from prover.check.scheme import scheme_digest
+from prover.errors import InputError
 
 FORMAT, VERSION = "prover-variety-certificate", 1
 _TOP = {"format", "version", "scheme", "claim", "on_curve", "generator"}
@@ -37,25 +41,21 @@ def _mask(rules, names):
     for e, rule in enumerate(rules):
         for j, c in enumerate(rule):
             cs[e - m * j + m * (n - 1)] = c
-    while cs and not cs[0].terms:
-        cs.pop(0)
-    return cs
+    return _strip(cs)
 
 
-def _table_mask(table, names, m):
-    """The normalised mask of the checker's catalog entry ``table``, or of mask/offset."""
-    def parsed(key):
-        return [parse_multi(c, names, f"catalog {key}[{i}]") for i, c in enumerate(table[key])]
-    if "even" in table:
-        return _mask([parsed("even"), parsed("odd")], names)
-    if "rules" in table:
-        return _mask([[parse_multi(c, names, "catalog rules") for c in r] for r in table["rules"]], names)
-    cs = parsed("mask")
-    while cs and not cs[0].terms:
-        cs.pop(0)
-    while cs and not cs[-1].terms:
-        cs.pop()
-    return cs
+def _table_mask(table, names):
+    """The normalised mask of the checker's catalog entry ``table`` (rules, even/odd or mask)."""
+    lists = table["rules"] if "rules" in table else [table["even"], table["odd"]] if "even" in table else None
+    if lists is None:
+        return _strip([parse_multi(c, names, "catalog mask") for c in table["mask"]])
+    return _mask([[parse_multi(c, names, "catalog rules") for c in r] for r in lists], names)
+
+
+def _strip(cs):
+    """``cs`` without identically zero coefficients at either end."""
+    nonzero = [i for i, c in enumerate(cs) if c.terms]
+    return cs[nonzero[0]:nonzero[-1] + 1] if nonzero else []
 
 
 def _same(p, q):
@@ -89,7 +89,7 @@ def read_scheme(cert):
         table = catalog_scheme(source[len("catalog:"):])
         if table is None or name != source[len("catalog:"):] or table["params"] != params:
             fail("scheme.source", f"{short(source)} is not a two-parameter entry {short(name)} of the checker's catalog")
-        want = _table_mask(table, names, m)
+        want = _table_mask(table, names)
         if table.get("arity", 2) != m or len(want) != len(alpha) or not all(map(_same, want, alpha)):
             fail("scheme.even/odd" if m == 2 else "scheme.rules", f"differ from the catalog's {name}")
         if "digest" in sch:
@@ -105,10 +105,7 @@ def read_scheme(cert):
 
 def conditions(alpha, names, m, l):
     """``alpha(1) - m`` and the remainders of ``l + 1`` long divisions by ``sigma_m``."""
-    total = MPoly(names, {})
-    for c in alpha:
-        total = total + c
-    out, cs = [total - MPoly.constant(names, m)], list(alpha)
+    out, cs = [sum(alpha, MPoly(names, {})) - MPoly.constant(names, m)], list(alpha)
     for _ in range(l + 1):
         if len(cs) < m:
             out += cs + [MPoly(names, {})] * (m - 1 - len(cs))
@@ -116,8 +113,7 @@ def conditions(alpha, names, m, l):
             continue
         q = [None] * (len(cs) - m + 1)
         for k in range(len(cs) - 1, m - 2, -1):
-            c = cs[k]
-            q[k - m + 1] = c
+            q[k - m + 1] = c = cs[k]
             for i in range(k - m + 1, k + 1):
                 cs[i] = cs[i] - c
         out += cs[:m - 1]
@@ -175,3 +171,29 @@ def check_variety(cert, version, kinds=None):
             f"{x} = {text} solves f = 0",
             f"C^{l} is refuted off the curve {curve['polynomial']} = 0 (sum rules, DGL88 (2.21), (4.22)); "
             f"on it, see {link}"]
+
+
+def check_linked(cert, path, check_certificate, read_certificate):
+    """The lines of the on-curve certificate beside ``path``, verified to be the restriction."""
+    name, names, m, alpha = read_scheme(cert)
+    curve, link, l = cert["claim"]["curve"], cert["on_curve"]["certificate"], cert["claim"]["smoothness"]
+    x, s = curve["solved_for"], parse_multi(curve["substitution"], names, "claim.curve.substitution")
+    try:
+        other = read_certificate(os.path.join(os.path.dirname(path), link))
+    except InputError as exc:
+        fail("on_curve.certificate", str(exc))
+    if other.get("format") != "prover-certificate":
+        fail("on_curve.certificate", f"{short(link)} is not a prover-certificate")
+    lines, sch = check_certificate(other), other["scheme"]
+    subs = sch["substitutions"]
+    got = (sch["source"], sch["declared_params"], other["claim"]["smoothness"], [t for t, _ in subs])
+    if got != (cert["scheme"]["source"], list(names), l, [x]) or \
+            not _same(parse_multi(subs[0][1], names, "on_curve substitution"), s):
+        fail("on_curve.certificate", f"{short(link)} is not the C^{l} certificate of {name} with {x} = {short(curve['substitution'])}")
+    images = [s if n == x else MPoly.variable(names, n) for n in names]
+    want = _strip([c.substitute(images, "on_curve") for c in alpha])
+    have = _mask([[parse_multi(c, names, "on_curve scheme") for c in r]
+                  for r in ([sch["even"], sch["odd"]] if m == 2 else sch["rules"])], names)
+    if len(want) != len(have) or not all(map(_same, want, have)):
+        fail("on_curve.certificate", f"the scheme of {short(link)} is not {name} with {x} = {curve['substitution']}")
+    return [f"on the curve: {link} verified ({len(lines)} steps), the scheme restricted to {x} = {curve['substitution']}"]
