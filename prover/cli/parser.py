@@ -230,7 +230,11 @@ def build_parser() -> argparse.ArgumentParser:
                                      "prove, spectral radii of products of length <= --max-length refute "
                                      "(JSR >= rho(P)^(1/k)).  Floats choose which polytopes to try; every claim "
                                      "is exact and re-verified by `prover check`.  One certificate (.json, .md, "
-                                     ".tex).  Example: prover decide four-point --smoothness 1 --gap 1e-3")
+                                     ".tex).  A scheme with two free parameters and no --set: the sum rules are "
+                                     "solved exactly; on a line (a curve solvable for one parameter) the "
+                                     "restriction is decided and a variety certificate written "
+                                     "(prover decide corner-cutting --smoothness 1).  "
+                                     "Example: prover decide four-point --smoothness 1 --gap 1e-3")
     dec.add_argument("scheme", help=SCHEME_HELP)
     dec.add_argument("--smoothness", type=_nonneg_int("--smoothness"), required=True, metavar="K",
                      help="the smoothness K of C^K (0 = convergence)")
