@@ -7,7 +7,8 @@ Trust base — what a verdict of this package relies on, and nothing else:
   ``fractions.Fraction``, ``decimal`` (rounding of printed decimals), ``hashlib``
   (sha256 of file schemes), ``math`` (``comb``, ``gcd``; ``sqrt`` and ``nextafter`` only
   for floats that are then checked or rounded outward in the Fourier recursions),
-  ``re``, ``unicodedata`` (NFKC names, as ``ast`` reads them);
+  ``re``, ``unicodedata`` (NFKC names, as ``ast`` reads them), ``os.path`` (the certificate a
+  variety certificate links, beside it);
 * python-flint exact arithmetic: ``fmpq``, ``fmpq_poly``, ``fmpz_poly`` (+, -, *, divmod,
   gcd, derivative, evaluation, composition, content), ``fmpz_poly.factor``
   (irreducibility of minimal polynomials), ``fmpq_poly.factor`` (rational roots of a
@@ -54,6 +55,7 @@ Module map:
 * ``polytope``        proof method ``polytope``: invariant polytope norms, JSR < 1
 * ``regularity``      ``prover-regularity-certificate`` (certified Hölder brackets)
 * ``properties``      ``prover-properties-certificate`` (support, generation, reproduction, stencils)
+* ``variety``         ``prover-variety-certificate`` (C^l of a two-parameter scheme only on a curve f = 0)
 
     check_certificate(cert) -> list of lines verified, or raises CheckFailure
     check_file(path)        -> the same for a JSON file (InputError if unreadable)
@@ -61,7 +63,7 @@ Module map:
 
 import json
 
-from prover.check import kinds, limits
+from prover.check import kinds, limits, variety
 from prover.check.exact import fail, field, short, within
 from prover.errors import CheckFailure, InputError
 
@@ -163,4 +165,7 @@ def check_file(path) -> list[str]:
             f"a JSON {'object' if isinstance(name, dict) else 'array'}, not a string"
         raise InputError(f"{path} is not a certificate of a known format ({', '.join(kinds.FORMATS)}); "
                          f"format is {shown}")
-    return check_certificate(cert)
+    lines = check_certificate(cert)
+    if name == variety.FORMAT:  # the certificate it links, beside it
+        lines = lines + variety.check_linked(cert, path, check_certificate, read_certificate)
+    return lines
