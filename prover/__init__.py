@@ -1,8 +1,9 @@
 """prover: exact proofs of convergence and smoothness ranges of binary and
-m-ary subdivision schemes with at most one free parameter, with independently
-checkable certificates.  The commands (``prover --help``): ``certify`` (the
-C^k region by the L-step norm criterion), ``decide`` (the two-sided C^k
-answer: norms, refuting products, invariant polytopes), ``regularity``
+m-ary subdivision schemes with one free parameter (``decide``: two, where the
+sum rules of C^k hold on a curve), with independently checkable certificates.
+The commands (``prover --help``): ``certify`` (the C^k region by the L-step norm
+criterion), ``decide`` (the two-sided C^k answer: norms, refuting products,
+invariant polytopes), ``regularity``
 (certified Hölder brackets), ``report`` (a paper-ready report on a scheme),
 ``render`` (a checked certificate as Markdown/LaTeX), ``check`` (the
 independent checker), ``fourier``, ``corridor``, ``reproduce`` and more.
