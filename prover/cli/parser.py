@@ -27,8 +27,9 @@ Exact proofs of convergence (C^0) and C^l smoothness ranges of subdivision
 schemes (binary and m-ary, with one free parameter; decide: two, where the
 sum rules hold on a curve), after Dyn, Gregory & Levin (1988): the L-step
 infinity-norm criterion (Theorem 3.4) on the difference schemes Δ^t D^l S,
-with the spectral condition of Corollary 3.3 for t >= 2 (`prover certify`); the two-sided answer with products that
-refute and invariant polytopes that prove (`prover decide`); certified
+with the spectral condition of Corollary 3.3 for t >= 2 (`prover certify`);
+the two-sided answer with products that refute and invariant polytopes that
+prove (`prover decide`); certified
 Hölder regularity brackets (`prover regularity`); a paper-ready report on a
 scheme (`prover report`).  Kobbelt's Fourier criteria (1998, Theorem 7 and
 (18)) are certified with rigorous interval enclosures (`prover fourier`,
