@@ -32,8 +32,9 @@ the two-sided answer with products that refute and invariant polytopes that
 prove (`prover decide`); certified Hölder regularity brackets (`prover
 regularity`); a paper-ready report on a scheme (`prover report`).
 Kobbelt's Fourier criteria (1998, Theorem 7 and (18)) are certified with
-rigorous interval enclosures (`prover fourier`, `prover corridor`).  Every claim is decided exactly (or rigorously, never by
-a bare float) and written as a certificate that `prover check` re-verifies
+rigorous interval enclosures (`prover fourier`, `prover corridor`).  Every
+claim is decided exactly (or rigorously, never by a bare float) and written
+as a certificate that `prover check` re-verifies
 independently; `prover render` lays a checked certificate out as Markdown
 and LaTeX.
 Examples: `prover certify four-point --smoothness 0 --steps 2`,
