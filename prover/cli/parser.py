@@ -34,9 +34,8 @@ regularity`); a paper-ready report on a scheme (`prover report`).
 Kobbelt's Fourier criteria (1998, Theorem 7 and (18)) are certified with
 rigorous interval enclosures (`prover fourier`, `prover corridor`).  Every
 claim is decided exactly (or rigorously, never by a bare float) and written
-as a certificate that `prover check` re-verifies
-independently; `prover render` lays a checked certificate out as Markdown
-and LaTeX.
+as a certificate that `prover check` re-verifies independently; `prover
+render` lays a checked certificate out as Markdown and LaTeX.
 Examples: `prover certify four-point --smoothness 0 --steps 2`,
 `prover decide four-point --smoothness 1`, `prover regularity dd-4`,
 `prover report four-point --param-range=-1/10,1/5`, `prover reproduce dgl88`."""
