@@ -215,16 +215,16 @@ def _independent_upper(rules, m, value_word):
 # (scheme, sets, the l to run, the value: published or computed independently)
 CONSISTENCY = [
     # Daubechies-Lagarias 1992: the DD 4-point scheme (= 4-point at w = 1/16) has regularity 2
-    ("dd-4", [], (1,), 2.0),
-    ("four-point", ["w=1/16"], (1,), 2.0),
+    ("dd-4", [], (0, 1), 2.0),
+    ("four-point", ["w=1/16"], (0, 1), 2.0),
     # Daubechies-Lagarias 1992, Rioul 1992: DD 6-point, log2(64/9)
-    ("dd-6", [], (2,), math.log2(64 / 9)),
+    ("dd-6", [], (0, 1, 2), math.log2(64 / 9)),
     # HIDS02 at mu = 1/11: log_3(11) (issue 18); at mu = 1/12: 2.1215... (issue 16), 2 + log_3(8/7)
-    ("ternary-four-point", ["mu=1/11"], (2,), math.log(11, 3)),
-    ("ternary-four-point", ["mu=1/12"], (1, 2), None),
+    ("ternary-four-point", ["mu=1/11"], (0, 1, 2), math.log(11, 3)),
+    ("ternary-four-point", ["mu=1/12"], (0, 1, 2), None),
     # the quaternary DD cubic scheme: log_4(32/3) (issue 18)
-    ("quaternary-four-point", [], (1,), math.log(32 / 3, 4)),
-    ("four-point", ["w=1/10"], (1,), None),
+    ("quaternary-four-point", [], (0, 1), math.log(32 / 3, 4)),
+    ("four-point", ["w=1/10"], (0, 1), None),
 ]
 
 

@@ -295,6 +295,8 @@ def _upper_form(cert: dict) -> str | None:
     prods = [e for e in cert.get("evidence") or [] if e.get("kind") == "holder-product" and e.get("mu")]
     if len(prods) != 1 or cert["claim"]["pieces"][0].get("upper") is None:
         return None
+    if len(str(prods[0]["mu"])) > 12:  # a long rational bound (a rounding of rho(P)), no closed form to show
+        return None
     return log_closed_form(prods[0].get("smoothness", cert["claim"]["smoothness"]), Fraction(prods[0]["mu"]),
                            cert["scheme"].get("arity", 2))[1]
 

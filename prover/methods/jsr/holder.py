@@ -246,15 +246,26 @@ def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fra
                tries: int = 4, should_stop=None) -> HolderPiece | None:
     """A certified bracket at ``value`` (None: a scheme without parameter): the exact piece when
     :func:`exact_piece` finds one, else narrowed until its width is at most ``tolerance`` (when the
-    upper end exists), ``tries`` are used or ``should_stop()`` (a deadline) says yes."""
+    upper end exists), ``tries`` are used or ``should_stop()`` (a deadline) says yes.
+
+    When the float JSR estimate of ``ΔDˡS`` is the generation eigenvalue ``1/m`` (``l`` below the
+    smoothness: the family is reducible, ``ρ_l = max(ρ_{l+1}/m, 1/m)``) a polytope for
+    ``λ = ρ̂(1 + δ)`` closes only slowly as ``δ → 0``, and the lower end cannot pass ``l + 1``
+    anyway: then, unless the upper end is within ``tolerance`` of ``l + 1`` (dd-4 at ``l = 1``),
+    ``δ = 1/20, 1/100`` only, coarse to fine (a heuristic choice of what to try; whatever closes
+    is verified exactly)."""
     m = scheme.arity
     end = upper_end(scheme, value)
     exact = exact_piece(scheme, l, value, end, should_stop)
     if exact is not None:
         return exact
     upper = None if end is None else end.upper
-    delta, best = 1e-4, None
-    for _ in range(tries):
+    rho = estimate_jsr(family(scheme.symbol, l, m).floats(0.0 if value is None else float(value)), 8).rho
+    unreachable = upper is None or upper > l + 1 + tolerance  # the ceiling l + 1 keeps the width above tolerance
+    coarse = rho <= (1 + 1e-9) / m and unreachable
+    schedule = (0.05, 0.01) if coarse else tuple(1e-4 / 30**k for k in range(tries))
+    best = None
+    for delta in schedule:
         if should_stop is not None and should_stop():
             break
         try:
@@ -266,7 +277,6 @@ def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fra
             best = HolderPiece(None, None, value, hb.lam, hb.candidate.vertices, hb.candidate.bases, end, lower, l)
             if upper is None or upper - lower <= tolerance:
                 break
-        delta /= 30
     return best
 
 
