@@ -41,6 +41,7 @@ def test_names():
         "corner-cutting",
         "dual-four-point",
         "six-point",
+        "six-point-family",
         "ternary-four-point",
         "quaternary-four-point",
         "k98-implicit",

@@ -189,3 +189,39 @@ def test_check_file_verifies_the_linked_certificate(tmp_path):
     on_curve.unlink()
     code, out, _ = run_cli(["check", variety])
     assert code == 1 and "on_curve.certificate" in out and "cannot read" in out
+
+
+# -- the six-point family (issue 19): C^2 lives on Weissman's line ------------------------------
+
+def test_variety_of_the_six_point_family():
+    # f_{2i+1} = c(f_{i-2}+f_{i+3}) + b(f_{i-1}+f_{i+2}) + (1/2-b-c)(f_i+f_{i+1}): symmetric and interpolatory,
+    # so (1+z)^2 divides alpha for all b, c (C^1 is a 2-D question); (1+z)^3 (for C^2) only on the line
+    # b + 3c + 1/16 = 0, which is Weissman's family (theta = c) and holds the 4-point scheme at w = 1/16
+    # (b = -1/16, c = 0) and DD 6-point (b = -25/256, c = 3/256)
+    spec = load_scheme("six-point-family", plane=True)
+    assert spec.params == ("b", "c")
+    assert sum_rule_variety(spec.mask, spec.params, 2, 1).status == "identically"
+    v = sum_rule_variety(spec.mask, spec.params, 2, 2)
+    assert (v.status, format_expression(v.f), v.solved_for, format_expression(v.solution)) == \
+        ("curve", "1/16 + b + 3*c", "b", "-1/16 - 3*c")
+
+
+@pytest.mark.slow
+def test_six_point_family_c2_slice_is_weissman(tmp_path):
+    # the slice of the six-point family on its C^2 line is Weissman's family (catalog six-point, theta = c):
+    # the two decisions on 0 < c < 1/20 must have the same proved and refuted ends (P5 of beyond.toml:
+    # C^2 proved to 0.0406634, refuted from 0.0447159)
+    args = ["--smoothness", "2", "--param-range=0,1/20", "--gap", "1/100", "--json"]
+    code, text, err = run_cli(["decide", "six-point-family", *args, "--out", tmp_path / "plane"])
+    assert code == 0, err
+    plane = json.loads(text)
+    assert plane["curve"]["substitution"] == "b = -1/16 - 3*c"
+    code, text, err = run_cli(["decide", "six-point", *args, "--out", tmp_path / "line"])
+    assert code == 0, err
+    line = json.loads(text)
+    ends = lambda j: ([(iv["lower"]["minpoly"], iv["upper"]["minpoly"]) for iv in j["proved"]],  # noqa: E731
+                      [(p["lower"]["minpoly"], p["condition"]) for p in j["refuted"]])
+    assert ends(plane["on_curve"]) == ends(line)
+    assert abs(float(plane["on_curve"]["proved"][0]["upper"]["decimal"]) - 0.0406634) < 1e-7
+    for cert in plane["certificates"]:
+        assert run_cli(["check", cert])[0] == 0

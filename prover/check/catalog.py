@@ -47,6 +47,10 @@ _FIXED = {
     # Weissman 1990: p_(2i+1) = theta(p_(i-2)+p_(i+3)) - (1/16+3theta)(p_(i-1)+p_(i+2)) + (9/16+2theta)(p_i+p_(i+1))
     "six-point": {"params": ["theta"], "even": ["0", "0", "1", "0", "0", "0"],
                   "odd": ["theta", "-1/16-3*theta", "9/16+2*theta", "9/16+2*theta", "-1/16-3*theta", "theta"]},
+    # issue 19: p_(2i+1) = c(p_(i-2)+p_(i+3)) + b(p_(i-1)+p_(i+2)) + (1/2-b-c)(p_i+p_(i+1)); the 4-point scheme on
+    # c = 0 (b = -w), Weissman's family on b = -1/16-3c, DD 6-point at (-25/256, 3/256)
+    "six-point-family": {"params": ["b", "c"], "even": ["0", "0", "1", "0", "0", "0"],
+                         "odd": ["c", "b", "1/2-b-c", "1/2-b-c", "b", "c"]},
     "k98-implicit": {"params": ["a"], "implicit_offset": -3,
                      "implicit": ["a", "-(16*a - 1)/6", "(5*a - 2)/3", "1", "(5*a - 2)/3", "-(16*a - 1)/6", "a"]},
 }

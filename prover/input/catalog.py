@@ -129,6 +129,15 @@ _FIXED = {
             odd=("theta", "-1/16-3*theta", "9/16+2*theta", "9/16+2*theta", "-1/16-3*theta", "theta"),
         ),
         CatalogEntry(
+            "six-point-family",
+            "the symmetric interpolatory 6-point family with parameters b, c: the 4-point scheme on c = 0 (b = -w), "
+            "Weissman's family on b = -1/16-3c, DD 6-point at (-25/256, 3/256)",
+            "the two-parameter family of issue 19 (Weissman 1990; Deslauriers-Dubuc 1989)",
+            ("b", "c"),
+            even=("0", "0", "1", "0", "0", "0"),
+            odd=("c", "b", "1/2-b-c", "1/2-b-c", "b", "c"),
+        ),
+        CatalogEntry(
             "ternary-four-point",
             "HIDS ternary interpolatory 4-point family with parameter mu",
             "HIDS02 (rules of published.md P4; C^2 reported for 1/15 < mu < 1/9)",
