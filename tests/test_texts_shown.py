@@ -219,7 +219,7 @@ def test_report_on_a_scheme_that_is_not_c0(tmp_path):
     assert "(-\\infty, \\infty)" not in md and "refuted: the scheme" in md
     tex = (out / "wild-report.tex").read_text(encoding="utf-8")
     assert "No H\\\"older exponent" in tex and "regularity.png" not in tex
-    pdf = compile_tex(tex, out, "wild-report")  # beside its plots
+    compile_tex(tex, out, "wild-report")  # beside its plots
     assert "Overfull" not in (out / "wild-report.log").read_text(errors="replace")
 
 

@@ -64,7 +64,7 @@ def band_proofs(analyses: list, band) -> list[BandProof]:
             if p.smoothness < k:
                 continue
             if p.a is None:  # a scheme without parameter: the claim holds or not
-                if any(True for _ in an.refuted):
+                if an.refuted:
                     raise ProverError(f"C^{k} is refuted but the Hölder band proves rho_{p.smoothness} < 1: "
                                       "two accepted certificates contradict each other")
                 if not an.region:

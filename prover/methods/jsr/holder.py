@@ -52,7 +52,7 @@ from prover.methods.jsr.decide import holder_lower_bound, product_lower_bound, s
 from prover.methods.jsr.extremal import extremal_polytope
 from prover.methods.jsr.matrices import family, word_product_at
 from prover.methods.jsr.polytope import BasisCache, column, representation_polys
-from prover.methods.jsr.polytope_search import estimate_jsr, search_polytope
+from prover.methods.jsr.polytope_search import as_rational, estimate_jsr, search_polytope
 
 __all__ = ["HolderPiece", "UpperEnd", "interpolatory", "upper_end", "exact_piece", "bracket_at", "band", "DIGITS",
            "regularity_lower", "regularity_upper"]
@@ -291,13 +291,12 @@ def band(scheme: Scheme, l: int | None, lo: Fraction, hi: Fraction, pieces: int 
     m = scheme.arity
     top = one_plus_z_multiplicity(scheme) - 1
     families: dict[int, object] = {}
-    q = lambda x: fmpq(x.numerator, x.denominator)  # noqa: E731
     out = []
     for k in range(pieces):
         if should_stop is not None and should_stop():  # a deadline: the pieces certified so far
             break
-        a = q(lo) + (q(hi) - q(lo)) * fmpq(k, pieces)
-        b = q(lo) + (q(hi) - q(lo)) * fmpq(k + 1, pieces)
+        a = as_rational(lo) + (as_rational(hi) - as_rational(lo)) * fmpq(k, pieces)
+        b = as_rational(lo) + (as_rational(hi) - as_rational(lo)) * fmpq(k + 1, pieces)
         mid = (a + b) / 2
         if l is None:
             first = default_smoothness(scheme, top, mid)
