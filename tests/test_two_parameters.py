@@ -126,12 +126,73 @@ def test_smoothness_zero_is_a_plane_region(tmp_path):
     assert not list(tmp_path.iterdir())
 
 
-def test_point_and_nowhere_are_refused(tmp_path):
-    code, _, err = run_cli(["decide", "corner-cutting", "--smoothness", "2", "--out", tmp_path])
-    assert code == 2 and "hold only at a = 3/4, b = 1/4" in err
-    code, _, err = run_cli(["decide", "corner-cutting", "--smoothness", "3", "--out", tmp_path])
-    assert code == 2 and "hold nowhere" in err
-    assert not list(tmp_path.iterdir())
+def test_c2_of_corner_cutting_lives_only_at_chaikin(tmp_path):
+    # (1+z)^3 | α holds only at a = 3/4, b = 1/4 (DGL88 (5.1)–(5.7) with one more sum rule): the
+    # Chaikin scheme, whose ΔD²S has a one-coefficient symbol and which is C¹ but not C²
+    # (DGL88 §5.1; the spectral condition, Corollary 3.3, refutes it)
+    code, text, err = run_cli(["decide", "corner-cutting", "--smoothness", "2", "--out", tmp_path, "--json"])
+    assert code == 0, err
+    data = json.loads(text)
+    assert data["point"] == {"a": "3/4", "b": "1/4"}
+    assert data["at_point"]["proved"] == [] and data["at_point"]["refuted"][0]["condition"] == "spectral"
+    variety = json.loads(Path(data["certificates"][0]).read_text())
+    assert variety["claim"]["point"]["at"] == ["3/4", "1/4"]
+    code, out, _ = run_cli(["check", data["certificates"][0]])
+    assert code == 0 and "C^2 is refuted off the point a = 3/4, b = 1/4" in out and "at the point:" in out
+
+
+def test_c3_of_corner_cutting_is_nowhere(tmp_path):
+    code, text, err = run_cli(["decide", "corner-cutting", "--smoothness", "3", "--out", tmp_path])
+    assert code == 0, err
+    assert text.startswith("corner-cutting: C^3 nowhere in the plane")
+    (path,) = tmp_path.glob("*variety.json")
+    code, out, _ = run_cli(["check", path])
+    assert code == 0 and "C^3 is refuted everywhere in the plane" in out
+
+
+def test_c4_of_the_six_point_family_lives_only_at_dd6(tmp_path):
+    # σ^5 | α forces σ^6 | α for a symmetric interpolatory rule: only the DD 6-point scheme
+    # (−25/256, 3/256) (published.md P7); its Hölder regularity is log2(64/9) < 3 (P2), so C^4 fails there
+    code, text, err = run_cli(["decide", "six-point-family", "--smoothness", "4", "--out", tmp_path, "--json"])
+    assert code == 0, err
+    data = json.loads(text)
+    assert data["point"] == {"b": "-25/256", "c": "3/256"}
+    assert data["at_point"]["proved"] == [] and data["at_point"]["refuted"]
+
+
+def _plane_cert(tmp_path, l):
+    run_cli(["decide", "corner-cutting", "--smoothness", str(l), "--out", tmp_path])
+    (path,) = tmp_path.glob(f"*C{l}-variety.json")
+    return path, json.loads(path.read_text())
+
+
+@pytest.mark.parametrize("l, change, message", [
+    (2, lambda c: c["claim"]["point"].update(at=["1/2", "1/4"]), "claim.point.cofactors[0]"),
+    (2, lambda c: c["claim"]["point"]["cofactors"][1].__setitem__(2, "1/3"), "claim.point.cofactors[1]"),
+    (2, lambda c: c["claim"]["point"]["cofactors"].pop(), "two lists"),
+    (3, lambda c: c["claim"]["nowhere"]["cofactors"].__setitem__(2, "2"), "do not combine the conditions of C^3 to 1"),
+    (3, lambda c: c["claim"].update(smoothness=2), "must be a list of 4 rationals"),
+    (3, lambda c: c.update(version=1), "no longer accepted"),
+])
+def test_point_and_nowhere_tampered(tmp_path, l, change, message):
+    _, cert = _plane_cert(tmp_path, l)
+    check_certificate(cert)
+    change(cert)
+    with pytest.raises(CheckFailure) as e:
+        check_certificate(cert)
+    assert message in str(e.value)
+
+
+def test_point_link_must_be_the_point(tmp_path):
+    path, cert = _plane_cert(tmp_path, 2)
+    link = tmp_path / cert["at_point"]["certificate"]
+    code, _, err = run_cli(["decide", "corner-cutting", "--set", "a=3/4", "--set", "b=1/5", "--smoothness", "2",
+                            "--out", tmp_path / "other"])
+    assert code == 0, err
+    (other,) = (tmp_path / "other").glob("*.json")
+    link.write_bytes(other.read_bytes())
+    code, out, _ = run_cli(["check", path])
+    assert code == 1 and "at_point.certificate" in out and "is not the C^2 certificate" in out
 
 
 def test_curve_not_parametrised(tmp_path):

@@ -8,8 +8,11 @@ does over Q[param]), here over Q[p1, p2] (``flint.fmpq_mpoly``).  The slice solv
 * ``identically``: every condition is zero (a 2-D region: not analysed yet);
 * ``curve``: every nonzero condition is a rational multiple of one f of degree 1 in a
   parameter x with a constant coefficient: f = c x - g(y), parametrised by x = g(y)/c;
-* ``point``: linear conditions with one common zero (linear algebra);
-* ``nowhere``: a nonzero constant, or inconsistent linear conditions;
+* ``point``: linear conditions with one common zero (linear algebra), with the cofactors
+  that write ``p1 - x0`` and ``p2 - y0`` as combinations of the conditions (so no other
+  common zero exists);
+* ``nowhere``: a nonzero constant, or inconsistent linear conditions, with the cofactors
+  that write ``1`` as a combination of the conditions (so no common zero exists);
 * ``unsolved``: anything else (reported, never dropped).
 """
 
@@ -29,13 +32,17 @@ __all__ = ["Variety", "sum_rule_conditions", "sum_rule_variety", "to_poly"]
 class Variety:
     """The common zeros of the conditions: ``status`` is ``identically``, ``curve``, ``point``,
     ``nowhere`` or ``unsolved``; ``f`` the curve (or the first unsolved condition), ``solved_for``
-    and ``solution`` (a :class:`Poly` in the other parameter) for a curve, ``point`` for a point."""
+    and ``solution`` (a :class:`Poly` in the other parameter) for a curve, ``point`` for a point.
+    ``cofactors``: rational multipliers ``q``, one per condition of :func:`sum_rule_conditions`
+    (zeros included), with ``Σ q_i f_i = 1`` (``nowhere``), or two such lists giving
+    ``p1 - x0`` and ``p2 - y0`` (``point``): the exact reason no other zero exists."""
 
     status: str
     f: Poly | None = None
     solved_for: str | None = None
     solution: Poly | None = None
     point: tuple[Fraction, Fraction] | None = None
+    cofactors: tuple[tuple[Fraction, ...], ...] = ()
 
 
 def _ctx(params):
@@ -78,31 +85,61 @@ def _proportional(p, f) -> bool:
     return p * lf == f * lp
 
 
+def _frac(q: fmpq) -> Fraction:
+    return Fraction(int(q.p), int(q.q))
+
+
+def _combination(rows, target) -> list[fmpq] | None:
+    """Rationals ``q`` with ``Σ q_i rows_i = target`` (lists of fmpq), or None: a basis of the
+    rows is picked greedily and ``q`` solved on it (``(R Rᵀ) q = R t``, ``R`` of full row rank)."""
+    basis: list[int] = []
+    for i in range(len(rows)):
+        if fmpq_mat([rows[k] for k in basis + [i]]).rank() > len(basis):
+            basis.append(i)
+    if not basis or fmpq_mat([rows[k] for k in basis] + [target]).rank() > len(basis):
+        return None
+    R = fmpq_mat([rows[k] for k in basis])
+    sol = (R * R.transpose()).solve(R * fmpq_mat([[t] for t in target]))
+    q = [fmpq(0)] * len(rows)
+    for k, i in enumerate(basis):
+        q[i] = sol[k, 0]
+    return q
+
+
 def _solve_linear(polys, params) -> Variety:
-    """Linear conditions: one common zero, none, or (rank <= 1) not handled here."""
+    """Linear conditions (``polys``: all of them, zeros included): one common zero, none, or
+    (rank <= 1) not handled here; with the cofactors of :class:`Variety`."""
     rows = []
     for p in polys:
         d = p.to_dict()
-        rows.append([d.get((1, 0), fmpq(0)), d.get((0, 1), fmpq(0)), -d.get((0, 0), fmpq(0))])
+        rows.append([d.get((1, 0), fmpq(0)), d.get((0, 1), fmpq(0)), d.get((0, 0), fmpq(0))])
     A, Ab = fmpq_mat([r[:2] for r in rows]), fmpq_mat(rows)
     if A.rank() < Ab.rank():
-        return Variety("nowhere")
+        q = _combination(rows, [fmpq(0), fmpq(0), fmpq(1)])
+        return Variety("nowhere", cofactors=(tuple(map(_frac, q)),))
     if A.rank() < 2:
-        return Variety("unsolved", to_poly(polys[0], params))
+        return Variety("unsolved", to_poly(next(p for p in polys if not p.is_zero()), params))
     pick = next((i, j) for i in range(len(rows)) for j in range(i + 1, len(rows))
                 if fmpq_mat([rows[i][:2], rows[j][:2]]).det() != 0)
-    sol = fmpq_mat([rows[k][:2] for k in pick]).solve(fmpq_mat([[rows[k][2]] for k in pick]))
-    return Variety("point", point=(Fraction(int(sol[0, 0].p), int(sol[0, 0].q)),
-                                   Fraction(int(sol[1, 0].p), int(sol[1, 0].q))))
+    sol = fmpq_mat([rows[k][:2] for k in pick]).solve(fmpq_mat([[-rows[k][2]] for k in pick]))
+    x0, y0 = sol[0, 0], sol[1, 0]
+    qx = _combination(rows, [fmpq(1), fmpq(0), -x0])
+    qy = _combination(rows, [fmpq(0), fmpq(1), -y0])
+    return Variety("point", point=(_frac(x0), _frac(y0)),
+                   cofactors=(tuple(map(_frac, qx)), tuple(map(_frac, qy))))
 
 
 def sum_rule_variety(mask, params, arity: int, l: int) -> Variety:
     """The exact common zero set of :func:`sum_rule_conditions`, for the cases of the module docstring."""
-    polys = [p for p in sum_rule_conditions(mask, params, arity, l) if not p.is_zero()]
+    conditions = sum_rule_conditions(mask, params, arity, l)
+    polys = [p for p in conditions if not p.is_zero()]
     if not polys:
         return Variety("identically")
-    if any(p.is_constant() for p in polys):
-        return Variety("nowhere")
+    for k, p in enumerate(conditions):
+        if not p.is_zero() and p.is_constant():
+            q = [Fraction(0)] * len(conditions)
+            q[k] = 1 / _frac(p.to_dict()[(0, 0)])
+            return Variety("nowhere", cofactors=(tuple(q),))
     f = polys[0]
     if all(_proportional(p, f) for p in polys):
         f = f / f.leading_coefficient()
@@ -116,5 +153,5 @@ def sum_rule_variety(mask, params, arity: int, l: int) -> Variety:
                 return Variety("curve", to_poly(f, params), x, -rest)
         return Variety("unsolved", to_poly(f, params))
     if all(p.total_degree() <= 1 for p in polys):
-        return _solve_linear(polys, params)
+        return _solve_linear(conditions, params)
     return Variety("unsolved", to_poly(f, params))

@@ -81,5 +81,5 @@ FORMATS = {
     fourier_range.FORMAT: Format(fourier_range.VERSION, fourier_range.check_fourier_range, None),
     regularity.FORMAT: Format(regularity.VERSION, regularity.check_regularity, None, regularity.RETIRED),
     properties.FORMAT: Format(properties.VERSION, properties.check_properties, None),
-    variety.FORMAT: Format(variety.VERSION, variety.check_variety, None),
+    variety.FORMAT: Format(variety.VERSION, variety.check_variety, None, variety.RETIRED),
 }

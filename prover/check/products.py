@@ -173,6 +173,8 @@ def verify(claim, items, conditions):
         words.add(w)
         pieces += ps
     want = set(_lyndon_words(claim.max_length, claim.arity)) if claim.max_length is not None else set()
+    if claim.exists and len(D.difference_symbol(claim.alpha, claim.l, 1, claim.arity).coeffs) < 2:
+        want = set()  # a one-coefficient ΔD^l S (chaikin at l = 2): 0 x 0 matrices, no products
     if claim.max_length is not None and claim.exists and words != want:
         missing = sorted(want - words, key=lambda w: (len(w), w))
         fail("evidence", f"spectral-product items must be the Lyndon words of length 2..{claim.max_length}: "

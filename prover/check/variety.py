@@ -1,4 +1,5 @@
-"""``prover-variety-certificate``: C^l of a two-parameter scheme can only hold on a curve f = 0.
+"""``prover-variety-certificate``: C^l of a two-parameter scheme can only hold on a curve f = 0,
+at one point, or nowhere.
 
 Re-derived from the ``scheme`` section (two free parameters, no substitutions; a catalog
 scheme equal to the checker's catalog entry, a file scheme by its digest):
@@ -16,6 +17,14 @@ scheme equal to the checker's catalog entry, a file scheme by its digest):
 ``on_curve.certificate`` (a plain ``.json`` file name): checking a file (``check_file``) also
 verifies it, beside this one (:func:`check_linked`): the same source and l, the substitution
 ``[x, s]``, its normalised mask equal to this mask with x := s.
+
+``claim.point`` instead: the conditions vanish at ``at = (x0, y0)`` and the cofactors
+``q``, ``r`` (one rational per condition) give ``Σ q_i f_i = p1 - x0`` and
+``Σ r_i f_i = p2 - y0`` identically, so every common zero is ``(x0, y0)``: C^l is refuted
+elsewhere; ``at_point.certificate`` is verified beside it as the parameter-free certificate of
+the scheme at the point.  ``claim.nowhere``: the cofactors give ``Σ q_i f_i = 1``, so the
+conditions have no common zero and C^l is refuted everywhere (a Nullstellensatz certificate
+of degree 0).
 """
 
 import os
@@ -29,8 +38,9 @@ from prover.check.limits import MAX_ARITY
 from prover.check.scheme import scheme_digest
 from prover.errors import InputError
 
-FORMAT, VERSION = "prover-variety-certificate", 1
-_TOP = {"format", "version", "scheme", "claim", "on_curve", "generator"}
+FORMAT, VERSION = "prover-variety-certificate", 2
+RETIRED = {1: "version 1 stated only curves; run `prover decide` again for version 2 (same curve claims)"}
+_TOP = {"format", "version", "scheme", "claim", "on_curve", "at_point", "generator"}
 _SCHEME = {"name", "source", "params", "declared_params", "substitutions", "arity", "even", "odd", "rules", "digest"}
 
 
@@ -128,13 +138,98 @@ def multiple(p, f):
     return r if _same(p, MPoly.constant(f.names, r) * f) else None
 
 
+def _cofactors(data, where, names, count):
+    """``count`` rationals (constants of the grammar) as MPoly constants."""
+    if not isinstance(data, list) or len(data) != count or not all(isinstance(t, str) for t in data):
+        fail(where, f"must be a list of {count} rationals, one per condition")
+    out = []
+    for k, t in enumerate(data):
+        c = parse_multi(t, names, f"{where}[{k}]").constant_value()
+        if c is None:
+            fail(f"{where}[{k}]", f"{short(t)} is not a rational constant")
+        out.append(c)
+    return out
+
+
+def _combination(qs, conds, names):
+    total = MPoly(names, {})
+    for q, f in zip(qs, conds):
+        if q:
+            total = total + MPoly.constant(names, q) * f
+    return total
+
+
+def _link(cert, key):
+    on = field(cert, key, "top level", dict)
+    only_fields(on, key, {"certificate"})
+    link = field(on, "certificate", key, str)
+    if not link.endswith(".json") or "/" in link or "\\" in link or link.startswith("."):
+        fail(f"{key}.certificate", f"{short(link)} is not a plain .json file name")
+    return link
+
+
+def _check_point(cert, name, names, m, l, conds, head):
+    pt = field(cert["claim"], "point", "claim", dict)
+    only_fields(pt, "claim.point", {"at", "cofactors"})
+    at = field(pt, "at", "claim.point", list)
+    if len(at) != 2 or not all(isinstance(t, str) for t in at):
+        fail("claim.point.at", "must be two rationals")
+    x0, y0 = (parse_multi(t, names, "claim.point.at").constant_value() for t in at)
+    if x0 is None or y0 is None:
+        fail("claim.point.at", "must be two rational constants")
+    qs = field(pt, "cofactors", "claim.point", list)
+    if len(qs) != 2:
+        fail("claim.point.cofactors", "must be two lists (for p1 - x0 and p2 - y0)")
+    for k, (q, c) in enumerate(zip(qs, (x0, y0))):
+        want = MPoly.variable(names, names[k]) - MPoly.constant(names, c)
+        if not _same(_combination(_cofactors(q, f"claim.point.cofactors[{k}]", names, len(conds)), conds, names),
+                     want):
+            fail(f"claim.point.cofactors[{k}]", f"do not combine the conditions to {names[k]} - {c}")
+    images = [MPoly.constant(names, x0), MPoly.constant(names, y0)]
+    for k, f in enumerate(conds):
+        if f.substitute(images, "claim.point.at").terms:
+            fail("claim.point.at", f"condition {k} of C^{l} does not vanish at ({x0}, {y0})")
+    if "on_curve" in cert:
+        fail("on_curve", "a point claim links its certificate as at_point")
+    link = _link(cert, "at_point")
+    return head + [f"the cofactors write {names[0]} - {x0} and {names[1]} - {y0} as combinations of the "
+                   f"{len(conds)} conditions of C^{l}, which vanish at ({x0}, {y0})",
+                   f"C^{l} is refuted off the point {names[0]} = {x0}, {names[1]} = {y0} (sum rules, "
+                   f"DGL88 (2.21), (4.22)); at it, see {link}"]
+
+
+def _check_nowhere(cert, name, names, m, l, conds, head):
+    nw = field(cert["claim"], "nowhere", "claim", dict)
+    only_fields(nw, "claim.nowhere", {"cofactors"})
+    qs = _cofactors(field(nw, "cofactors", "claim.nowhere", list), "claim.nowhere.cofactors", names, len(conds))
+    if not _same(_combination(qs, conds, names), MPoly.constant(names, 1)):
+        fail("claim.nowhere.cofactors", f"do not combine the conditions of C^{l} to 1")
+    if "on_curve" in cert or "at_point" in cert:
+        fail("claim.nowhere", "links no certificate")
+    return head + [f"the cofactors write 1 as a combination of the {len(conds)} conditions of C^{l}: "
+                   "they have no common zero",
+                   f"C^{l} is refuted everywhere in the plane (sum rules, DGL88 (2.21), (4.22))"]
+
+
 def check_variety(cert, version, kinds=None):
     only_fields(cert, "top level", _TOP)
     field(cert, "generator", "top level", dict)
     name, names, m, alpha = read_scheme(cert)
     cl = field(cert, "claim", "top level", dict)
-    only_fields(cl, "claim", {"smoothness", "curve"})
+    only_fields(cl, "claim", {"smoothness", "curve", "point", "nowhere"})
     l = integer(cl, "smoothness", "claim", 0, "MAX_SMOOTHNESS")
+    shapes = [k for k in ("curve", "point", "nowhere") if k in cl]
+    if len(shapes) != 1:
+        fail("claim", "must state exactly one of curve, point, nowhere")
+    head = [f"format {FORMAT}, version {version}",
+            f"scheme {name!r}: {'binary' if m == 2 else str(m) + '-ary'}, parameters {', '.join(names)}; "
+            "source and coefficients verified"]
+    if shapes[0] == "point":
+        return _check_point(cert, name, names, m, l, conditions(alpha, names, m, l), head)
+    if shapes[0] == "nowhere":
+        return _check_nowhere(cert, name, names, m, l, conditions(alpha, names, m, l), head)
+    if "at_point" in cert:
+        fail("at_point", "a curve claim links its certificate as on_curve")
     curve = field(cl, "curve", "claim", dict)
     only_fields(curve, "claim.curve", {"polynomial", "solved_for", "substitution"})
     f = parse_multi(field(curve, "polynomial", "claim.curve", str), names, "claim.curve.polynomial")
@@ -159,41 +254,49 @@ def check_variety(cert, version, kinds=None):
     images = [s if n == x else MPoly.variable(names, n) for n in names]
     if f.substitute(images, "claim.curve.substitution").terms:
         fail("claim.curve.substitution", f"{x} = {short(text)} does not solve {short(curve['polynomial'])} = 0")
-    on = field(cert, "on_curve", "top level", dict)
-    only_fields(on, "on_curve", {"certificate"})
-    link = field(on, "certificate", "on_curve", str)
-    if not link.endswith(".json") or "/" in link or "\\" in link or link.startswith("."):
-        fail("on_curve.certificate", f"{short(link)} is not a plain .json file name")
-    return [f"format {FORMAT}, version {version}",
-            f"scheme {name!r}: {'binary' if m == 2 else str(m) + '-ary'}, parameters {', '.join(names)}; source and coefficients verified",
-            f"the {len(ratios)} conditions of C^{l} are rational multiples of f = {curve['polynomial']}, "
-            f"{sum(1 for r in ratios if r)} nonzero",
-            f"{x} = {text} solves f = 0",
-            f"C^{l} is refuted off the curve {curve['polynomial']} = 0 (sum rules, DGL88 (2.21), (4.22)); "
-            f"on it, see {link}"]
+    link = _link(cert, "on_curve")
+    return head + [f"the {len(ratios)} conditions of C^{l} are rational multiples of f = {curve['polynomial']}, "
+                   f"{sum(1 for r in ratios if r)} nonzero",
+                   f"{x} = {text} solves f = 0",
+                   f"C^{l} is refuted off the curve {curve['polynomial']} = 0 (sum rules, DGL88 (2.21), (4.22)); "
+                   f"on it, see {link}"]
 
 
 def check_linked(cert, path, check_certificate, read_certificate):
-    """The lines of the on-curve certificate beside ``path``, verified to be the restriction."""
+    """The lines of the linked certificate beside ``path`` (none for ``nowhere``), verified to be
+    the restriction to the curve (``on_curve``) or the scheme at the point (``at_point``)."""
     name, names, m, alpha = read_scheme(cert)
-    curve, link, l = cert["claim"]["curve"], cert["on_curve"]["certificate"], cert["claim"]["smoothness"]
-    x, s = curve["solved_for"], parse_multi(curve["substitution"], names, "claim.curve.substitution")
+    claim, l = cert["claim"], cert["claim"]["smoothness"]
+    if "nowhere" in claim:
+        return []
+    if "curve" in claim:
+        key, curve = "on_curve", claim["curve"]
+        x, s = curve["solved_for"], parse_multi(curve["substitution"], names, "claim.curve.substitution")
+        subs_want = {x: s}
+        what = f"{x} = {curve['substitution']}"
+    else:
+        key, at = "at_point", claim["point"]["at"]
+        subs_want = {n: parse_multi(t, names, "claim.point.at") for n, t in zip(names, at)}
+        what = ", ".join(f"{n} = {t}" for n, t in zip(names, at))
+    link = cert[key]["certificate"]
     try:
         other = read_certificate(os.path.join(os.path.dirname(path), link))
     except InputError as exc:
-        fail("on_curve.certificate", str(exc))
+        fail(f"{key}.certificate", str(exc))
     if other.get("format") != "prover-certificate":
-        fail("on_curve.certificate", f"{short(link)} is not a prover-certificate")
+        fail(f"{key}.certificate", f"{short(link)} is not a prover-certificate")
     lines, sch = check_certificate(other), other["scheme"]
     subs = sch["substitutions"]
-    got = (sch["source"], sch["declared_params"], other["claim"]["smoothness"], [t for t, _ in subs])
-    if got != (cert["scheme"]["source"], list(names), l, [x]) or \
-            not _same(parse_multi(subs[0][1], names, "on_curve substitution"), s):
-        fail("on_curve.certificate", f"{short(link)} is not the C^{l} certificate of {name} with {x} = {short(curve['substitution'])}")
-    images = [s if n == x else MPoly.variable(names, n) for n in names]
-    want = _strip([c.substitute(images, "on_curve") for c in alpha])
-    have = _mask([[parse_multi(c, names, "on_curve scheme") for c in r]
+    got = (sch["source"], sch["declared_params"], other["claim"]["smoothness"], sorted(t for t, _ in subs))
+    if got != (cert["scheme"]["source"], list(names), l, sorted(subs_want)) or \
+            not all(_same(parse_multi(e, names, f"{key} substitution"), subs_want[t]) for t, e in subs):
+        fail(f"{key}.certificate", f"{short(link)} is not the C^{l} certificate of {name} with {what}")
+    images = [subs_want.get(n, MPoly.variable(names, n)) for n in names]
+    want = _strip([c.substitute(images, key) for c in alpha])
+    have = _mask([[parse_multi(c, names, f"{key} scheme") for c in r]
                   for r in ([sch["even"], sch["odd"]] if m == 2 else sch["rules"])], names)
     if len(want) != len(have) or not all(map(_same, want, have)):
-        fail("on_curve.certificate", f"the scheme of {short(link)} is not {name} with {x} = {curve['substitution']}")
-    return [f"on the curve: {link} verified ({len(lines)} steps), the scheme restricted to {x} = {curve['substitution']}"]
+        fail(f"{key}.certificate", f"the scheme of {short(link)} is not {name} with {what}")
+    if key == "on_curve":
+        return [f"on the curve: {link} verified ({len(lines)} steps), the scheme restricted to {what}"]
+    return [f"at the point: {link} verified ({len(lines)} steps), the scheme at {what}"]

@@ -40,7 +40,7 @@ from itertools import combinations
 from flint import fmpq, fmpq_mat, fmpq_poly
 
 from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
-from prover.algebra.derive import charpoly
+from prover.algebra.derive import charpoly, derived_symbol
 from prover.algebra.work import refuse_product, refuse_word
 from prover.exact.lineset import LineSet, Piece
 from prover.exact.serial import algebraic_json, poly_json
@@ -298,6 +298,8 @@ def products_failing(problem, facts):
     if not problem.max_length or problem.max_length < 2 or facts.conditions.status != "identically":
         return LineSet.empty(), []
     m = problem.scheme.arity
+    if len(derived_symbol(problem.scheme.symbol, problem.smoothness, 1, m).coeffs) < 2:
+        return LineSet.empty(), []  # 0 x 0 matrices: no product (chaikin at l = 2; the spectral condition decides)
     words = [w for w in lyndon_words(problem.max_length, alphabet(m)) if len(w) >= 2]
     ref = refute_by_products(problem.scheme.symbol, problem.smoothness, problem.max_length,
                              problem.lower, problem.upper, words, m)
