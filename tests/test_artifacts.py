@@ -31,7 +31,7 @@ def test_demo_certificate_is_current(tmp_path, capsys):
 @pytest.mark.parametrize("path", COMMITTED, ids=[str(p.relative_to(ROOT)) for p in COMMITTED])
 def test_committed_certificates_check(path):
     lines = check_file(path)
-    assert any(line.startswith(("claim C^", "regularity on")) for line in lines), lines[:3]
+    assert any(line.startswith(("claim C^", "regularity on", "C^")) for line in lines), lines[:3]
 
 
 def _same_tree(new_root: pathlib.Path, old_root: pathlib.Path, rel: str):

@@ -30,4 +30,5 @@ def test_registry_check(cid, k, check, tmp_path):
     assert result.ok, (cid, k, result.got, result.expect)
     for path in result.certificates:
         from prover.check import check_file
-        assert any(line.startswith("claim C^") for line in check_file(path))
+        # a claim line (one-parameter certificates) or the variety's "C^l is refuted off/everywhere"
+        assert any(line.startswith(("claim C^", "C^")) for line in check_file(path))

@@ -20,7 +20,7 @@ from prover.render.plainmath import prose
 from prover.render.style import LATEX, MARKDOWN
 from prover.render.texts import md_code, md_text, tex_code, tex_text
 
-_EXPECT_KEYS = ("verdict", "proved", "points", "refuted", "undecided", "contains")
+_EXPECT_KEYS = ("equation", "verdict", "proved", "points", "refuted", "undecided", "contains")
 
 
 _WORDS = {"empty", "nowhere", "none", "proved", "refuted", "undecided", "true", "false", "yes", "no"}

@@ -208,6 +208,13 @@ def run_check(check: dict, cert_dir: str, run_command: RunCommand) -> CheckResul
     elif name == "fourier":  # K98 Theorem 7 and (18): prover/workflows/fourier.py, prover/published/k98.toml
         got = registry_summary(run.result.analysis, check, run.result.path)
         certs.append(run.result.path)
+    elif name == "decide" and hasattr(run.result, "variety"):  # two free parameters (DGL88 §5.1)
+        res = run.result
+        got = {"variety": res.variety.status, "equation": res.equation}
+        if res.on_curve is not None:
+            got.update(summary(res.on_curve.spec, res.on_curve.analysis))
+            got.update(decide_expectations(res.on_curve.analysis, expect))
+        certs += [res.path] + ([] if res.on_curve is None else [res.on_curve.path])
     elif name == "decide":  # products and polytopes (prover/published/beyond.toml)
         got = summary(run.result.spec, run.result.analysis)
         got.update(decide_expectations(run.result.analysis, expect))
