@@ -178,14 +178,17 @@ class Certificate(dict):
     None = infinite), ``points`` (isolated parameter values), ``refuted`` (pieces with the
     necessary condition that fails there), ``undecided`` (pieces) are read from the verified
     claim of a ``prover-certificate`` (None for other formats); ``path`` is the ``.json``
-    file (None when kept in memory); ``stopped`` says why a run ended early (time limit)."""
+    file (None when kept in memory); ``stopped`` says why a run ended early (time limit).
+    ``linked``: for a ``prover-variety-certificate`` (:func:`decide` on two free parameters),
+    the certificate on its curve or at its point (None when C^l holds nowhere)."""
 
     def __init__(self, cert=(), *, documents: Mapping[str, str] | None = None, path: str | None = None,
-                 stopped: str | None = None):
+                 stopped: str | None = None, linked: "Certificate | None" = None):
         super().__init__(cert)
         self.documents = dict(documents or {})
         self.path = path
         self.stopped = stopped
+        self.linked = linked
 
     @property
     def cert(self) -> dict:
@@ -274,11 +277,11 @@ class Certificate(dict):
         return f"<Certificate {what}; path={self.path!r}>"
 
     def __reduce__(self):
-        return (_rebuild, (dict(self), self.documents, self.path, self.stopped))
+        return (_rebuild, (dict(self), self.documents, self.path, self.stopped, self.linked))
 
 
-def _rebuild(cert, documents, path, stopped) -> Certificate:
-    return Certificate(cert, documents=documents, path=path, stopped=stopped)
+def _rebuild(cert, documents, path, stopped, linked=None) -> Certificate:
+    return Certificate(cert, documents=documents, path=path, stopped=stopped, linked=linked)
 
 
 def _number(e):
@@ -460,16 +463,34 @@ def decide(scheme, smoothness: int, *, sets=(), param_range=None, gap=DEFAULT_GA
     """``prover decide``: the two-sided Cˡ answer, L-step norms (L = 1..``steps``), spectral
     radii of products of length <= ``max_length`` (default 6; m-ary: the largest K with
     m^K <= 2^6) that refute, invariant polytopes that prove, until every undecided piece is
-    shorter than ``gap`` or ``time_limit`` seconds have passed (``stopped`` then says so)."""
+    shorter than ``gap`` or ``time_limit`` seconds have passed (``stopped`` then says so).
+
+    A scheme with two free parameters and no ``sets`` gives its ``prover-variety-certificate``
+    (C^l only on a curve, at a point, or nowhere), with the decision there as ``linked``:
+
+    >>> c = decide("corner-cutting", 1)            # doctest: +SKIP
+    >>> c["claim"]["curve"]["polynomial"], c.linked.proved   # doctest: +SKIP
+    ('a - b - 1/2', [Interval(lower=0, upper=1/2)])
+    """
     from prover.workflows import decide as wf
+    from prover.workflows import decide_curve
 
     options = wf.DecideOptions(_scheme(scheme), _integer("--smoothness", smoothness), sets=_sets(sets),
                                param_range=_param_range(param_range), gap=_positive("--gap", gap),
                                max_length=None if max_length is None else _integer("--max-length", max_length, 1),
                                steps=_steps("--steps", steps), time_limit=_seconds(time_limit))
+    keep = out is not None
+    plane = decide_curve.plane_spec(options)
     with _directory(out) as directory:
+        if plane is not None:
+            res = decide_curve.run_decide_on_curve(dataclasses.replace(options, out=directory), plane,
+                                                   executor=executor)
+            on = res.on_curve
+            cert = _certificate(res.cert, res.path, keep)
+            cert.linked = None if on is None else _certificate(on.cert, on.path, keep, on.stopped)
+            return cert
         res = wf.run_decide(dataclasses.replace(options, out=directory), executor=executor)
-        return _certificate(res.cert, res.path, out is not None, res.stopped)
+        return _certificate(res.cert, res.path, keep, res.stopped)
 
 
 def regularity(scheme, *, sets=(), smoothness: int | None = None, tolerance=DEFAULT_TOLERANCE, param_range=None,

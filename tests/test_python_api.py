@@ -116,3 +116,18 @@ def test_a_certificate_pickles_with_its_documents():
     r = prover.regularity("dd-4")
     assert r._repr_markdown_().startswith("# Hölder regularity of dd-4")
     assert r.certificate.proved is None and r.certificate.kind == "prover-regularity-certificate"
+
+
+def test_decide_on_two_parameters_links_the_decision(tmp_path):
+    # DGL88 (5.7)–(5.9): corner cutting is C^1 only on a = b + 1/2, there for 0 < b < 1/2;
+    # C^2 only at Chaikin (a, b) = (3/4, 1/4), refuted there
+    import prover
+
+    c = prover.decide("corner-cutting", 1, out=tmp_path)
+    assert c.kind == "prover-variety-certificate" and c["claim"]["curve"]["polynomial"] == "a - b - 1/2"
+    assert [(str(iv.lower.rational()), str(iv.upper.rational())) for iv in c.linked.proved] == [("0", "1/2")]
+    assert c.path.endswith("corner-cutting-C1-variety.json") and c.linked.path.endswith("-decide.json")
+    assert pickle.loads(pickle.dumps(c)).linked.proved == c.linked.proved
+    p = prover.decide("corner-cutting", 2)
+    assert p["claim"]["point"]["at"] == ["3/4", "1/4"] and p.linked.proved == [] and p.linked.refuted
+    assert prover.decide("corner-cutting", 3).linked is None
