@@ -123,3 +123,31 @@ def test_pair_polynomial_values(four_point):
     roots = sympy.Poly(Pm.charpoly(lam).as_expr(), lam).all_roots()
     want = complex(sympy.N(sympy.prod([1 - roots[i] * roots[j] for i in range(4) for j in range(i + 1, 4)]), 30))
     assert abs(want - float(R(v))) < 1e-9 * max(1.0, abs(float(R(v))))
+
+
+def test_pair_polynomial_of_charpoly_is_the_pair_determinant(four_point):
+    # R = det(I - Λ²P) = Π_{i<j}(1 - λ_iλ_j) (prover/jsr/products.py): from χ by Newton's identities
+    # equal to the interpolated determinants (n(n-1)D + 1 exact values), for words of the 4-point
+    # C^1 family and of the 6-point scheme at l = 2 (7 x 7 matrices, R of degree 180 for 011111)
+    from prover.input.spec import load_scheme
+    from prover.methods.jsr.products import pair_polynomial, pair_polynomial_of_charpoly
+    for symbol, l, words in ((four_point.symbol, 1, ("0", "01", "011", "000111")),
+                             (load_scheme("six-point").scheme.symbol, 2, ("01", "011111"))):
+        mats = scheme_matrices(symbol, l)
+        fam = MatrixFamily.of(mats)
+        for w in words:
+            P = word_product(mats, w)
+            R = pair_polynomial_of_charpoly(charpoly(P))
+            assert R == pair_polynomial(fam, w, matrix_degree(P))
+            assert not R.is_zero()
+
+
+def test_checker_pair_poly_matches_its_determinant(four_point):
+    # the checker's own R (prover/check/jsr_matrices.py pair_poly, Newton's identities on χ) equals its
+    # det(I - Λ²P(v)) (pair_det) at rational values, for a product of the 4-point C^1 matrices
+    from prover.check import jsr_matrices as J
+    mats = scheme_matrices(four_point.symbol, 1)
+    P = word_product(mats, "0011")
+    R = J.pair_poly(charpoly(P))
+    for v in (fmpq(0), fmpq(1, 7), fmpq(-3, 2), fmpq(5)):
+        assert R(v) == J.pair_det(J.at(P, v))

@@ -121,18 +121,42 @@ def _poly_latex(cs):
 
 
 def canonical_interval(a):
-    """The coarsest dyadic ``[k/2^j, (k+1)/2^j]`` (``j = 0, 1, ...``) isolating the irrational ``a``."""
+    """The coarsest dyadic ``[k/2^j, (k+1)/2^j]`` (``j = 0, 1, ...``) isolating the irrational ``a``.
+
+    The cells of ``a`` are nested (``C_{j+1} ⊂ C_j``, ``a`` is never a dyadic end), so once
+    ``C_j`` holds no other root neither does any finer one: the least such ``j`` is found by a
+    search from a level near the given interval's width (doubling up, then bisecting down),
+    with root counts at about ``2 log2 j`` levels instead of ``j``."""
     b = Alg(a.poly, a.lo, a.hi)
-    j = 0
-    while True:
-        s = fmpq(2) ** j
-        while (b.lo * s).floor() != (b.hi * s).floor():
-            b.refine()  # until [lo, hi] lies inside one dyadic cell of width 2^-j
-        k = (b.lo * s).floor()
-        lo, hi = fmpq(k) / s, fmpq(k + 1) / s
-        if count_roots(a.poly, lo, hi, True, True) == 1:
-            return lo, hi
-        j += 1
+    cells = {}
+
+    def cell(j):
+        if j not in cells:
+            s = fmpq(2) ** j
+            while (b.lo * s).floor() != (b.hi * s).floor():
+                b.refine()  # until [lo, hi] lies inside one dyadic cell of width 2^-j
+            k = (b.lo * s).floor()
+            cells[j] = (fmpq(k) / s, fmpq(k + 1) / s)
+        return cells[j]
+
+    def isolates(j):
+        lo, hi = cell(j)
+        return count_roots(a.poly, lo, hi, True, True) == 1
+
+    width = a.hi - a.lo
+    top = 0
+    while width > 0 and fmpq(1, 2 ** top) > width:
+        top += 1
+    bottom = -1  # a level known not to isolate (-1: none)
+    while not isolates(top):
+        bottom, top = top, 2 * top + 1
+    while top - bottom > 1:  # isolates(top); not isolates(bottom) (or bottom = -1)
+        mid = (top + bottom) // 2
+        if isolates(mid):
+            top = mid
+        else:
+            bottom = mid
+    return cell(top)
 
 
 def _decimal10(a):

@@ -92,6 +92,29 @@ def pair_det(m):
     return fmpq_mat(k, k, [(1 if r == s else 0) - c[r * k + s] for r in range(k) for s in range(k)]).det()
 
 
+def pair_poly(chi):
+    """``R = Π_{i<j}(1 − λ_i λ_j)`` for the monic ``chi`` (ascending coefficients in Q[w]), exactly.
+
+    Symmetric functions: ``e_k = (−1)^k chi[n−k]``; Newton's identities give the power sums
+    ``p_m = Σ λ_i^m`` (m ≤ n(n−1)); the products ``λ_iλ_j`` (i < j) have power sums
+    ``(p_m² − p_{2m}) / 2``; Newton's identities back give their elementary functions ``E_k``;
+    ``R = Σ_k (−1)^k E_k``.  (Equal to ``det(I − Λ²P)``, :func:`pair_det`, at every value.)"""
+    n = len(chi) - 1
+    if n < 2:
+        return fmpq_poly([1])
+    e = [(-1) ** k * chi[n - k] for k in range(n + 1)]
+    M = n * (n - 1) // 2
+    p = [ZERO]
+    for m in range(1, 2 * M + 1):
+        s = sum(((-1) ** (i - 1) * e[i] * p[m - i] for i in range(1, min(m - 1, n) + 1)), ZERO)
+        p.append(s + ((-1) ** (m - 1) * m * e[m] if m <= n else ZERO))
+    q = [ZERO] + [(p[m] * p[m] - p[2 * m]) / 2 for m in range(1, M + 1)]
+    E = [fmpq_poly([1])]
+    for k in range(1, M + 1):
+        E.append(sum(((-1) ** (i - 1) * E[k - i] * q[i] for i in range(1, k + 1)), ZERO) / k)
+    return sum(((-1) ** k * E[k] for k in range(M + 1)), ZERO)
+
+
 def points(count):
     return [fmpq((k + 1) // 2 * (1 if k % 2 else -1)) for k in range(count)]
 

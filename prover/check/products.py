@@ -4,8 +4,8 @@ matrices ``T_0, …, T_{m−1}`` of ``ΔD^l S`` (evidence kind ``spectral-produc
 For every word the checker re-derives ``P = T_{ε_1} ⋯ T_{ε_k}`` from the claim's
 scheme (:mod:`prover.check.jsr_matrices`), recomputes its characteristic polynomial
 and the critical polynomials ``χ(1)``, ``χ(−1)`` and ``R = det(I − Λ²P) =
-Π_{i<j}(1 − λ_iλ_j)`` (R by evaluation at more integers than its degree bound
-``n(n−1)·deg P``), and then checks that
+Π_{i<j}(1 − λ_iλ_j)`` (R from χ by Newton's identities, :func:`prover.check.jsr_matrices.pair_poly`),
+and then checks that
 
 * every breakpoint is a root of a nonzero critical polynomial (there some
   eigenvalue is ±1 or a pair has ``|λ_iλ_j| = 1``, so ``ρ(P) >= 1``);
@@ -35,12 +35,9 @@ from prover.check.regions import layout
 
 
 def critical_polys(P, chi, where):
-    """``[χ(1), χ(−1), R]`` for the verified ``chi``; R interpolated at integers."""
-    n, d = len(P), J.degree(P)
+    """``[χ(1), χ(−1), R]`` for the verified ``chi``; R from chi (:func:`J.pair_poly`)."""
     D.matrix_work(where, *D.pair_args(P))
-    xs = J.points(n * (n - 1) * d + 1)
-    R = D.interpolate(xs, [J.pair_det(J.at(P, x)) for x in xs])
-    return [sum(chi, D.ZERO), sum(((-1) ** k * c for k, c in enumerate(chi)), D.ZERO), R]
+    return [sum(chi, D.ZERO), sum(((-1) ** k * c for k, c in enumerate(chi)), D.ZERO), J.pair_poly(chi)]
 
 
 def pieces_of(bps, flags, rng):

@@ -255,6 +255,11 @@ def _fraction_text(x: Fraction, digits: int) -> str:
     return f"{d:.{digits - 1}e}"
 
 
+_FACTOR_ROOTS: dict[tuple, tuple] = {}
+"""The sorted real roots of each irreducible factor met by :func:`_roots_cached` (by its
+coefficients): :func:`canonical_interval` finds a root's neighbours here."""
+
+
 @lru_cache(maxsize=4096)
 def _roots_cached(coeffs: tuple) -> tuple:
     p = fmpz_poly(list(coeffs))
@@ -264,19 +269,36 @@ def _roots_cached(coeffs: tuple) -> tuple:
         if fac.degree() == 1:
             out.append(RealAlgebraic.from_rational(fmpq(-int(fac[0]), int(fac[1]))))
             continue
-        for root, _m in fac.complex_roots():
-            if root.imag != 0:
-                continue
-            mid, rad = _arb_to_fmpq(root.real.mid()), _arb_to_fmpq(root.real.rad())
-            lo, hi = mid - rad, mid + rad
-            # flint's balls are rigorous and pairwise disjoint, so [lo, hi] isolates one
-            # simple root of the irreducible factor; the sign change is a cheap exact
-            # sanity check (the checker re-verifies every isolating interval anyway).
-            if fac(lo) * fac(hi) >= 0:
-                raise AssertionError(f"root isolation of {fac} failed")  # pragma: no cover
-            out.append(RealAlgebraic(fac, lo, hi))
+        out.extend(_irreducible_roots(fac))
     out.sort()
     return tuple(out)
+
+
+def _irreducible_roots(fac: fmpz_poly) -> tuple:
+    """The real roots of the primitive irreducible ``fac`` (degree >= 2), sorted (cached)."""
+    key = tuple(int(c) for c in fac.coeffs())
+    got = _FACTOR_ROOTS.get(key)
+    if got is None:
+        if len(_FACTOR_ROOTS) > 20_000:
+            _FACTOR_ROOTS.clear()
+        got = _FACTOR_ROOTS[key] = tuple(sorted(_isolate(fac)))
+    return got
+
+
+def _isolate(fac: fmpz_poly) -> list:
+    out = []
+    for root, _m in fac.complex_roots():
+        if root.imag != 0:
+            continue
+        mid, rad = _arb_to_fmpq(root.real.mid()), _arb_to_fmpq(root.real.rad())
+        lo, hi = mid - rad, mid + rad
+        # flint's balls are rigorous and pairwise disjoint, so [lo, hi] isolates one
+        # simple root of the irreducible factor; the sign change is a cheap exact
+        # sanity check (the checker re-verifies every isolating interval anyway).
+        if fac(lo) * fac(hi) >= 0:
+            raise AssertionError(f"root isolation of {fac} failed")  # pragma: no cover
+        out.append(RealAlgebraic(fac, lo, hi))
+    return out
 
 
 def real_roots(p) -> list[RealAlgebraic]:
@@ -434,6 +456,10 @@ def canonical_interval(x: RealAlgebraic) -> tuple[fmpq, fmpq]:
     if x.is_rational():
         q = x.rational()
         return q, q
+    fast = _canonical_by_neighbours(x)
+    if fast is not None:
+        x.canonical = fast
+        return fast
     y = x.copy()
     j = 0
     while True:
@@ -446,5 +472,52 @@ def canonical_interval(x: RealAlgebraic) -> tuple[fmpq, fmpq]:
         lo, hi = fmpq(k, 2**j), fmpq(k + 1, 2**j)
         if x.minpoly(lo) != 0 and x.minpoly(hi) != 0 and _sturm_count(x.minpoly, lo, hi) == 1:
             x.canonical = (lo, hi)
+            return lo, hi
+        j += 1
+
+
+def _floor_dyadic(y: RealAlgebraic, j: int) -> int:
+    """``floor(y 2^j)`` for an irrational ``y``, decided exactly (refines ``y``)."""
+    k = int(fmpz(y.lo.p * (2**j)) // fmpz(y.lo.q))
+    while y.compare_rational(fmpq(k + 1, 2**j)) > 0:
+        k += 1
+    while y.compare_rational(fmpq(k, 2**j)) < 0:
+        k -= 1
+    return k
+
+
+def _canonical_by_neighbours(x: RealAlgebraic) -> tuple[fmpq, fmpq] | None:
+    """The interval of :func:`canonical_interval` for an irrational ``x`` whose minimal
+    polynomial is irreducible, from its two neighbouring real roots (exact): the dyadic cell
+    ``[k/2^j, (k+1)/2^j]`` of ``x`` holds no other root of the minimal polynomial iff it holds
+    neither neighbour (roots farther away lie beyond them), and the ends are never roots
+    (irrational roots).  The same interval as the Sturm-count definition, with sign
+    evaluations of one polynomial instead of a Sturm sequence per level.  None when the
+    minimal polynomial is not irreducible (the caller falls back to Sturm counts)."""
+    p = x.minpoly
+    if p.degree() < 2:
+        return None
+    fac = p.factor()[1] if tuple(int(c) for c in primitive_z(p).coeffs()) not in _FACTOR_ROOTS else None
+    if fac is not None and (len(fac) != 1 or fac[0][1] != 1):
+        return None
+    roots = [r.copy() for r in _irreducible_roots(primitive_z(p))]
+    y = x.copy()
+    while True:  # which root is x: the only one whose interval meets x's, after refinement
+        hits = [i for i, r in enumerate(roots) if not (r.hi < y.lo or y.hi < r.lo)]
+        if len(hits) == 1:
+            break
+        if not hits:  # pragma: no cover - x is a root of its minimal polynomial
+            return None
+        y.bisect()
+        for i in hits:
+            roots[i].bisect()
+    i = hits[0]
+    left = roots[i - 1] if i > 0 else None
+    right = roots[i + 1] if i + 1 < len(roots) else None
+    j = 0
+    while True:
+        k = _floor_dyadic(y, j)
+        lo, hi = fmpq(k, 2**j), fmpq(k + 1, 2**j)
+        if (left is None or left.compare_rational(lo) < 0) and (right is None or right.compare_rational(hi) > 0):
             return lo, hi
         j += 1

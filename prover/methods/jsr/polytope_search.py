@@ -53,7 +53,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from flint import fmpq, fmpq_mat
+from flint import fmpq, fmpq_mat, fmpz, fmpz_mat
 
 from prover.algebra.scheme import Laurent
 
@@ -409,6 +409,8 @@ class ExactBases:
         self.norms = [sum((x * x for x in v), fmpq(0)) for v in vertices]
         self.exact = BasisCache(vertices)
         self.recent: list[tuple[tuple[int, ...], np.ndarray]] = []
+        self._completed: dict[tuple[int, ...], tuple[int, ...]] = {}
+        self._Z = None
 
     def independent(self, support: list[int]) -> list[int]:
         """``support`` (in increasing order) without the vertices in the span of the ones
@@ -422,23 +424,62 @@ class ExactBases:
 
     def complete(self, chosen: list[int]) -> tuple[int, ...]:
         """``chosen`` (independent) completed to ``N`` vertices, each time by the vertex
-        farthest from the span so far (exact squared distance; ties: lowest index)."""
+        farthest from the span so far (exact squared distance; ties: lowest index).
+
+        Computed in integers: with the vertices scaled to integer vectors (one common
+        denominator) the squared distance of ``v_k`` to the span of ``A = V_S`` is
+        ``score_k / det G`` with ``G = AᵀA`` and ``score_k = det G·|v_k|² − p_kᵀ adj(G) p_k``,
+        ``p_k = Aᵀv_k``; ``det G > 0`` is common to all ``k``, so the scores order the
+        distances exactly (the same choice as projecting in rationals, far cheaper).
+        Memoised per ``chosen``."""
+        key = tuple(chosen)
+        done = self._completed.get(key)
+        if done is not None:
+            return done
         chosen = list(chosen)
+        Z, norms = self._integer_vertices()
+        rows: list = []  # p-rows: v_c^T W for c in chosen, as lists of fmpz
+        for c in chosen:
+            rows.append(self._row(Z, c))
         while len(chosen) < self.N:
             if chosen:
-                A = fmpq_mat(self.N, len(chosen), [self.vertices[c][r] for r in range(self.N) for c in chosen])
-                At = A.transpose()
-                G, P = At * A, At * self.W
-                Y = G.inv() * P
-                dist = [self.norms[k] - sum((P[r, k] * Y[r, k] for r in range(len(chosen))), fmpq(0))
-                        for k in range(self.n)]
+                k = len(chosen)
+                G = fmpz_mat(k, k, [rows[r][c] for r in range(k) for c in chosen])
+                det = G.det()
+                adj = _adjugate(G, det)
+                P = fmpz_mat(k, self.n, [x for row in rows for x in row])
+                Y = (adj * P).entries()
+                Pe = P.entries()
+                n = self.n
+                score = [det * norms[j] - sum(Pe[r * n + j] * Y[r * n + j] for r in range(k)) for j in range(n)]
             else:
-                dist = list(self.norms)
-            best = max(range(self.n), key=lambda k: (dist[k], -k))
-            if dist[best] <= 0:
+                score = list(norms)
+            best = max(range(self.n), key=lambda j: (score[j], -j))
+            if score[best] <= 0:
                 raise ValueError("the vertices do not span R^N")
             chosen.append(best)
-        return tuple(sorted(chosen))
+            rows.append(self._row(Z, best))
+        out = self._completed[key] = tuple(sorted(chosen))
+        return out
+
+    def _integer_vertices(self):
+        """The vertices times their common denominator (an ``N × n`` ``fmpz_mat``) and their
+        squared norms (integers), computed once."""
+        if self._Z is None:
+            den = fmpz(1)
+            for v in self.vertices:
+                for x in v:
+                    den = den * x.q // den.gcd(x.q)
+            Z = fmpz_mat(self.N, self.n, [(self.vertices[j][r] * den).p for r in range(self.N) for j in range(self.n)])
+            norms = [sum((((x * den).p) ** 2 for x in v), fmpz(0)) for v in self.vertices]
+            self._Z = (Z, Z.transpose(), norms)
+        return self._Z[0], self._Z[2]
+
+    def _row(self, Z, c: int) -> list:
+        """``v_c^T W`` (integers): the Gram row of vertex ``c`` against all vertices."""
+        Zt = self._Z[1]
+        row = fmpz_mat(1, self.N, [Zt[c, r] for r in range(self.N)]) * Z
+        return row.entries()
 
     def recent_fit(self, x: fmpq_mat, xf: np.ndarray, bound: fmpq) -> tuple[int, ...] | None:
         """The first recent basis ``S`` with ``Σ|V_S⁻¹ x| ≤ bound`` exactly (moved to the
@@ -464,6 +505,13 @@ class ExactBases:
             return
         self.recent.insert(0, (basis, np.linalg.inv(self.V[:, list(basis)])))
         del self.recent[self.CACHE:]
+
+
+def _adjugate(G: fmpz_mat, det: fmpz) -> fmpz_mat:
+    """``det(G)·G⁻¹`` for an invertible integer matrix (exact, integer entries)."""
+    k = G.nrows()
+    inv = fmpq_mat(G).inv()
+    return fmpz_mat(k, k, [(inv[r, c] * det).p for r in range(k) for c in range(k)])
 
 
 def vertex_floats(vertices: list[list[fmpq]]) -> np.ndarray:

@@ -19,9 +19,10 @@ eigenvalues ``λ_1 … λ_n``.  An eigenvalue can reach the unit circle only whe
 ``Res_λ(χ, λⁿχ(1/λ)) = Π_{i,j}(1 − λ_iλ_j) = (−1)ⁿ χ(1) χ(−1) R²`` (checked in
 ``tests/test_jsr_products.py``), so these are the critical polynomials of
 :func:`prover.methods.dgl.spectral.critical_polynomials` with the square removed; ``R`` is
-computed exactly by evaluation at ``n(n−1)D + 1`` integers (``D`` the largest
-entry degree of ``P``; ``Λ²P`` has entries of degree ≤ 2D and order
-n(n−1)/2) and Newton interpolation — far cheaper than a symbolic resultant.
+computed exactly from ``χ`` by Newton's identities (power sums of the λ_i, then of the
+products λ_iλ_j; :func:`pair_polynomial_of_charpoly`) — far cheaper than a symbolic
+resultant, and than the ``n(n−1)D + 1`` determinants of ``I − Λ²P`` at integers of
+:func:`pair_polynomial` (kept as the definition it is tested against).
 
 At every real root of a critical polynomial ``ρ(P) ≥ 1`` (an eigenvalue ±1, or
 a pair with ``|λ_i λ_j| = 1``): every breakpoint is refuted, so the refuted
@@ -121,11 +122,44 @@ def pair_polynomial(fam: MatrixFamily, word: str, degree: int) -> fmpq_poly:
     return interpolate(xs, ys)
 
 
+def pair_polynomial_of_charpoly(chi: list[fmpq_poly]) -> fmpq_poly:
+    """``R = Π_{i<j} (1 − λ_iλ_j)`` from the monic ``χ = Σ_k chi[k] λ^k`` alone (exact, in Q[w]).
+
+    The power sums ``p_m = Σ_i λ_i^m`` (``m ≤ n(n−1)``) follow from the coefficients by
+    Newton's identities; the products ``μ = λ_iλ_j`` (``i < j``) have power sums
+    ``(p_m² − p_{2m})/2``; Newton's identities again give their elementary symmetric
+    functions ``e_k(μ)``, and ``R = Σ_k (−1)^k e_k(μ)``.  The same polynomial as
+    :func:`pair_polynomial` (``det(I − Λ²P)``), with polynomial products of Q[w] instead of
+    ``n(n−1)D + 1`` determinants of order ``n(n−1)/2``."""
+    n = len(chi) - 1
+    if n < 2:
+        return fmpq_poly([1])
+    e = [(-1) ** k * chi[n - k] for k in range(n + 1)]  # e_k(λ)
+    M = n * (n - 1) // 2
+    p: list[fmpq_poly] = [ZERO]
+    for m in range(1, 2 * M + 1):
+        s = ZERO
+        for i in range(1, min(m - 1, n) + 1):
+            s += (-1) ** (i - 1) * e[i] * p[m - i]
+        if m <= n:
+            s += (-1) ** (m - 1) * m * e[m]
+        p.append(s)
+    q = [ZERO] + [(p[m] * p[m] - p[2 * m]) / 2 for m in range(1, M + 1)]
+    E = [fmpq_poly([1])]
+    for k in range(1, M + 1):
+        s = ZERO
+        for i in range(1, k + 1):
+            s += (-1) ** (i - 1) * E[k - i] * q[i]
+        E.append(s / k)
+    return sum(((-1) ** k * E[k] for k in range(M + 1)), ZERO)
+
+
 def critical_of(chi: list[fmpq_poly], fam: MatrixFamily, word: str, degree: int) -> list[fmpq_poly]:
-    """``[χ(1), χ(−1), R]`` as polynomials in w."""
+    """``[χ(1), χ(−1), R]`` as polynomials in w (``R`` from ``χ``:
+    :func:`pair_polynomial_of_charpoly`; ``fam``, ``word`` and ``degree`` name the product)."""
     at_one = sum(chi, ZERO)
     at_minus_one = sum(((-1) ** k * c for k, c in enumerate(chi)), ZERO)
-    return [at_one, at_minus_one, pair_polynomial(fam, word, degree)]
+    return [at_one, at_minus_one, pair_polynomial_of_charpoly(chi)]
 
 
 # -- one word -------------------------------------------------------------------
