@@ -239,3 +239,21 @@ def test_only_the_package_imports_the_api():
     outside = [m for m in MODULES if m not in ("prover", "prover.api")]
     assert _offenders(outside, ("prover.api",)) == {}
     assert _offenders(["prover.api"], ("prover.cli",)) == {}
+
+
+def test_figures_compute_nothing():
+    # issue 19 item 7: the plot functions receive plain data (prover/workflows/figure_data.py computes it);
+    # no plotting module of prover/render imports prover.methods, at module level or inside a function
+    plotting = ("prover.render.figures", "prover.render.plotting")
+    assert _offenders([m for m in plotting if m in MODULES], ("prover.methods",)) == {}
+    assert "prover.render.figures" in MODULES
+
+
+def test_render_reaches_into_methods_only_where_listed():
+    # the render modules that still import prover.methods today: the registry (names and kinds of the
+    # evidence a certificate shows), the Fourier/K98 texts (their result types), K98's figures and
+    # text helpers (kobbelt: computing, to be moved as figures.py was), and text.py's numeric NOTE
+    allowed = {"prover.render.scheme_view", "prover.render.text", "prover.render.conclusion",
+               "prover.render.evidence_view", "prover.render.context", "prover.render.k98",
+               "prover.render.kobbelt_text", "prover.render.kobbelt_figures"}
+    assert set(_offenders(_modules_under("prover.render"), ("prover.methods",))) <= allowed

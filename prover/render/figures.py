@@ -7,7 +7,9 @@
 
 The curves are float evaluations of the exact symbols; shaded intervals and
 bars are the exact certified regions drawn at their decimal endpoints,
-hatching the exact refuted set.  Every caption says which is which.
+hatching the exact refuted set.  Every caption says which is which.  Nothing is
+computed here: the callers (:mod:`prover.workflows`, e.g. :mod:`prover.workflows.figure_data`)
+pass the curves' floats and the certified intervals.
 """
 
 from __future__ import annotations
@@ -16,19 +18,13 @@ import textwrap
 
 import numpy as np
 
-from prover.algebra.derive import derived_symbol, step_rows
 from prover.exact.algebraic import algebraic_text
-from prover.exact.region import intersect
-from prover.input.spec import load_scheme
-from prover.methods.dgl.contract import contractivity_region
-from prover.methods.dgl.spectral import spectral_region
-from prover.methods.explore.numeric import coefficient_array, step_norms
 from prover.render.plotting import new_figure, pyplot, save_figure
 
 __all__ = ["four_point_norms_figure", "plot_sweep", "plot_numeric", "plot_bracket", "plot_refine", "plot_window"]
 
 
-def _caption(fig, text: str) -> float:
+def add_caption(fig, text: str) -> float:
     """Put ``text`` under the axes, wrapped to the figure's width (8 pt text: about 15
     characters per inch); returns the fraction of the height it takes."""
     width_in, height_in = fig.get_size_inches()
@@ -42,40 +38,24 @@ def _sup(n: int) -> str:
     return "" if n == 1 else str(n).translate(str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹"))
 
 
-def _norm_curve(rows, grid: np.ndarray) -> np.ndarray:
-    out = np.zeros_like(grid)
-    for row in rows:
-        total = np.zeros_like(grid)
-        for p in row.entries:
-            cs = [float(c) for c in p.coeffs()]
-            total += np.abs(np.polyval(cs[::-1], grid)) if cs else 0.0
-        out = np.maximum(out, total)
-    return out
-
-
-def four_point_norms_figure(path: str, max_steps: int = 6) -> str:
+def four_point_norms_figure(path: str, data: dict) -> str:
     """The 4-point scheme's L-step norms of ΔS and Δ²S against ω (DGL88 §5.3),
-    certified intervals shaded per L, the refuted region |ω| >= 1/2 hatched."""
-    scheme = load_scheme("four-point").scheme
-    grid = np.linspace(-0.6, 0.6, 1201)
-    P = spectral_region(scheme.symbol, 0).region
+    certified intervals shaded per L, the refuted region |ω| >= 1/2 hatched.  ``data``:
+    :func:`prover.workflows.figure_data.four_point_norms_data` (grid, curves, bars)."""
+    grid, (lo_w, hi_w) = data["grid"], data["window"]
+    max_steps = len(data["panels"][0]["curves"])
     fig, axes = new_figure(1, 2, figsize=(11, 4.2), sharey=True)
     colors = pyplot().get_cmap("viridis")(np.linspace(0.0, 0.9, max_steps))
-    for ax, t in zip(axes, (1, 2)):
-        gamma = derived_symbol(scheme.symbol, 0, t)
-        for L in range(1, max_steps + 1):
-            ax.plot(grid, _norm_curve(step_rows(gamma, L), grid), color=colors[L - 1], lw=1.3, label=f"L = {L}")
-            region = contractivity_region(gamma, L).region
-            if t >= 2:
-                region = intersect(region, P)
-            for iv in region:
-                lo = -0.6 if iv.lower is None else max(float(iv.lower), -0.6)
-                hi = 0.6 if iv.upper is None else min(float(iv.upper), 0.6)
+    for ax, panel in zip(axes, data["panels"]):
+        t = panel["t"]
+        for L, (curve, bars) in enumerate(zip(panel["curves"], panel["bars"]), 1):
+            ax.plot(grid, curve, color=colors[L - 1], lw=1.3, label=f"L = {L}")
+            for lo, hi in bars:
                 ax.plot([lo, hi], [0.06 * L, 0.06 * L], color=colors[L - 1], lw=5, solid_capstyle="butt")
         ax.axhline(1.0, color="black", lw=0.8, ls="--")
-        for lo, hi in ((-0.6, -0.5), (0.5, 0.6)):
+        for lo, hi in ((lo_w, -0.5), (0.5, hi_w)):
             ax.axvspan(lo, hi, facecolor="none", hatch="//", edgecolor="firebrick", lw=0)
-        ax.set_xlim(-0.6, 0.6)
+        ax.set_xlim(lo_w, hi_w)
         ax.set_ylim(0, 2)
         ax.set_xlabel("ω")
         ax.set_title(("ΔS" if t == 1 else "Δ²S") + ": L-step ∞-norm")
@@ -105,26 +85,29 @@ def plot_window(analysis_list, param_range=None) -> tuple[float, float]:
     return lo - pad, hi + pad
 
 
-def plot_sweep(path: str, spec, smoothness: int, rows, refuted, points: int = 801) -> str:
+def sweep_grid(rows, param: str | None, points: int = 801) -> np.ndarray:
+    """The floats at which :func:`plot_sweep` draws the norms (its window, ``points`` values)."""
+    lo, hi = plot_window([r.analysis for r in rows], rows[0].analysis.param_range)
+    return np.linspace(lo, hi, points) if param else np.array([0.0])
+
+
+def plot_sweep(path: str, spec, smoothness: int, rows, refuted, grid: np.ndarray, curves: dict) -> str:
     """‖L-step of ΔᵗDᴷS‖∞^{1/L} against the parameter (float evaluation of the exact
     symbol: a picture, not a proof), one panel per t; the certified intervals of each row
-    shaded and drawn as bars, isolated proved values as dots, the refuted pieces hatched."""
+    shaded and drawn as bars, isolated proved values as dots, the refuted pieces hatched.
+    ``grid`` is :func:`sweep_grid`; ``curves[t]`` the ``(L, G)`` float L-step norms at it (None:
+    no curve), :func:`prover.workflows.figure_data.sweep_norm_curves`."""
     scheme = spec.scheme
     p = scheme.param or "parameter"
     a0 = rows[0].analysis
     lo, hi = plot_window([r.analysis for r in rows], a0.param_range)
-    grid = np.linspace(lo, hi, points) if scheme.param else np.array([0.0])
     ts = sorted({r.t for r in rows})
     steps = sorted({r.steps for r in rows})
     fig, axes = new_figure(1, len(ts), figsize=(5.5 * len(ts), 4.4), sharey=True, squeeze=False)
     colors = pyplot().get_cmap("viridis")(np.linspace(0.0, 0.9, max(len(steps), 1)))
     for ax, t in zip(axes[0], ts):
         mine = [r for r in rows if r.t == t]
-        if all(r.analysis.applicable for r in mine):  # t exists identically: draw its norms
-            gamma = derived_symbol(scheme.symbol, smoothness, t, scheme.arity)
-            norms = step_norms(coefficient_array(gamma, grid), max(r.steps for r in mine), arity=scheme.arity)
-        else:  # t only at isolated values (e.g. t = 2 at w = 1/16 for C^1): no curve
-            norms = None
+        norms = curves.get(t)  # None: t only at isolated values (e.g. t = 2 at w = 1/16 for C^1): no curve
         for row in mine:
             k = steps.index(row.steps)
             L = row.steps
@@ -152,7 +135,7 @@ def plot_sweep(path: str, spec, smoothness: int, rows, refuted, points: int = 80
         if scheme.param and ax.get_legend_handles_labels()[0]:
             ax.legend(loc="upper center", fontsize=8, ncol=2)
     axes[0][0].set_ylabel("‖L-step operator‖∞^(1/L)")
-    bottom = _caption(fig, f"{scheme.name}, C^{smoothness}: curves are float evaluations (a picture, not a proof); "
+    bottom = add_caption(fig, f"{scheme.name}, C^{smoothness}: curves are float evaluations (a picture, not a proof); "
                       "shaded/bars: certified intervals per L; dots: isolated proved values; hatched: refuted; "
                       "dashed: threshold 1")
     fig.tight_layout(rect=(0, bottom, 1, 1))
@@ -180,7 +163,7 @@ def plot_numeric(path: str, spec, smoothness: int, steps: tuple[int, int], norms
         if spec.scheme.param:
             ax.legend(fontsize=7, ncol=2, loc="upper center")
     axes[0][0].set_ylabel("‖L-step operator‖∞^(1/L)")
-    bottom = _caption(fig, f"{spec.scheme.name}, C^{smoothness}: NUMERICAL, NOT A PROOF (float cascade); "
+    bottom = add_caption(fig, f"{spec.scheme.name}, C^{smoothness}: NUMERICAL, NOT A PROOF (float cascade); "
                       "dashed: threshold 1")
     fig.tight_layout(rect=(0, bottom, 1, 1))
     return save_figure(fig, path)
@@ -234,7 +217,7 @@ def plot_refine(path: str, title: str, polys: list[np.ndarray], limit: np.ndarra
     ax.set_title(title)
     ax.legend(fontsize=8, loc="best")
     caption = "floating-point refinement: a picture, not a proof" + (f". WARNING: {warning}" if warning else "")
-    bottom = _caption(fig, caption)
+    bottom = add_caption(fig, caption)
     fig.tight_layout(rect=(0, bottom, 1, 1))
     return save_figure(fig, path)
 

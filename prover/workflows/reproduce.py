@@ -38,6 +38,7 @@ from flint import fmpq
 from prover.errors import InputError
 from prover.exact.algebraic import RealAlgebraic, algebraic_text
 from prover.render.figures import four_point_norms_figure
+from prover.workflows.figure_data import four_point_norms_data
 from prover.render.k98 import render_k98_report
 from prover.render.kobbelt_figures import bandlimited_figure, fig3_figure
 from prover.render.kobbelt_text import corridor_json, corridor_text
@@ -274,7 +275,8 @@ def run_reproduce(options: ReproduceOptions, run_command: RunCommand, *, tick=No
     os.makedirs(report_dir, exist_ok=True)
     figures = []
     if paper == "dgl88":
-        figures.append(four_point_norms_figure(os.path.join(report_dir, "dgl88-four-point-norms.png")))
+        figures.append(four_point_norms_figure(os.path.join(report_dir, "dgl88-four-point-norms.png"),
+                                               four_point_norms_data()))
     if paper == "k98":  # K7 (Fig. 3 corridors) and K8 (Fig. 4, band-limited scheme) figures
         figures.append(fig3_figure(os.path.join(report_dir, "k98-corridors.png")))
         figures.append(bandlimited_figure(os.path.join(report_dir, "k98-bandlimited.png")))

@@ -28,7 +28,8 @@ from prover.exact.region import Interval, contains, union
 from prover.input.spec import SchemeSpec, load_scheme
 from prover.methods.dgl.smoothness import SmoothnessAnalysis, analyse_smoothness
 from prover.methods.explore.numeric import coefficient_array, regularity_bracket, step_norms
-from prover.render.figures import plot_numeric, plot_sweep, plot_window
+from prover.render.figures import plot_numeric, plot_sweep, plot_window, sweep_grid
+from prover.workflows.figure_data import sweep_norm_curves
 from prover.render.text import refuted_pieces
 from prover.workflows.certify import CertifyOptions, run_certify, write_certificate
 from prover.workflows.common import (at_most, check_plot_path, check_residues, check_steps, deadline, draw,
@@ -238,8 +239,10 @@ def run_sweep(options: SweepOptions, *, spec: SchemeSpec | None = None, executor
         stopped = time_limit_text(options.time_limit) if options.time_limit else "stopped"
     result = SweepResult(spec, options.smoothness, rows, refuted_pieces(rows[-1].analysis), not_run, stopped)
     if options.plot:
+        grid = sweep_grid(rows, spec.scheme.param)
+        curves = sweep_norm_curves(spec.scheme, options.smoothness, rows, grid)
         result.plot = draw(options.plot, lambda: plot_sweep(options.plot, spec, options.smoothness, rows,
-                                                            result.refuted))
+                                                            result.refuted, grid, curves))
     return result
 
 
