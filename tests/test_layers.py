@@ -244,9 +244,9 @@ def test_only_the_package_imports_the_api():
 def test_figures_compute_nothing():
     # issue 19 item 7: the plot functions receive plain data (prover/workflows/figure_data.py computes it);
     # no plotting module of prover/render imports prover.methods, at module level or inside a function
-    plotting = ("prover.render.figures", "prover.render.plotting")
+    plotting = ("prover.render.figures", "prover.render.plotting", "prover.render.region")
     assert _offenders([m for m in plotting if m in MODULES], ("prover.methods",)) == {}
-    assert "prover.render.figures" in MODULES
+    assert "prover.render.figures" in MODULES and "prover.render.region" in MODULES
 
 
 def test_render_reaches_into_methods_only_where_listed():
