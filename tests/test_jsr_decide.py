@@ -114,3 +114,19 @@ def test_product_bound_is_exact(four_point):
     # ρ(T_0 T_1)^(1/2) at w = 1/5 is > 1 (P1: 1/5 > w*); the bound is decided by Schur–Cohn
     pb = product_lower_bound(four_point.symbol, 1, fmpq(1, 5))
     assert pb.word == "01" and pb.mu > 1
+
+
+def test_a_polytope_that_does_not_close_is_retried_nearer_one(four_point):
+    # prove_gaps (prover/methods/jsr/decide.py, ETA_MAX): under a vertex cap too small for any polytope of the
+    # 4-point C^1 family next to w* ≈ 0.19273 (Hechler–Mößner–Reif 2009), the same target is tried with
+    # eta = 0.5, 0.75, 0.875 (λ nearer 1) before the target shrinks
+    from prover.exact.region import Interval
+    from prover.methods.jsr.decide import ETA_MAX, prove_gaps
+    lo, hi = RealAlgebraic.from_rational(fmpq(18, 100)), RealAlgebraic.from_rational(fmpq(19, 100))
+    proved, attempts = prove_gaps(four_point.symbol, 1, LineSet.open_interval(lo, hi), fmpq(0), fmpq(1, 4),
+                                  Fraction(1, 10**6), known=[Interval(RealAlgebraic.from_rational(fmpq(0)), lo)],
+                                  max_vertices=3, max_polytopes=4)
+    assert proved == [] and ETA_MAX == 0.875
+    assert [a["eta"] for a in attempts] == [0.5, 0.75, 0.875, 0.875]
+    assert attempts[0]["target"] == attempts[1]["target"] == attempts[2]["target"] != attempts[3]["target"]
+    assert not any(a["closed"] for a in attempts)

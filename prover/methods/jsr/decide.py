@@ -147,7 +147,8 @@ def prove_gaps(symbol: Laurent, l: int, universe: LineSet, lower=None, upper=Non
     stopping rule, not a claim), ``should_stop()`` says yes, ``max_polytopes``
     attempts are made, or no piece can be attacked any more.  Returns the proved
     intervals (each an exact consequence of its polytope) and the log of attempts.
-    ``eta`` places ``λ`` between the JSR estimate and 1, ``theta`` is the initial
+    ``eta`` places ``λ`` between the JSR estimate and 1 (raised towards ``ETA_MAX`` per target after a
+    polytope that does not close), ``theta`` is the initial
     fraction of the distance to a hard end covered by one target; ``log`` (a
     callable) receives one line per attempt; ``arity``: the scheme's m (m matrices)."""
     lower, upper = as_endpoint(lower), as_endpoint(upper)
@@ -157,13 +158,14 @@ def prove_gaps(symbol: Laurent, l: int, universe: LineSet, lower=None, upper=Non
     proved_set = LineSet.empty()
     attempts: list[dict] = []
     thetas: dict[tuple, float] = {}
+    etas: dict[tuple, float] = {}  # per key: eta raised after a polytope that did not close
     stuck: set[tuple] = set()
     soft = list(known)
     work = [0]  # the checker's MAX_POLYTOPE_WORK, summed over the proved polytopes
 
-    def attempt(target, probe) -> ProvedInterval | None:
+    def attempt(target, probe, eta=eta) -> ProvedInterval | None:
         t = time.perf_counter()
-        entry = {"target": target, "value": probe}
+        entry = {"target": target, "value": probe, "eta": eta}
         try:
             if target is None:
                 cand = search_polytope(symbol, l, None if fam.degree == 0 else probe, eta=eta, max_length=search_length,
@@ -171,7 +173,8 @@ def prove_gaps(symbol: Laurent, l: int, universe: LineSet, lower=None, upper=Non
             else:
                 cand = search_polytope(symbol, l, interval=target, eta=eta, max_length=search_length,
                                        max_vertices=max_vertices, fam=fam, give_up_at=1.0, should_stop=should_stop)
-            entry.update(vertices=len(cand.vertices), closed=cand.closed, lam=cand.lam, rho=cand.estimate.rho)
+            entry.update(vertices=len(cand.vertices), closed=cand.closed, lam=cand.lam, rho=cand.estimate.rho,
+                         skipped=bool(cand.info.get("skipped") or cand.info.get("stopped")))
             result = None
             cost = polytope_work(fam.size, len(cand.vertices), [len(r.bases) for r in cand.bases.values()], fam.degree)
             if cand.closed and cand.lam < 1 and work[0] + cost > MAX_POLYTOPE_WORK:
@@ -209,9 +212,14 @@ def prove_gaps(symbol: Laurent, l: int, universe: LineSet, lower=None, upper=Non
         p = max(pieces, key=piece_length)
         target, key, first = _target(p, _touches(soft, p.lower, "upper"), _touches(soft, p.upper, "lower"),
                                      thetas, theta, _is(p.lower, lower), _is(p.upper, upper))
-        res = attempt(target, (target[0] + target[1]) / 2)
+        e = etas.get(key, eta)
+        res = attempt(target, (target[0] + target[1]) / 2, e)
         th = thetas.get(key, first)
         if res is None:
+            last = attempts[-1]
+            if last.get("closed") is False and "error" not in last and e < ETA_MAX and not last.get("skipped"):
+                etas[key] = 1 - (1 - e) / 2  # the polytope did not close under the vertex cap: λ nearer 1
+                continue
             thetas[key] = th / 2
             if thetas[key] < 1 / 64:
                 stuck.add(_key(p))
@@ -222,6 +230,14 @@ def prove_gaps(symbol: Laurent, l: int, universe: LineSet, lower=None, upper=Non
         if key[0] in ("lo", "hi"):
             thetas[key] = min(0.8, th * 1.25) if th <= 1 else theta
     return proved, attempts
+
+
+ETA_MAX = 0.875
+"""After a polytope that does not close under the vertex cap, the next attempt at the same
+target places ``λ`` nearer 1 (``1 − η`` halved while ``η < ETA_MAX``: 0.5, 0.75, 0.875) before the target shrinks:
+near a refuted end the orbit at ``λ = (ρ̂ + 1)/2`` needs more vertices than the cap, one nearer 1
+closes (the six-point scheme at l = 2 next to its product end ≈ 0.04472).  A search heuristic:
+what a polytope proves stays exact."""
 
 
 def _finish(l, lower, upper, gap, refutation, proved, proved_set, universe, attempts, t0) -> GapDecision:
