@@ -7,7 +7,7 @@
 3. the Schur-Cohn test "all roots in the open unit disk"
 """
 
-from flint import fmpq, fmpq_poly
+from flint import fmpq, fmpq_poly, fmpz_poly
 
 from prover.check.exact import divides, fail, poly_text, sgn
 
@@ -36,19 +36,36 @@ def _variations(cs):
 def _in_open(q, a, b):
     """Roots of the squarefree ``q`` in the open ``(a, b)``, ``a < b`` rational.
 
-    Descartes' rule of signs on ``r(t) = (1+t)^n q((a + b t)/(1+t))``, whose positive roots
-    are those of ``q`` in ``(a, b)``: no sign variation means no root, one variation exactly
-    one; otherwise bisect (Vincent-Collins-Akritas; terminates for squarefree ``q``)."""
+    ``q(a + (b − a)x)`` made a primitive integer polynomial (same roots, positive factor), then
+    the roots in the open ``(0, 1)`` by :func:`_in_unit`."""
     if q.degree() < 1:
         return 0
-    x = q(fmpq_poly([a, b - a]))               # roots in (0, 1)
-    cs = x.coeffs() + [fmpq(0)] * (q.degree() + 1 - len(x.coeffs()))
-    r = fmpq_poly(cs[::-1])(fmpq_poly([1, 1]))  # y^n x(1/y) at y = 1 + t: roots t > 0
-    v = _variations(r.coeffs())
+    return _in_unit(_primitive(q(fmpq_poly([a, b - a])).numer()))
+
+
+_X_PLUS_1 = fmpz_poly([1, 1])
+
+
+def _primitive(z):
+    c = z.content()
+    return z if c == 1 else fmpz_poly([k // c for k in z.coeffs()])
+
+
+def _in_unit(p):
+    """Roots of the squarefree integer ``p`` in the open ``(0, 1)`` (Vincent-Collins-Akritas).
+
+    Descartes' rule of signs on ``(1+t)^n p(1/(1+t))`` (the reversed coefficients shifted by 1),
+    whose positive roots are those of ``p`` in ``(0, 1)``: no sign variation means no root, one
+    variation exactly one; otherwise bisect: ``2^n p(x/2)`` has the roots of ``(0, 1/2)`` in
+    ``(0, 1)``, its shift by 1 those of ``(1/2, 1)``, and ``p(1/2) = 0`` iff the first sums to 0
+    (terminates for squarefree ``p``; all in integers)."""
+    n = p.degree()
+    v = _variations(fmpz_poly(p.coeffs()[::-1])(_X_PLUS_1).coeffs())
     if v <= 1:
         return v
-    m = (a + b) / 2
-    return _in_open(q, a, m) + (q(m) == 0) + _in_open(q, m, b)
+    left = _primitive(fmpz_poly([c * 2 ** (n - i) for i, c in enumerate(p.coeffs())]))
+    mid = sum(left.coeffs()) == 0
+    return _in_unit(left) + mid + _in_unit(_primitive(left(_X_PLUS_1)))
 
 
 def _bound(q):
