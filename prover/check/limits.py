@@ -67,3 +67,9 @@ MAX_GRID_POINTS = 10_001       # --points of a float parameter grid
 MAX_PRODUCT_LENGTH = 16        # --length: 2^ℓ products of control-point matrices per grid point
 MAX_PRODUCT_WORDS = 2**MAX_PRODUCT_LENGTH  # m^ℓ words of length ℓ over the m matrices of an m-ary scheme
 MAX_REFINE_LEVELS = 16         # --levels of refine: n·2^K points per polygon
+
+# Joint spectral radius of a rational family (prover-jsr-certificate).
+MAX_JSR_SIZE = 32              # N of the matrices
+MAX_JSR_VERTICES = 1000        # vertices of one polytope
+MAX_JSR_WORD = 256             # letters of a word (the product, the cycle)
+MAX_JSR_WORK = 4 * 10**8       # (pairs + vertices) x N^2 x (field degree + 1)^2 + MAX_JSR_WORD x N^3 x matrices

@@ -311,6 +311,18 @@ def cmd_fourier(args, interactive: bool) -> CommandRun:
                       + (f"  stopped early: {run.stopped}\n" if run.stopped else ""), run)
 
 
+def cmd_jsr(args, interactive: bool) -> CommandRun:
+    from prover.render.jsr import jsr_json, jsr_text
+    from prover.render.text import json_text
+    from prover.workflows.jsr import JsrOptions, run_jsr
+    from prover.workflows.reproduce import CommandRun
+
+    res = run_jsr(JsrOptions(args.file, args.max_length, args.out, args.time_limit))
+    if args.json:
+        return CommandRun("jsr", 0, json_text(jsr_json(res)), res)
+    return CommandRun("jsr", 0, jsr_text(res), res)
+
+
 def cmd_corridor(args, interactive: bool) -> CommandRun:
     from prover.render.kobbelt_text import corridor_json, corridor_text
     from prover.render.text import json_text
@@ -324,7 +336,7 @@ def cmd_corridor(args, interactive: bool) -> CommandRun:
 
 
 COMMANDS = {"show": cmd_show, "integrate": cmd_integrate, "limit": cmd_limit, "certify": cmd_certify, "decide": cmd_decide, "regularity": cmd_regularity,
-            "check": cmd_check, "render": cmd_render, "fourier": cmd_fourier, "reproduce": cmd_reproduce, "corridor": cmd_corridor,
+            "check": cmd_check, "render": cmd_render, "fourier": cmd_fourier, "reproduce": cmd_reproduce, "corridor": cmd_corridor, "jsr": cmd_jsr,
             "sweep": cmd_sweep, "bracket": cmd_bracket, "refine": cmd_refine, "report": cmd_report}
 
 

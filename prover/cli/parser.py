@@ -349,6 +349,20 @@ def build_parser() -> argparse.ArgumentParser:
     cor.add_argument("--plot", metavar="FILE.png", help="draw the corridor and μ (Fig. 3 style) into FILE.png")
     cor.add_argument("--json", action="store_true", help="print one JSON object instead of text")
 
+    jsr = sub.add_parser("jsr", help="the joint spectral radius of rational matrices (TOML), certified",
+                         description="Exact joint spectral radius of a finite family of rational matrices where a "
+                                     "dominant product closes an invariant polytope over Q(mu) (Guglielmi-Protasov "
+                                     "2013), else a certified bracket.  FILE.toml: matrices = [[[\"3/5\", \"0\"], "
+                                     "[\"1/5\", \"3/5\"]], ...] (entries as in scheme files).  Example: "
+                                     "prover jsr family.toml")
+    jsr.add_argument("file", metavar="FILE.toml", help="the matrices (key 'matrices'; optional 'name')")
+    jsr.add_argument("--max-length", type=_int_in("--max-length", 1, 16, "MAX_SEARCH_LENGTH"), default=13, metavar="K",
+                     help="products searched up to length K (binary budget m^k <= 2^K; default 13)")
+    jsr.add_argument("--out", default="certificates", metavar="DIR",
+                     help="directory for the .json and .md certificate (default: certificates)")
+    jsr.add_argument("--json", action="store_true", help="print one JSON object")
+    _add_time(jsr, " (the search stops then)")
+
     chk = sub.add_parser("check", help="independently re-verify certificates",
                          description="Re-derive every claim of each certificate from its scheme with exact "
                                      "rationals, print a verdict per file and exit with the worst: 0 all "

@@ -30,7 +30,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from flint import fmpq, fmpq_mat, fmpq_poly
+from flint import fmpq, fmpq_mat, fmpq_poly, fmpz_poly
 
 from prover.exact.algebraic import RealAlgebraic, real_roots
 from prover.exact.numberfield import Element, NumberField, pth_root
@@ -136,7 +136,6 @@ def _negate(x: RealAlgebraic) -> RealAlgebraic:
     cs = [int(c) * (-1) ** k for k, c in enumerate(x.minpoly.coeffs())]
     if cs[-1] < 0:
         cs = [-c for c in cs]
-    from flint import fmpz_poly
     return RealAlgebraic(fmpz_poly(cs), -x.hi, -x.lo)
 
 
