@@ -18,7 +18,7 @@ from pathlib import Path
 
 from prover.errors import InputError
 from prover.input.grammar import parse_expression
-from prover.input.spec import _read_toml
+from prover.input.spec import read_toml
 
 __all__ = ["Family", "load_family", "MAX_FAMILY_SIZE", "MAX_FAMILY_COUNT"]
 
@@ -38,14 +38,17 @@ def _entry(x, where: str) -> Fraction:
         raise InputError(f"{where}: an entry is a string such as \"3/5\" or an integer, got {x!r}")
     if isinstance(x, int):
         return Fraction(x)
-    value = parse_expression(x, []).constant_value() if x.strip() else None
+    try:
+        value = parse_expression(x, []).constant_value() if x.strip() else None
+    except InputError as e:
+        raise InputError(f"{where}: {e} (prover jsr takes rational constants; a parameter is not supported)") from None
     if value is None:
         raise InputError(f"{where}: {x!r} is not a rational constant (a parameter is not supported by prover jsr)")
     return value
 
 
 def load_family(ref: str) -> Family:
-    table = _read_toml(ref)
+    table = read_toml(ref)
     unknown = sorted(set(table) - {"name", "matrices"})
     if unknown:
         raise InputError(f"{ref}: unknown key {unknown[0]!r} (known: name, matrices)")

@@ -117,6 +117,11 @@ def _read_toml(ref: str) -> dict:
     return table
 
 
+def read_toml(ref: str) -> dict:
+    """The table of the TOML file ``ref`` (one-line InputError when unreadable or invalid)."""
+    return _read_toml(ref)
+
+
 def _depth(value) -> int:
     """How deeply lists and tables nest in a parsed TOML value (iteratively: no recursion)."""
     deepest, stack = 0, [(value, 0)]
