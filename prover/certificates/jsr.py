@@ -19,13 +19,18 @@ from prover.exact.serial import algebraic_json
 from prover.methods.jsr.extremal_field import FieldPolytope
 from prover.methods.jsr.family_bracket import FamilyBracket
 
-__all__ = ["FORMAT", "VERSION", "THEOREM", "jsr_certificate", "DIGITS"]
+__all__ = ["FORMAT", "VERSION", "THEOREM", "jsr_certificate", "field_element_json", "DIGITS"]
 
 FORMAT, VERSION = "prover-jsr-certificate", 1
 THEOREM = ("Rota-Strang (1960): JSR >= rho(P)^(1/k) for every product P of k matrices; Guglielmi-Protasov, "
            "Found. Comput. Math. 13 (2013): if absco(V) spans R^N and A_i V is in lambda absco(V) for every i, "
            "then JSR <= lambda; an eigenvector of a product in V with eigenvalue lambda^k makes both ends meet")
 DIGITS = 12
+
+
+def field_element_json(x) -> list[str]:
+    """An element of ``Q(μ)`` as its ascending coefficients in ``μ`` (no trailing zeros)."""
+    return _element(x)
 
 
 def _element(x) -> list[str]:

@@ -9,12 +9,16 @@ per piece one ``holder-polytope`` (``ρ_l ≤ λ``) and, when it has an upper en
 the exact order of the sum rules there: :func:`prover.methods.jsr.holder.upper_end`).
 A piece whose two ends meet (``λ = ρ_l`` from an exactly invariant polytope, ``λ·m^{K−1−l} = μ``,
 ``λ ≥ 1/m``) also states ``exact = {smoothness: l, rho: λ}``: the regularity is ``l − log_m λ``.
+An irrational ``ρ_l = μ`` states ``exact = {smoothness, rho: {minpoly, isolating, …}, top_word, top_sign}``
+and one more item ``holder-field-polytope`` (vertices in ``Q(μ)^N``, a basis per pair) after the piece's others.
 Version 3 (version 2 used ``ΔDˡS`` at the claim's ``l`` for the upper end: unsound).
 """
 
 from __future__ import annotations
 
 from prover.certificates.common import generator_info, scheme_json
+from prover.certificates.jsr import field_element_json
+from prover.exact.serial import algebraic_json
 from prover.methods.jsr.holder import DIGITS, HolderPiece
 
 __all__ = ["FORMAT", "VERSION", "THEOREM", "regularity_certificate"]
@@ -53,6 +57,14 @@ def regularity_certificate(spec, pieces: list[HolderPiece], interpolatory: bool,
         if p.end is not None:
             evidence.append({"kind": "holder-product", "piece": k, "smoothness": p.end.top, "word": p.end.word,
                              "mu": str(p.end.mu)})
+        if p.algebraic is not None and p.end is not None:  # an irrational exact value: rho_l = mu in Q(mu)
+            a = p.algebraic
+            claim_pieces[-1]["exact"] = {"smoothness": p.smoothness, "rho": algebraic_json(a.closure.mu),
+                                         "top_word": a.top_word, "top_sign": a.top_sign}
+            evidence.append({"kind": "holder-field-polytope", "piece": k,
+                             "vertices": [[field_element_json(x) for x in v] for v in a.closure.vertices],
+                             "pairs": [{"matrix": i, "vertex": j, "basis": list(b)}
+                                       for (i, j), b in sorted(a.closure.bases.items())]})
     return {
         "format": FORMAT, "version": VERSION,
         "scheme": dict(scheme_json(spec), arity=spec.scheme.arity),

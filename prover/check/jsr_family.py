@@ -92,7 +92,7 @@ def _apply(F, A, v):
             for i in range(N)]
 
 
-def _polytope(item, where, A, F, lam):
+def closure(item, where, A, F, lam):
     """Verify ``A_i v_j ∈ λ absco(V)`` for every pair; returns the vertices."""
     N = A[0].nrows()
     vs = field(item, "vertices", where, list)
@@ -135,7 +135,7 @@ def _polytope(item, where, A, F, lam):
     return V
 
 
-def _work(item, where, N, m, degree):
+def work(item, where, N, m, degree):
     vs = item.get("vertices") if isinstance(item, dict) else None
     n = len(vs) if isinstance(vs, list) else 0
     if n > MAX_VERTICES:
@@ -146,6 +146,9 @@ def _work(item, where, N, m, degree):
 def _dec(s, where):
     d = decimal(s, where)[0]
     return fmpq(d.numerator, d.denominator)
+
+
+work_of = work
 
 
 def check_jsr(cert, version=VERSION, kinds=None):
@@ -176,7 +179,7 @@ def check_jsr(cert, version=VERSION, kinds=None):
         degree = mu.poly.degree()
     else:
         degree = 1
-    work = _work(poly_item, "evidence[0]", N, m, degree) + MAX_WORD * N ** 3 * m
+    work = work_of(poly_item, "evidence[0]", N, m, degree) + MAX_WORD * N ** 3 * m
     within("evidence", "the work of the polytope and the words", work, "MAX_JSR_WORK")
     lines = [f"format {FORMAT}, version {version}", f"{m} matrices of order {N}; P({product}) has characteristic "
              f"polynomial {chi}"]
@@ -186,7 +189,7 @@ def check_jsr(cert, version=VERSION, kinds=None):
             fail("evidence[0].field", "must be claim.exact: the polytope of the exact claim lives in Q(mu)")
         F = NF.Field(mu, "evidence[0]")
         theta = fmpq_poly([0, 1]) if degree > 1 else fmpq_poly([mu.q])
-        V = _polytope(poly_item, "evidence[0] (jsr-polytope)", A, F, theta)
+        V = closure(poly_item, "evidence[0] (jsr-polytope)", A, F, theta)
         only_fields(second, "evidence[1]", ("kind", "word", "vertex"))
         word = _word(field(second, "word", "evidence[1]", str), "evidence[1].word", m)
         if len(word) % len(product) or word != product * (len(word) // len(product)):
@@ -219,7 +222,7 @@ def check_jsr(cert, version=VERSION, kinds=None):
         fail("evidence[0].lambda", "must be positive")
     F = NF.Field(Alg.of(lam), "evidence[0]")
     F.degree = 1
-    V = _polytope(poly_item, "evidence[0] (jsr-polytope)", A, F, fmpq_poly([lam]))
+    V = closure(poly_item, "evidence[0] (jsr-polytope)", A, F, fmpq_poly([lam]))
     only_fields(second, "evidence[1]", ("kind", "word", "mu"))
     word = _word(field(second, "word", "evidence[1]", str), "evidence[1].word", m)
     mu = rational(field(second, "mu", "evidence[1]", str), "evidence[1].mu")

@@ -36,6 +36,10 @@ from prover.check.exact import NONE, decimal, fail, field, integer, only_fields,
 from prover.check.limits import MAX_PRODUCT_LENGTH
 from prover.check.polytope import item_work, representation, vertices_of
 from prover.check.scheme import check_scheme
+from prover.check import jsr_family as JF
+from prover.check import numberfield as NF
+from prover.check.algebraic import cmp_q
+from prover.check.algebraic_json import alg_from_json
 
 FORMAT, VERSION = "prover-regularity-certificate", 3
 RETIRED = {2: "its upper end l - log_m mu came from a product of the matrices of ΔD^l S at the claim's l, which "
@@ -142,6 +146,52 @@ def _exact(exact, where, l, lam, m, top, mu):
                     f"the ends {l} - log_{m}({lam}) and {top} - log_{m}({mu}) do not meet")
 
 
+def _algebraic_exact(exact, where, item, item_where, l, T, m, alpha, v, param):
+    """The regularity is exactly ``l − log_m μ``, ``μ`` irrational (``exact.rho`` an algebraic number):
+    ``1/m ≤ μ < 1``; the ``holder-field-polytope`` has every ``T_i v_j`` in ``μ absco(V)`` over ``Q(μ)``
+    (:func:`prover.check.jsr_family.closure`), so ``ρ_l ≤ μ`` and the lower end is ``l − log_m μ``; and
+    ``χ`` of ``P(top_word)`` for the matrices of ``ΔD^{K−1} S`` at the value vanishes at
+    ``top_sign·(μ m^{K−1−l})^{|top_word|}`` (exact in ``Q(μ)``), so ``ρ_{K−1} ≥ μ m^{K−1−l}`` and the upper
+    end ``K − 1 − log_m ρ_{K−1}`` is at most ``l − log_m μ``.  Returns the verified μ object."""
+    only_fields(exact, where, ("smoothness", "rho", "top_word", "top_sign"))
+    if integer(exact, "smoothness", where, 0, "MAX_SMOOTHNESS") != l:
+        fail(f"{where}.smoothness", f"must be the piece's smoothness {l}")
+    mu = alg_from_json(field(exact, "rho", where, dict), f"{where}.rho")
+    if mu.q is not None:
+        fail(f"{where}.rho", "a rational rho is written as a string")
+    if cmp_q(mu, fmpq(1)) >= 0 or cmp_q(mu, fmpq(1, m)) < 0:
+        fail(f"{where}.rho", f"must lie in [1/{m}, 1): the theorem needs rho_l < 1 and no cap at l + 1")
+    only_fields(item, item_where, ("kind", "piece", "vertices", "pairs"))
+    within(item_where, "the work of the number-field polytope",
+           JF.work(item, item_where, len(T[0]), m, mu.poly.degree()), "MAX_JSR_WORK")
+    F = NF.Field(mu, item_where)
+    theta = fmpq_poly([0, 1])
+    JF.closure(item, item_where, [J.at(t, v) for t in T], F, theta)
+    at_v = D.substitute(alpha, v) if param is not None else alpha
+    top = D.multiplicity(at_v, m) - 1
+    if top < l:
+        fail(where, f"K - 1 = {top} < l = {l}")
+    word = J.word_of(field(exact, "top_word", where, str), f"{where}.top_word", m)
+    if len(word) > MAX_PRODUCT_LENGTH:
+        fail(f"{where}.top_word", f"longer than the limit MAX_PRODUCT_LENGTH = {MAX_PRODUCT_LENGTH}")
+    sign = field(exact, "top_sign", where, int)
+    if sign not in (1, -1):
+        fail(f"{where}.top_sign", "must be 1 or -1")
+    Ttop = J.dl_matrices(D.difference_symbol(at_v, top, 1, m), where, m)
+    chi = J.at(J.product(Ttop, word), v).charpoly()
+    t = F.reduce(theta * fmpq(m) ** (top - l))
+    x = fmpq_poly([sign])
+    for _ in range(len(word)):
+        x = F.reduce(x * t)
+    acc = fmpq_poly([])
+    for c in reversed(chi.coeffs()):
+        acc = F.reduce(acc * x + fmpq_poly([c]))
+    if not acc.is_zero():
+        fail(f"{where}.top_word", f"chi of P({word}) for ΔD^{top} S does not vanish at "
+                                  f"{'-' if sign < 0 else ''}(mu {m}^{top - l})^{len(word)}")
+    return mu, top, word
+
+
 def _decimal(s, where):
     x = decimal(s, where)[0]
     return fmpq(x.numerator, x.denominator)
@@ -152,7 +202,7 @@ def _interpolatory(rule):
     return len(nonzero) == 1 and nonzero[0] == D.ONE
 
 
-def check_work(items, T):
+def check_work(items, T, m=2):
     """Refuse beyond MAX_POLYTOPE_WORK, from the items' sizes, before any of them is verified
     (``T``: the largest matrices any item uses)."""
     N, d, work = len(T[0]), max(J.degree(t) for t in T), 0
@@ -161,6 +211,7 @@ def check_work(items, T):
             fail(f"evidence[{k}]", "must be an object")
         if item.get("kind") == "holder-polytope":
             work += item_work(item, f"evidence[{k}]", N, d)
+
         elif isinstance(item.get("word"), str):
             work += len(item["word"]) * N ** 3 * (d + 1)
     within("evidence", "the work of the polytopes and products", work, "MAX_POLYTOPE_WORK")
@@ -211,8 +262,11 @@ def check_regularity(cert, version=VERSION, kinds=None):
     for k, upper in enumerate(uppers):
         if upper is not None and not interp:
             fail(f"claim.pieces[{k}].upper", "an upper end needs the stability hypothesis (an interpolatory scheme)")
+    algebraic = [isinstance(pc, dict) and isinstance(pc.get("exact"), dict) and isinstance(pc["exact"].get("rho"), dict)
+                 for pc in pieces]
     expected = [x for k in range(len(pieces))
-                for x in [(k, "holder-polytope")] + ([(k, "holder-product")] if uppers[k] is not None else [])]
+                for x in [(k, "holder-polytope")] + ([(k, "holder-product")] if uppers[k] is not None else [])
+                + ([(k, "holder-field-polytope")] if algebraic[k] else [])]
     if len(items) != len(expected):
         fail("evidence", f"{len(items)} items for {len(pieces)} pieces (one holder-polytope per piece and one "
                          f"holder-product per piece with an upper end: {len(expected)})")
@@ -221,7 +275,7 @@ def check_regularity(cert, version=VERSION, kinds=None):
             fail(f"evidence[{n}]", f"must be the {kind!r} item of piece {k} (per piece: polytope, then the product "
                                    "when the piece has an upper end)")
     at = {(k, kind): (n, item) for n, (item, (k, kind)) in enumerate(zip(items, expected))}
-    check_work(items, matrices_of(l0, "claim.smoothness"))  # the largest matrices: l0 is the smallest l
+    check_work(items, matrices_of(l0, "claim.smoothness"), m)  # the largest matrices: l0 is the smallest l
     for k, pc in enumerate(pieces):
         w = f"claim.pieces[{k}]"
         only_fields(pc, w, ("lower_end", "upper_end", "value", "smoothness", "lower", "upper", "exact"))
@@ -272,7 +326,14 @@ def check_regularity(cert, version=VERSION, kinds=None):
             exact = field(pc, "exact", w, dict)
             if upper is None:
                 fail(f"{w}.exact", "needs an upper end: without one the regularity is only bounded below")
-            _exact(exact, f"{w}.exact", l, lam, m, top, mu)
-            line += f"; the ends meet: exactly {l} - log_{m}({lam})" + ("" if param is None else f" at {v}")
+            if algebraic[k]:
+                n, fitem = at[(k, "holder-field-polytope")]
+                rho, _, tw = _algebraic_exact(exact, f"{w}.exact", fitem, f"evidence[{n}] (holder-field-polytope)", l,
+                                              T, m, alpha, v, param)
+                line += (f"; rho_{l} = mu = {exact['rho']['latex']} exactly (a polytope over Q(mu), chi of P({tw}) "
+                         f"vanishes): exactly {l} - log_{m}(mu)" + ("" if param is None else f" at {v}"))
+            else:
+                _exact(exact, f"{w}.exact", l, lam, m, top, mu)
+                line += f"; the ends meet: exactly {l} - log_{m}({lam})" + ("" if param is None else f" at {v}")
         lines.append(line)
     return lines

@@ -15,7 +15,10 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+from flint import fmpq, fmpz_poly
+
 from prover.check import check_certificate
+from prover.exact.algebraic import RealAlgebraic, algebraic_latex, algebraic_text, quadratic_form
 from prover.render.doc import Doc
 from prover.render.expr import rational_latex
 from prover.render.jinja import ENV, tidy
@@ -75,7 +78,31 @@ def exact_form(cert: dict, k: int = 0) -> tuple[str, str] | None:
     exact = pieces[k].get("exact") if k < len(pieces) else None
     if not exact:
         return None
+    if isinstance(exact["rho"], dict):
+        return algebraic_log_form(exact["smoothness"], exact["rho"], cert["scheme"].get("arity", 2))
     return log_closed_form(exact["smoothness"], Fraction(exact["rho"]), cert["scheme"].get("arity", 2))
+
+
+def algebraic_log_form(l: int, rho: dict, m: int) -> tuple[str, str]:
+    """``l − log_m μ`` for the checker-verified irrational ``μ`` (``{minpoly, isolating, …}``), as (LaTeX,
+    text): ``2 − log_2(1 + sqrt(5))`` for ``μ = (1 + √5)/4`` (a denominator ``m^e`` moves into the
+    integer part), else ``l − log_m μ`` with ``μ``'s minimal polynomial and isolating interval."""
+    lo, hi = (fmpq(*map(int, x.split("/"))) for x in rho["isolating"])
+    mu = RealAlgebraic(fmpz_poly(rho["minpoly"]), lo, hi)
+    if mu.degree == 2:
+        c, k, d, den = quadratic_form(mu)
+        e = _power_of(den, m)
+        root_t = f"sqrt({d})" if abs(k) == 1 else f"{abs(k)}*sqrt({d})"
+        root_l = f"\\sqrt{{{d}}}" if abs(k) == 1 else f"{abs(k)}\\sqrt{{{d}}}"
+        num_t = (f"-{root_t}" if k < 0 else root_t) if c == 0 else f"{c} {'-' if k < 0 else '+'} {root_t}"
+        num_l = (f"-{root_l}" if k < 0 else root_l) if c == 0 else f"{c} {'-' if k < 0 else '+'} {root_l}"
+        if e is not None:  # l − log_m((c + k√d)/m^e) = (l + e) − log_m(c + k√d)
+            n = l + e
+            head = "-" if n == 0 else f"{n} - "
+            return f"{head}\\log_{{{m}}}({num_l})", f"{head}log_{m}({num_t})"
+        return (f"{l} - \\log_{{{m}}}\\frac{{{num_l}}}{{{den}}}", f"{l} - log_{m}(({num_t})/{den})")
+    return (f"{l} - \\log_{{{m}}} \\mu,\\ \\mu = {algebraic_latex(mu)}",
+            f"{l} - log_{m}(mu), mu = {algebraic_text(mu)}")
 
 
 def _evidence(cert: dict, k: int, kind: str) -> dict:

@@ -279,7 +279,8 @@ def regularity_json(res) -> dict:
             "interpolatory": res.cert["claim"]["interpolatory"],
             "band": None if res.band is None else d,
             "missing": [[str(a), str(b)] for a, b in missing_pieces(res.cert)],
-            "certificate": res.path, "plot": res.plot, "stopped": getattr(res, "stopped", None)}
+            "certificate": res.path, "plot": res.plot, "stopped": getattr(res, "stopped", None),
+            "why_not_exact": getattr(res, "why_not_exact", None)}
 
 
 def _outward(q, side: str) -> str:
@@ -311,6 +312,8 @@ def regularity_text(res) -> str:
             lines.append(f"  regularity = {j['exact']} exactly, in [{j['lower']}, {up}] (the ends meet)")
         else:
             lines.append(f"  regularity in [{j['lower']}, {up}]" + (f" (exact upper end {form})" if form else ""))
+            if j.get("why_not_exact"):
+                lines.append(f"  no exact value (search): {j['why_not_exact']}")
     else:
         lines.append(f"  band over {len(j['band'])} pieces (lower end on the whole piece, upper end at its value):")
         for p in j["band"]:

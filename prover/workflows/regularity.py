@@ -73,6 +73,7 @@ class RegularityResult:
     band: list | None = None        # [BandPiece] per certified piece, None at a value
     plot: str | None = None
     stopped: str | None = None      # why the run ended early, and what it claims
+    why_not_exact: str | None = None  # at a value without an exact answer: what the exact search found (not a claim)
 
 
 def _smoothness(spec: SchemeSpec, asked: int | None, value=None) -> int:
@@ -185,4 +186,5 @@ def run_regularity(options: RegularityOptions, *, tick=None) -> RegularityResult
         top = max(p.smoothness for p in pieces)  # the float estimate with the largest l used (capped at top + 1)
         est = regularity_bracket(s, top, grid, max_steps=steps_for_arity(16, s.arity))
         plot = draw(options.plot, lambda: plot_regularity(options.plot, spec, top, bnd, grid, est.holder))
-    return RegularityResult(spec, l, lower, upper, cert, path, bnd, plot, stopped)
+    why = pieces[0].why_not_exact if s.param is None and not pieces[0].exact and pieces[0].algebraic is None else None
+    return RegularityResult(spec, l, lower, upper, cert, path, bnd, plot, stopped, why)

@@ -357,8 +357,9 @@ def field_polytope(mats: tuple[fmpq_mat, ...], *, max_length: int = 13, max_vert
                 s = hull.inside(x, xf)
                 if s is None:
                     if len(hull.vertices) >= max_vertices:
+                        also = "".join(f"; {r.reason}" for r in reasons)  # e.g. a tied product with a defective one
                         return NoExact(f"the polytope of P({tied[0].word})'s leading eigenvector did not close within "
-                                       f"{max_vertices} vertices (the product may not be dominant)", tied[0].word)
+                                       f"{max_vertices} vertices (the product may not be dominant){also}", tied[0].word)
                     k = hull.add(x)
                     new.append(k)
                     s = [k]

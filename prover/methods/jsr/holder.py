@@ -50,11 +50,12 @@ from prover.check.polytope import polytope_work
 from prover.errors import SchemeError
 from prover.methods.jsr.decide import holder_lower_bound, product_lower_bound, spectral_radius_at_least
 from prover.methods.jsr.extremal import extremal_polytope
+from prover.methods.jsr.extremal_field import FieldPolytope, NoExact, field_polytope
 from prover.methods.jsr.matrices import family, word_product_at
 from prover.methods.jsr.polytope import BasisCache, column, representation_polys
 from prover.methods.jsr.polytope_search import as_rational, estimate_jsr, search_polytope
 
-__all__ = ["HolderPiece", "UpperEnd", "interpolatory", "upper_end", "exact_piece", "bracket_at", "band", "DIGITS",
+__all__ = ["HolderPiece", "UpperEnd", "AlgebraicExact", "algebraic_exact", "interpolatory", "upper_end", "exact_piece", "bracket_at", "band", "DIGITS",
            "regularity_lower", "regularity_upper"]
 
 DIGITS = 6  # decimals of the printed bracket (rounded outward)
@@ -159,6 +160,8 @@ class HolderPiece:
     smoothness: int = 0             # the l of ΔDˡS whose polytope gives ``lower``
     exact: bool = False             # ``lam = ρ_l`` and ``lam·m^{top−l} = end.mu``, ``lam ≥ 1/m``: the
     #                                 regularity is ``l − log_m lam`` exactly (:func:`exact_piece`)
+    algebraic: "AlgebraicExact | None" = None  # an irrational exact value (:func:`algebraic_exact`)
+    why_not_exact: str | None = None          # why :func:`algebraic_exact` found none (when it was tried)
 
     @property
     def upper(self) -> Fraction | None:
@@ -242,6 +245,52 @@ def exact_piece(scheme: Scheme, l: int, value: fmpq | None, end: UpperEnd | None
                        exact)
 
 
+@dataclass(frozen=True)
+class AlgebraicExact:
+    """``ρ_l = μ`` exactly at the value, ``μ`` irrational, ``1/m ≤ μ < 1``: the polytope ``closure`` (over
+    ``Q(μ)``, :mod:`prover.methods.jsr.extremal_field`) gives ``ρ_l ≤ μ``, and ``χ_{P(top_word)}`` of the
+    matrices of ``ΔD^{top} S`` vanishes at ``top_sign·(μ m^{top−l})^{|top_word|}`` (``ρ_top ≥ μ m^{top−l}``):
+    with the stability hypothesis the regularity is ``l − log_m μ`` exactly."""
+
+    closure: FieldPolytope
+    top: int
+    top_word: str
+    top_sign: int
+
+
+def algebraic_exact(scheme: Scheme, l: int, value: fmpq | None, top: int, should_stop=None,
+                    max_length: int = 10) -> AlgebraicExact | NoExact:
+    """The irrational exact value at ``value`` (see :class:`AlgebraicExact`), or why not."""
+    m = scheme.arity
+    v = fmpq(0) if value is None else fmpq(value)
+    fam = family(scheme.symbol, l, m)
+    try:
+        fp = field_polytope(fam.at(v), max_length=max_length, should_stop=should_stop)
+    except (ValueError, ArithmeticError) as e:
+        return NoExact(f"the number-field polytope failed: {e}")
+    if isinstance(fp, NoExact):
+        return fp
+    if fp.mu.compare_rational(fmpq(1)) >= 0 or fp.mu.compare_rational(fmpq(1, m)) < 0:
+        return NoExact(f"rho_{l} = {float(fp.mu):.10g} is not in [1/{m}, 1)", fp.word)
+    if (polytope_work(fam.size, len(fp.vertices), [1] * len(fp.bases), fam.degree) * fp.field.degree ** 2
+            > MAX_POLYTOPE_WORK):
+        return NoExact("the number-field polytope is beyond the checker's MAX_POLYTOPE_WORK", fp.word)
+    at_value = scheme if value is None else scheme.at(value)
+    mats = family(at_value.symbol, top, m).at(fmpq(0))
+    K = fp.field
+    target = K.gen * fmpq(m) ** (top - l)
+    for word in dict.fromkeys((fp.word, fp.cycle)):
+        chi = word_product_at(mats, word).charpoly()
+        t = target ** len(word)
+        for sign in (1, -1):
+            acc = K(0)
+            for c in reversed(chi.coeffs()):
+                acc = acc * (t * sign) + fmpq(c)
+            if acc.is_zero():
+                return AlgebraicExact(fp, top, word, sign)
+    return NoExact(f"no product of the matrices of ΔD^{top}S reaches {float(fp.mu):.10g}·{m}^{top - l}", fp.word)
+
+
 def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fraction = Fraction(1, 1000),
                tries: int = 4, should_stop=None) -> HolderPiece | None:
     """A certified bracket at ``value`` (None: a scheme without parameter): the exact piece when
@@ -259,6 +308,14 @@ def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fra
     exact = exact_piece(scheme, l, value, end, should_stop)
     if exact is not None:
         return exact
+    algebraic, why_not_exact = None, []
+    if end is not None and end.top >= l:  # the upper end's hypothesis holds: try an irrational exact value
+        found = algebraic_exact(scheme, l, value, end.top, should_stop)
+        if isinstance(found, AlgebraicExact):
+            algebraic = found
+            tries = 1  # the bracket beside the exact value need not be narrow
+        else:
+            why_not_exact.append(found.reason)
     upper = None if end is None else end.upper
     rho = estimate_jsr(family(scheme.symbol, l, m).floats(0.0 if value is None else float(value)), 8).rho
     unreachable = upper is None or upper > l + 1 + tolerance  # the ceiling l + 1 keeps the width above tolerance
@@ -274,9 +331,12 @@ def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fra
             hb = None
         if hb is not None and hb.lam < 1:
             lower = regularity_lower(l, hb.lam, m)
-            best = HolderPiece(None, None, value, hb.lam, hb.candidate.vertices, hb.candidate.bases, end, lower, l)
+            best = HolderPiece(None, None, value, hb.lam, hb.candidate.vertices, hb.candidate.bases, end, lower, l,
+                               algebraic=algebraic)
             if upper is None or upper - lower <= tolerance:
                 break
+    if best is not None and best.algebraic is None and why_not_exact:
+        best.why_not_exact = why_not_exact[0]
     return best
 
 
