@@ -3,11 +3,13 @@ product with rational ``ρ(Π)^{1/p}`` and an exactly invariant polytope (prover
 the certificate piece's ``exact`` field and its checker (prover/check/regularity.py)."""
 
 import copy
+import itertools
 import json
 import math
 from fractions import Fraction
 from pathlib import Path
 
+import numpy as np
 import pytest
 from flint import fmpq, fmpq_poly
 
@@ -189,3 +191,133 @@ def test_a_short_upper_end_is_raised_to_the_exact_mu():
     # the cubic B-spline: rho_2 = 1/2 exactly (regularity 3), but no upper end (not interpolatory): not exact
     b3 = exact_piece(load_scheme("bspline-3").scheme, 2, None, None)
     assert b3.lam == fmpq(1, 2) and not b3.exact
+
+
+# -- irrational exact values: a polytope over Q(mu) (prover/methods/jsr/extremal_field.py) -----------------
+
+def _dl_matrices_float(odd, l):
+    """The Daubechies-Lagarias matrices of ΔD^l S for the binary interpolatory scheme with odd rule
+    ``f_{2i+1} = Σ_j odd[j] (f_{i-j} + f_{i+1+j})`` (floats, built here independently of the prover)."""
+    n = len(odd)
+    a = np.zeros(4 * n - 1)
+    c = 2 * n - 1
+    a[c] = 1.0
+    for j, wj in enumerate(odd):
+        a[c + 2 * j + 1] = a[c - 2 * j - 1] = wj
+    g = a.copy()
+    for _ in range(l + 1):  # divide by (1 + z): synthetic division, remainder 0 by the sum rules
+        q = np.zeros(len(g) - 1)
+        acc = 0.0
+        for k in range(len(g) - 1):
+            acc = g[k] - acc
+            q[k] = acc
+        g = q * 2.0 if _ < l else q
+    N = len(g) - 1
+    return [np.array([[g[2 * i - j + e] if 0 <= 2 * i - j + e < len(g) else 0.0 for j in range(N)] for i in range(N)])
+            for e in (0, 1)]
+
+
+def _jsr_float(mats, length=10):
+    """max over all words of length <= ``length`` of rho(P)^(1/k) (a float lower estimate of the JSR)."""
+    best = 0.0
+    for k in range(1, length + 1):
+        for bits in itertools.product((0, 1), repeat=k):
+            P = np.eye(len(mats[0]))
+            for b in bits:
+                P = P @ mats[b]
+            best = max(best, max(abs(np.linalg.eigvals(P))) ** (1.0 / k))
+    return best
+
+
+# (scheme and --set, the odd rule's weights, l, the closed form's start, the float value of the regularity)
+ALGEBRAIC = [
+    # issue 18 item 7: the 4-point scheme at w = 1/10 (DGL87 family), s.m.p. T_0 T_1 of ΔDS: 1 - log_2 mu,
+    # mu = rho(T_0 T_1)^(1/2) a quartic irrationality
+    (["four-point", "--set", "w=1/10"], [0.5 + 0.1, -0.1], 1,
+     "1 - log_2(mu), mu = root of 125x^4 - 25x^3 - 15x^2 - 10x - 4"),
+    # issue 18: the 4-point scheme at w = -1/4: rho_0 = rho(T_0) = (1 + sqrt 5)/4, so 2 - log_2(1 + sqrt 5)
+    (["four-point", "--set", "w=-1/4"], [0.5 - 0.25, 0.25], 0, "2 - log_2(1 + sqrt(5))"),
+    # DD 8-point scheme (Deslauriers-Dubuc 1989 weights (1225, -245, 49, -5)/2048): about 3.5511
+    # (Rioul, SIAM J. Math. Anal. 23 (1992), Table; Daubechies-Lagarias 1992), rho_3 a cubic irrationality
+    (["dd-8"], [1225 / 2048, -245 / 2048, 49 / 2048, -5 / 2048], 3,
+     "3 - log_2(mu), mu = root of 4096x^3 - 1792x^2 - 868x + 125"),
+]
+
+
+@pytest.fixture(scope="module", params=ALGEBRAIC, ids=[" ".join(e[0]) for e in ALGEBRAIC])
+def algebraic(request, tmp_path_factory):
+    args, odd, l, form = request.param
+    j, cert = regularity(tmp_path_factory.mktemp("alg"), *args)
+    return j, cert, odd, l, form
+
+
+def test_irrational_exact_regularity(algebraic):
+    j, cert, odd, l, form = algebraic
+    assert j["exact"].startswith(form), j["exact"]
+    (piece,) = cert["claim"]["pieces"]
+    mu = float(piece["exact"]["rho"]["decimal"])
+    independent = _jsr_float(_dl_matrices_float(odd, l))  # float products of matrices built in this test
+    assert abs(mu - independent) < 1e-12
+    assert Fraction(j["lower"]) <= l - math.log2(independent) <= Fraction(j["upper"])
+    assert [e["kind"] for e in cert["evidence"]] == ["holder-polytope", "holder-product", "holder-field-polytope"]
+    check_certificate(cert)
+
+
+def test_dd8_value_matches_the_literature(algebraic):
+    j, cert, odd, l, form = algebraic
+    if len(odd) == 4:
+        assert abs(Fraction(j["lower"]) - Fraction("3.5511")) < Fraction(1, 1000)  # Rioul 1992: 3.551
+
+
+def test_irrational_exact_closed_form_in_documents(tmp_path):
+    code, out, err = run_cli(["regularity", "four-point", "--set", "w=-1/4", "--out", str(tmp_path)])
+    assert code == 0 and "regularity = 2 - log_2(1 + sqrt(5)) exactly" in out, out + err
+    md = next(tmp_path.glob("*.md")).read_text(encoding="utf-8")
+    assert "2 - \\log_{2}(1 + \\sqrt{5})" in md
+
+
+@pytest.fixture(scope="module")
+def golden(tmp_path_factory):
+    return regularity(tmp_path_factory.mktemp("golden"), "four-point", "--set", "w=-1/4")[1]
+
+
+def test_tampered_number_field_vertex_rejected(golden):
+    c = copy.deepcopy(golden)
+    item = c["evidence"][2]
+    v = item["vertices"][0]
+    v[0] = ["2"] if v[0] != ["2"] else ["3"]
+    with pytest.raises(CheckFailure):
+        check_certificate(c)
+
+
+def test_wrong_top_word_or_sign_rejected(golden):
+    c = copy.deepcopy(golden)
+    c["claim"]["pieces"][0]["exact"]["top_sign"] = -c["claim"]["pieces"][0]["exact"]["top_sign"]
+    rejects(c, "does not vanish")
+    c = copy.deepcopy(golden)
+    c["claim"]["pieces"][0]["exact"]["top_word"] = "01"  # ("1" would do: T_1 has T_0's characteristic polynomial)
+    rejects(c, "does not vanish")
+
+
+def test_wrong_minimal_polynomial_of_rho_rejected(golden):
+    c = copy.deepcopy(golden)
+    rho = c["claim"]["pieces"][0]["exact"]["rho"]
+    rho["minpoly"] = [-1, -3, 4]  # not (1 + sqrt 5)/4's
+    with pytest.raises(CheckFailure):
+        check_certificate(c)
+
+
+def test_a_polytope_that_does_not_close_is_rejected(golden):
+    c = copy.deepcopy(golden)
+    item = c["evidence"][2]
+    keep = len(item["vertices"]) - 1
+    item["vertices"] = item["vertices"][:keep]
+    item["pairs"] = [dict(p, basis=[b for b in p["basis"] if b < keep]) for p in item["pairs"] if p["vertex"] < keep]
+    with pytest.raises(CheckFailure):
+        check_certificate(c)
+
+
+def test_a_missing_field_polytope_is_rejected(golden):
+    c = copy.deepcopy(golden)
+    c["evidence"] = c["evidence"][:2]
+    rejects(c, "items for 1 pieces")
