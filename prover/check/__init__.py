@@ -18,7 +18,13 @@ Trust base — what a verdict of this package relies on, and nothing else:
   ``sin_cos_pi_fmpq``, ``cos_pi_fmpq``, +, *, /, ``sqrt``, powers, exact endpoints by
   ``man_exp``) and for the printed decimals of the Hölder bounds (``log``): a comparison
   a ball cannot decide rejects;
-* ``fmpq_mat`` ``inv``, ``rank``, products (invariant polytopes).
+* ``fmpq_mat`` ``inv``, ``rank``, products (invariant polytopes);
+* real number fields ``Q(θ)`` (:mod:`prover.check.numberfield`, exact JSR values and irrational Hölder
+  exponents): elements are ``fmpq_poly`` reduced by ``divmod`` modulo the minimal polynomial of ``θ``
+  (irreducible by ``fmpz_poly.factor``, its isolating interval counted exactly), inverses by
+  ``fmpq_poly.xgcd``, zero tests exact, signs by ``arb`` Horner evaluation on a ball holding ``θ``'s
+  interval, bisected with exact rational signs until the ball excludes 0 (capped: undecided rejects);
+  linear systems by exact Gaussian elimination over the field.
 
 Nothing from the rest of ``prover`` is used except ``prover.errors``; every decision
 is exact (rationals, root counts by Descartes' rule with bisection, real algebraic numbers) or, in the Fourier
@@ -53,7 +59,9 @@ Module map:
 * ``jsr_matrices``    the Daubechies-Lagarias matrices T_0, T_1 of ΔD^l S and their products
 * ``products``        condition ``spectral-product``: rho(P) >= 1 for products of T_0, T_1
 * ``polytope``        proof method ``polytope``: invariant polytope norms, JSR < 1
-* ``regularity``      ``prover-regularity-certificate`` (certified Hölder brackets)
+* ``regularity``      ``prover-regularity-certificate`` (certified Hölder brackets, exact values)
+* ``numberfield``     real number fields Q(θ): arithmetic, exact signs, elimination
+* ``jsr_family``      ``prover-jsr-certificate`` (exact JSR over Q(mu) or a bracket; ``closure`` is shared)
 * ``properties``      ``prover-properties-certificate`` (support, generation, reproduction, stencils)
 * ``variety``         ``prover-variety-certificate`` (C^l of a two-parameter scheme only on a curve f = 0)
 

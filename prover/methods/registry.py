@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 from prover.methods.dgl import contract, isolated, necessary
-from prover.methods.jsr import decide, holder, products
+from prover.methods.jsr import decide, extremal_field, family_bracket, holder, products
 
 
 @dataclass(frozen=True)
@@ -159,6 +159,36 @@ HOLDER: tuple[Entry, ...] = (
           "basic limit function the Hölder regularity is K - 1 - log_m rho_(K-1), K the order of the sum rules; "
           "for arity m: Dyn-Levin, Acta Numerica 11 (2002)",
           holder.upper_end, "prover.check.regularity:check_regularity", "regularity"),
+    Entry("holder-field-polytope", "bound", "exact irrational Hölder exponent",
+          "at the value, an invariant polytope over Q(mu) with every T_i v_j in mu absco(V) for the matrices of "
+          "ΔD^{l} S (rho_{l} <= mu), and chi of a product of the matrices of ΔD^(K-1) S vanishing at "
+          "(mu {m}^(K-1-l))^k (rho_(K-1) >= mu {m}^(K-1-l)): with stable shifts the regularity is exactly "
+          "{l} - log_{m} mu",
+          "\\rho_{{l}} = \\mu \\in \\mathbb{R} \\text{ algebraic} \\Rightarrow \\text{regularity} = {l} - \\log_{m} \\mu",
+          "Guglielmi-Protasov, Found. Comput. Math. 13 (2013); Daubechies-Lagarias, SIAM J. Math. Anal. 23 (1992); "
+          "Rioul, SIAM J. Math. Anal. 23 (1992)",
+          holder.algebraic_exact, "prover.check.regularity:check_regularity", "regularity"),
+)
+
+
+# ``prover jsr`` (``prover-jsr-certificate``): the joint spectral radius of a rational family, exact over Q(mu)
+# or a bracket (prover/check/jsr_family.py).  Not proof methods of C^l claims: a table of their own.
+JSR: tuple[Entry, ...] = (
+    Entry("jsr-polytope", "bound", "invariant polytope over Q(mu)",
+          "absco(V) spans and A_i v_j is in lambda absco(V) for every matrix and vertex: JSR <= lambda",
+          "A_i \\operatorname{absco} V \\subseteq \\lambda \\operatorname{absco} V \\Rightarrow \\mathrm{JSR} \\le \\lambda",
+          "Guglielmi-Protasov, Found. Comput. Math. 13 (2013)",
+          extremal_field.field_polytope, "prover.check.jsr_family:check_jsr", "jsr"),
+    Entry("jsr-cycle", "bound", "eigenvector of a product",
+          "P(w) v = mu^|w| v for a vertex v: JSR >= mu",
+          "P(w) v = \\mu^{|w|} v \\Rightarrow \\mathrm{JSR} \\ge \\mu",
+          "Rota-Strang (1960)",
+          extremal_field.field_polytope, "prover.check.jsr_family:check_jsr", "jsr"),
+    Entry("jsr-product", "bound", "spectral radius of a product",
+          "rho(P(w)) >= mu^|w| (Schur-Cohn): JSR >= mu",
+          "\\rho(P) \\ge \\mu^{k} \\Rightarrow \\mathrm{JSR} \\ge \\mu",
+          "Rota-Strang (1960)",
+          family_bracket.family_bracket, "prover.check.jsr_family:check_jsr", "jsr"),
 )
 
 
@@ -168,7 +198,7 @@ def entries(role: str | None = None) -> tuple[Entry, ...]:
 
 def entry(name: str) -> Entry:
     """The entry named ``name`` (a condition name, a method's evidence kind or a Hölder bound)."""
-    for e in REGISTRY + HOLDER:
+    for e in REGISTRY + HOLDER + JSR:
         if e.name == name:
             return e
     raise KeyError(f"no proof method or necessary condition named {name!r}")
