@@ -66,3 +66,33 @@ def test_pth_root_minimal_polynomials():
     assert pth_root(RealAlgebraic.from_rational(4), 4).minpoly.coeffs() == [-2, 0, 1]
     with pytest.raises(ValueError):
         pth_root(RealAlgebraic.from_rational(-1), 3)
+
+
+# -- the checker's own field (prover/check/numberfield.py) ---------------------------------------------
+
+def _checker_sqrt2():
+    from prover.check.algebraic import Alg
+    from prover.check.numberfield import Field
+    return Field(Alg(fmpq_poly([-2, 0, 1]), fmpq(1), fmpq(2)), "test")
+
+
+def test_checker_field_arithmetic_and_signs():
+    F = _checker_sqrt2()
+    s = fmpq_poly([0, 1])
+    assert F.reduce((1 + s) * (s - 1)) == fmpq_poly([1])
+    assert F.reduce(F.inverse(1 + s) * (1 + s)) == fmpq_poly([1])
+    assert F.sign(3 - 2 * s) == 1 and F.sign(fmpq_poly([fmpq(99, 70)]) - s) == 1
+    assert F.sign(fmpq_poly([fmpq(140, 99)]) - s) == -1
+
+
+def test_checker_sign_too_close_to_zero_is_undecided():
+    # p/q − √2 for a convergent with |p/q − √2| ≈ 2^-5000: deciding its sign needs ~5000 bisections of
+    # √2's interval, above MAX_SIGN_BISECTIONS: rejected as undecided (a hostile certificate's verdict
+    # comes in bounded time)
+    from prover.errors import CheckFailure
+    p, q = 1, 1
+    while q.bit_length() < 2600:
+        p, q = p + 2 * q, p + q
+    F = _checker_sqrt2()
+    with pytest.raises(CheckFailure, match="MAX_SIGN_BISECTIONS"):
+        F.sign(fmpq_poly([fmpq(p, q), -1]))

@@ -15,7 +15,7 @@ from flint import arb, ctx, fmpq, fmpq_poly
 from prover.check.algebraic import Alg
 from prover.check.exact import fail
 
-MAX_SIGN_BISECTIONS = 20_000  # per field: bits of θ the signs may ask for (a few seconds at degree 64)
+MAX_SIGN_BISECTIONS = 4000  # per field: bits of θ the signs may ask for (honest certificates: tens)
 
 
 class Field:
