@@ -182,3 +182,41 @@ def test_bad_input_one_line_exit_2(tmp_path, text, fragment):
     code, out, err = run_cli(["jsr", f, "--out", tmp_path / "out"])
     assert code == 2 and out == "" and len(err.strip().splitlines()) == 1 and fragment in err, err
     assert not (tmp_path / "out").exists()
+
+
+# -- more families ---------------------------------------------------------------------------------
+
+def test_fibonacci_pair_is_the_golden_ratio(tmp_path):
+    # {[1 1; 0 1], [1 0; 1 1]}: JSR = rho(A_0 A_1)^(1/2) = (1 + √5)/2 (Jungers, The Joint Spectral Radius,
+    # Springer LNCIS 385 (2009), the classical example), A_0 A_1 = [2 1; 1 1] has rho = φ²
+    j, cert = jsr(tmp_path, 'matrices = [[[1, 1], [0, 1]], [[1, 0], [1, 1]]]\n')
+    assert j["exact"] == "(1 + sqrt(5))/2" and j["product"] == "01" and j["minpoly"] == [-1, -1, 1]
+
+
+def test_irrational_rotation_gives_a_bracket(tmp_path):
+    # [3 -4; 4 3]/5 is a rotation by arctan(4/3), not a rational multiple of π: the orbit never closes;
+    # the JSR is 1 (an orthogonal matrix), the bracket holds it
+    j, cert = jsr(tmp_path, 'matrices = [[["3/5", "-4/5"], ["4/5", "3/5"]], [["1/2", "0"], ["0", "1/2"]]]\n')
+    assert j["exact"] is None and "does not close" in j["why_not_exact"]
+    assert float(j["lower"]) <= 1 <= float(j["upper"]) < 1.3
+
+
+def test_bracket_when_the_search_is_too_short(tmp_path):
+    # Sage's example with products of length <= 5 only: the s.m.p. A1^12 A2 is out of reach, the exact
+    # search fails, and the bracket (from length 10) still holds the documented 0.6596789089552835
+    j, cert = jsr(tmp_path, SAGE, "--max-length", "5")
+    assert j["exact"] is None
+    assert float(j["lower"]) <= 0.6596789089552835 <= float(j["upper"])
+    assert [e["kind"] for e in cert["evidence"]] == ["jsr-polytope", "jsr-product"]
+    c = copy.deepcopy(cert)
+    c["evidence"][1]["mu"] = "2/3"                     # 2/3 > 0.6597: rho(P) >= (2/3)^10 is false
+    rejects(c, "does not hold")
+    c = copy.deepcopy(cert)
+    c["evidence"][0]["lambda"] = "1/2"                 # a polytope bound below the JSR cannot verify
+    with pytest.raises(CheckFailure):
+        check_certificate(c)
+
+
+def test_sage_certificate_is_deterministic(tmp_path, sage):
+    again = jsr(tmp_path, SAGE)[1]
+    assert json.dumps(again, sort_keys=True) == json.dumps(sage[1], sort_keys=True)

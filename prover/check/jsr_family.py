@@ -31,7 +31,7 @@ from prover.check import numberfield as NF
 from prover.check.algebraic import Alg, cmp_q, schur_cohn
 from prover.check.algebraic_json import alg_from_json
 from prover.check.limits import MAX_JSR_SIZE, MAX_JSR_VERTICES, MAX_JSR_WORD
-from prover.check.exact import NONE, decimal, fail, field, only_fields, rational, short, top_level, within
+from prover.check.exact import NONE, decimal, fail, field, only_fields, poly_text, rational, short, top_level, within
 
 FORMAT, VERSION = "prover-jsr-certificate", 1
 THEOREM = ("Rota-Strang (1960): JSR >= rho(P)^(1/k) for every product P of k matrices; Guglielmi-Protasov, "
@@ -211,8 +211,9 @@ def check_jsr(cert, version=VERSION, kinds=None):
             fail("claim.upper", f"{cl['upper']} is below the exact value")
         lines.append(f"invariant polytope: {len(V)} vertices in Q(mu)^{N}, [Q(mu):Q] = {degree}; every A_i v_j in "
                      f"mu absco(V), so JSR <= mu")
-        lines.append(f"P({word}) v_{j} = mu^{len(word)} v_{j}, so JSR >= mu: JSR = mu = {exact['latex']} "
-                     f"≈ {exact['decimal']} exactly")
+        lines.append(f"P({word}) v_{j} = mu^{len(word)} v_{j}, so JSR >= mu: JSR = mu exactly, the root of "
+                     f"{poly_text(fmpq_poly(exact['minpoly']))} in [{exact['isolating'][0]}, {exact['isolating'][1]}] "
+                     f"(≈ {exact['decimal']})")
         return lines
     only_fields(poly_item, "evidence[0]", ("kind", "field", "lambda", "vertices", "pairs"))
     if field(poly_item, "field", "evidence[0]", NONE) is not None:
@@ -231,12 +232,12 @@ def check_jsr(cert, version=VERSION, kinds=None):
     k = mu ** len(word)
     c = _product(A, word).charpoly()
     if schur_cohn(fmpq_poly([x * k ** e for e, x in enumerate(c.coeffs())])):
-        fail("evidence[1]", f"rho(P({word})) >= {mu}^{len(word)} does not hold")
+        fail("evidence[1]", f"rho(P({word})) >= ({mu})^{len(word)} does not hold")
     if not lower <= mu:
         fail("claim.lower", f"{cl['lower']} is above the product bound {mu}")
     if not upper >= lam:
         fail("claim.upper", f"{cl['upper']} is below the polytope bound {lam}")
     lines.append(f"invariant polytope: {len(V)} rational vertices; every A_i v_j in lambda absco(V), lambda = {lam}: "
                  f"JSR <= {cl['upper']}")
-    lines.append(f"rho(P({word})) >= {mu}^{len(word)}: JSR >= {cl['lower']}")
+    lines.append(f"rho(P({word})) >= ({mu})^{len(word)}: JSR >= {cl['lower']}")
     return lines

@@ -56,7 +56,7 @@ def run_jsr(options: JsrOptions) -> JsrResult:
     reason = None
     if isinstance(result, NoExact):
         reason = result.reason
-        result = family_bracket(mats, max_length=min(options.max_length, 10), should_stop=stop)
+        result = family_bracket(mats, max_length=max(options.max_length, 10), should_stop=stop)
         if result is None:
             raise Undecided(f"{fam.name}: no exact value ({reason}) and no certified bracket found")
         product = result.word

@@ -22,8 +22,8 @@ from flint import fmpq, fmpq_mat, fmpq_poly
 
 from prover.methods.dgl.spectral import all_roots_in_unit_disk
 from prover.methods.jsr.matrices import word_product_at, word_product_float
-from prover.methods.jsr.polytope_search import (canonical_start, canonical_vertices, estimate_jsr, invariant_polytope,
-                                                leading_vectors, lp_support, round_vertices)
+from prover.methods.jsr.polytope_search import (ExactBases, canonical_start, canonical_vertices, estimate_jsr,
+                                                invariant_polytope, leading_vectors, lp_support, round_vertices)
 
 __all__ = ["FamilyBracket", "family_bracket", "product_bound"]
 
@@ -75,7 +75,7 @@ def family_bracket(mats: tuple[fmpq_mat, ...], *, max_length: int = 10, should_s
     mu = product_bound(word_product_at(mats, est.word), len(est.word), est.rho)
     if mu is None:
         return None
-    for delta in (1e-3, 1e-2, 5e-2):
+    for delta in (1e-3, 1e-2, 5e-2, 0.1, 0.25):  # coarser when the product search fell short of the JSR
         lam_f = est.rho * (1 + delta)
         start = canonical_start([leading_vectors(word_product_float(floats, w), lam_f ** len(w))
                                  for w in est.ties or (est.word,)])
@@ -85,7 +85,8 @@ def family_bracket(mats: tuple[fmpq_mat, ...], *, max_length: int = 10, should_s
         V = canonical_vertices(round_vertices(poly.vertices, 30))
         if not V or fmpq_mat(N, len(V), [v[r] for r in range(N) for v in V]).rank() != N:
             continue
-        cols = np.array([[float(v[r]) for v in V] for r in range(N)])
+        eb = ExactBases(V)
+        cols = eb.V
         worst, bases = fmpq(0), {}
         for i, A in enumerate(mats):
             for j, v in enumerate(V):
@@ -94,11 +95,8 @@ def family_bracket(mats: tuple[fmpq_mat, ...], *, max_length: int = 10, should_s
                 if all(c == 0 for c in x):
                     bases[(i, j)] = []
                     continue
-                chosen: list[int] = []
-                for k in lp_support(cols, np.array([float(c) for c in x])):
-                    if np.linalg.matrix_rank(cols[:, chosen + [k]]) == len(chosen) + 1:
-                        chosen.append(k)
-                c = _solve([V[k] for k in chosen], x) if chosen else None
+                chosen = list(eb.complete(eb.independent(lp_support(cols, np.array([float(c) for c in x])))))
+                c = _solve([V[k] for k in chosen], x)
                 if c is None:
                     break
                 bases[(i, j)] = chosen
