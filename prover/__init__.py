@@ -37,8 +37,8 @@ import types  # noqa: E402
 
 from prover.errors import CheckFailure, InputError, ProverError, SchemeError, Undecided  # noqa: E402
 
-_API = ("certify", "decide", "regularity", "report", "render", "Certificate", "Regularity", "Report",
-        "Rendered")
+_API = ("certify", "decide", "regularity", "report", "render", "jsr", "Certificate", "Regularity", "Report",
+        "Rendered", "JointSpectralRadius")
 _LAZY = {
     **dict.fromkeys(("Scheme", "Laurent"), "prover.algebra.scheme"),
     **dict.fromkeys(("RealAlgebraic", "real_roots"), "prover.exact.algebraic"),

@@ -49,8 +49,8 @@ from typing import Mapping
 
 from prover.errors import InputError
 
-__all__ = ["certify", "decide", "regularity", "report", "render",
-           "Certificate", "Regularity", "Report", "Rendered"]
+__all__ = ["certify", "decide", "regularity", "report", "render", "jsr",
+           "Certificate", "Regularity", "Report", "Rendered", "JointSpectralRadius"]
 
 DEFAULT_GAP = Fraction(1, 1000)        # --gap of decide and report
 DEFAULT_TOLERANCE = Fraction(1, 1000)  # --tolerance of regularity
@@ -500,6 +500,58 @@ def regularity(scheme, *, sets=(), smoothness: int | None = None, tolerance=DEFA
 
 def _fraction(q) -> Fraction | None:
     return None if q is None else Fraction(str(q))
+
+
+@dataclass(repr=False)
+class JointSpectralRadius:
+    """The certified joint spectral radius of a rational family (``prover jsr``): ``lower`` and ``upper``
+    (decimals rounded outward, as Fractions), ``exact`` the closed form (``"3*sqrt(2)"``) or the minimal
+    polynomial with its isolating interval when the checker verified an exact value, else None (then
+    ``why_not_exact`` says what the search found); ``product`` the product's word."""
+
+    lower: Fraction
+    upper: Fraction
+    exact: str | None
+    product: str
+    certificate: Certificate
+    why_not_exact: str | None = None
+
+    @property
+    def path(self) -> str | None:
+        return self.certificate.path
+
+    def __repr__(self) -> str:
+        what = f"exactly {self.exact}" if self.exact else f"in [{self.lower}, {self.upper}]"
+        return f"<JointSpectralRadius {what}, product P({self.product}); path={self.path!r}>"
+
+
+def jsr(matrices, *, max_length: int = 13, out=None, time_limit=None) -> JointSpectralRadius:
+    """``prover jsr``: ``matrices`` is a TOML file's path or a list of square matrices whose entries are
+    integers, Fractions or strings of the scheme files' grammar (``"3/5"``); exact over ``Q(μ)`` where a
+    dominant product's polytope closes, else a certified bracket.  Nothing found raises
+    :class:`~prover.errors.Undecided`."""
+    from prover.render.jsr import jsr_json
+    from prover.workflows.jsr import JsrOptions, run_jsr
+
+    with _directory(out) as directory, tempfile.TemporaryDirectory(prefix="prover-jsr-") as scratch:
+        if isinstance(matrices, (str, os.PathLike)):
+            path = os.fspath(matrices)
+        else:
+            if not isinstance(matrices, (list, tuple)):
+                raise InputError("jsr: give a TOML file's path or a list of square matrices")
+            rows = [[[f'"{x}"' if isinstance(x, (Fraction, str)) and not isinstance(x, bool) else
+                      (str(x) if isinstance(x, int) and not isinstance(x, bool) else "?") for x in r] for r in m]
+                    for m in matrices]
+            if any(x == "?" or '"' in x[1:-1] for m in rows for r in m for x in r):
+                raise InputError("jsr: an entry is an int, a Fraction or a string such as '3/5'")
+            path = os.path.join(scratch, "family.toml")
+            with open(path, "w", encoding="utf-8") as fh:
+                fh.write('name = "family"\nmatrices = [' + ", ".join(
+                    "[" + ", ".join("[" + ", ".join(r) + "]" for r in m) + "]" for m in rows) + "]\n")
+        res = run_jsr(JsrOptions(path, _integer("--max-length", max_length, 1), directory, _seconds(time_limit)))
+        j = jsr_json(res)
+        return JointSpectralRadius(Fraction(j["lower"]), Fraction(j["upper"]), j["exact"], j["product"],
+                                   _certificate(res.cert, res.path, out is not None), j["why_not_exact"])
 
 
 def _regularity(res, path: str, keep: bool, keep_plot: bool = False) -> Regularity:

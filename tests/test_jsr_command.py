@@ -2,6 +2,7 @@
 the ``prover-jsr-certificate`` and its checker (prover/check/jsr_family.py), tampered certificates."""
 
 import copy
+from fractions import Fraction
 import json
 from pathlib import Path
 
@@ -220,3 +221,12 @@ def test_bracket_when_the_search_is_too_short(tmp_path):
 def test_sage_certificate_is_deterministic(tmp_path, sage):
     again = jsr(tmp_path, SAGE)[1]
     assert json.dumps(again, sort_keys=True) == json.dumps(sage[1], sort_keys=True)
+
+
+def test_python_api():
+    import prover
+    r = prover.jsr([[[1, 0], [0, 1]], [[3, -3], [3, 3]]])  # 3√2 (complex leading eigenvalue)
+    assert r.exact == "3*sqrt(2)" and r.lower <= Fraction(4242640687119, 10**12) <= r.upper
+    assert r.certificate["format"] == "prover-jsr-certificate" and r.path is None
+    with pytest.raises(prover.InputError):
+        prover.jsr([[[1.5]]])
