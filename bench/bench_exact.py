@@ -22,6 +22,8 @@ CASES = [
     ("regularity four-point w=1/10", ["regularity", "four-point", "--set", "w=1/10"]),
     ("regularity four-point w=-1/4", ["regularity", "four-point", "--set", "w=-1/4"]),
     ("regularity dd-8", ["regularity", "dd-8"]),
+    ("regularity dd-10", ["regularity", "dd-10"]),
+    ("regularity four-point w=3/20", ["regularity", "four-point", "--set", "w=3/20"]),
     ("regularity four-point w=1/16 (defective)", ["regularity", "four-point", "--set", "w=1/16"]),
     ("regularity dd-6 (rational)", ["regularity", "dd-6"]),
 ]

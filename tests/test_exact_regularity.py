@@ -67,6 +67,7 @@ def test_a_defective_leading_eigenvalue_keeps_the_bracket(tmp_path, args):
     # attained: T_0 of ΔDS has the defective eigenvalue 1/2, so no invariant polytope with lambda = 1/2
     j, cert = regularity(tmp_path, *args)
     assert j["exact"] is None and "exact" not in cert["claim"]["pieces"][0]
+    assert "P(0)" in j["why_not_exact"] and "defective" in j["why_not_exact"]  # said plainly (search, not a claim)
     assert Fraction(j["lower"]) <= 2 <= Fraction(j["upper"]) and Fraction(j["upper"]) - Fraction(j["lower"]) < 1e-3
 
 

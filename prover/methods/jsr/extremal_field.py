@@ -102,8 +102,8 @@ def leading_of(P: fmpq_mat, word: str) -> Leading | NoExact:
     if e > 1:
         z = lead[0][1]
         kind = "defective (a Jordan block)" if real and _nullity(P, g) < e * g.degree() else "multiple"
-        return NoExact(f"the leading eigenvalue of P({word}) (modulus {top:.10g}) is {kind}: multiplicity {e} of its "
-                       "factor; no extremal polytope norm (the JSR may not be attained)"
+        return NoExact(f"the leading eigenvalue of P({word}) (modulus {top:.10g}) is {kind}: no extremal polytope "
+                       "norm, the value may not be attained"
                        if kind.startswith("defective") else
                        f"the leading eigenvalue of P({word}) (≈ {z:.6g}) has multiplicity {e}", word)
     if len(lead) == 1 and real:
@@ -357,9 +357,12 @@ def field_polytope(mats: tuple[fmpq_mat, ...], *, max_length: int = 13, max_vert
                 s = hull.inside(x, xf)
                 if s is None:
                     if len(hull.vertices) >= max_vertices:
-                        also = "".join(f"; {r.reason}" for r in reasons)  # e.g. a tied product with a defective one
-                        return NoExact(f"the polytope of P({tied[0].word})'s leading eigenvector did not close within "
-                                       f"{max_vertices} vertices (the product may not be dominant){also}", tied[0].word)
+                        why = (f"the polytope of P({tied[0].word})'s leading eigenvector did not close within "
+                               f"{max_vertices} vertices")
+                        defective = [r for r in reasons if "defective" in r.reason]
+                        if defective:  # a tied product with a defective leading eigenvalue (4-point at 1/16)
+                            return NoExact(f"{defective[0].reason} ({why})", defective[0].word)
+                        return NoExact(f"{why} (the product may not be dominant)", tied[0].word)
                     k = hull.add(x)
                     new.append(k)
                     s = [k]
