@@ -136,16 +136,15 @@ def closure(item, where, A, F, lam):
 
 
 def work(item, where, N, m, degree):
+    """The checker's work for a polytope item, from its sizes (before any arithmetic): (pairs + vertices)
+    x N^2 x (degree + 1)^2 x (1 + the longest coefficient string / 64)."""
     vs = item.get("vertices") if isinstance(item, dict) else None
     n = len(vs) if isinstance(vs, list) else 0
     if n > MAX_VERTICES:
         fail(f"{where}.vertices", f"{n} vertices, above the limit MAX_JSR_VERTICES = {MAX_VERTICES}")
-    return (m * n + n) * N * N * (degree + 1) ** 2
-
-
-def _dec(s, where):
-    d = decimal(s, where)[0]
-    return fmpq(d.numerator, d.denominator)
+    longest = max((len(c) for v in vs for x in v if isinstance(x, list) for c in x if isinstance(c, str))
+                  if n and all(isinstance(v, list) for v in vs) else [0], default=0)
+    return (m * n + n) * N * N * (degree + 1) ** 2 * (1 + longest // 64)
 
 
 work_of = work
@@ -179,7 +178,8 @@ def check_jsr(cert, version=VERSION, kinds=None):
         degree = mu.poly.degree()
     else:
         degree = 1
-    work = work_of(poly_item, "evidence[0]", N, m, degree) + MAX_WORD * N ** 3 * m
+    words = len(product) + min(len(second.get("word")) if isinstance(second.get("word"), str) else 0, MAX_WORD + 1)
+    work = work_of(poly_item, "evidence[0]", N, m, degree) + words * N ** 3 * m
     within("evidence", "the work of the polytope and the words", work, "MAX_JSR_WORK")
     lines = [f"format {FORMAT}, version {version}", f"{m} matrices of order {N}; P({product}) has characteristic "
              f"polynomial {chi}"]

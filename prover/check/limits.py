@@ -72,4 +72,5 @@ MAX_REFINE_LEVELS = 16         # --levels of refine: n·2^K points per polygon
 MAX_JSR_SIZE = 32              # N of the matrices
 MAX_JSR_VERTICES = 1000        # vertices of one polytope
 MAX_JSR_WORD = 256             # letters of a word (the product, the cycle)
-MAX_JSR_WORK = 4 * 10**8       # (pairs + vertices) x N^2 x (field degree + 1)^2 + MAX_JSR_WORD x N^3 x matrices
+MAX_JSR_WORK = 2 * 10**7       # (pairs + vertices) x N^2 x (field degree + 1)^2 x (1 + longest coefficient / 64)
+                               # + letters of the words x N^3 x matrices (honest: Sage's case 1e5, dd-10 2e6)

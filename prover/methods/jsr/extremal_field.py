@@ -32,12 +32,14 @@ from dataclasses import dataclass
 import numpy as np
 from flint import fmpq, fmpq_mat, fmpq_poly, fmpz_poly
 
+from prover.check.limits import MAX_JSR_WORK
 from prover.exact.algebraic import RealAlgebraic, real_roots
 from prover.exact.numberfield import Element, NumberField, pth_root
 from prover.methods.jsr.matrices import word_product_at, word_product_float
 from prover.methods.jsr.polytope_search import estimate_jsr, lp_support
 
-__all__ = ["FieldPolytope", "NoExact", "Leading", "leading_of", "field_polytope", "solve_in_field", "SMALL"]
+__all__ = ["FieldPolytope", "NoExact", "Leading", "leading_of", "field_polytope", "field_work", "solve_in_field",
+           "SMALL"]
 
 SMALL = fmpq(1, 64)      # the scale of unit vectors added when the orbit does not span R^N
 MAX_ORDER = 64           # the largest order n of Π/μ^p on a complex leading plane that is tried
@@ -75,6 +77,14 @@ class FieldPolytope:
     start: int
     vertices: list[list[Element]]
     bases: dict[tuple[int, int], list[int]]
+
+
+def field_work(fp: "FieldPolytope", count: int) -> int:
+    """The checker's work count of ``fp`` (:func:`prover.check.jsr_family.work`, compared with
+    ``MAX_JSR_WORK``): (pairs + vertices) x N^2 x (degree + 1)^2 x (1 + longest coefficient / 64)."""
+    n, N, d = len(fp.vertices), len(fp.vertices[0]), fp.field.degree
+    longest = max((len(str(fmpq(c))) for v in fp.vertices for x in v for c in x.poly.coeffs()), default=0)
+    return (count * n + n) * N * N * (d + 1) ** 2 * (1 + longest // 64) + (len(fp.word) + len(fp.cycle)) * N**3 * count
 
 
 def _matrix_float(m: fmpq_mat) -> np.ndarray:
@@ -377,4 +387,8 @@ def field_polytope(mats: tuple[fmpq_mat, ...], *, max_length: int = 13, max_vert
                 if field_rank(hull.vertices + [e]) > rank:
                     queue.append(hull.add(e))
                     rank += 1
-    return FieldPolytope(mu, K, tied[0].word, cycle, first, hull.vertices, dict(sorted(support.items())))
+    fp = FieldPolytope(mu, K, tied[0].word, cycle, first, hull.vertices, dict(sorted(support.items())))
+    if field_work(fp, len(mats)) > MAX_JSR_WORK:
+        return NoExact(f"the polytope over Q(mu) ({len(fp.vertices)} vertices, degree {K.degree}) is beyond the "
+                       f"checker's MAX_JSR_WORK = {MAX_JSR_WORK}", fp.word)
+    return fp

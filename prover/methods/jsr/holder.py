@@ -272,9 +272,6 @@ def algebraic_exact(scheme: Scheme, l: int, value: fmpq | None, top: int, should
         return fp
     if fp.mu.compare_rational(fmpq(1)) >= 0 or fp.mu.compare_rational(fmpq(1, m)) < 0:
         return NoExact(f"rho_{l} = {float(fp.mu):.10g} is not in [1/{m}, 1)", fp.word)
-    if (polytope_work(fam.size, len(fp.vertices), [1] * len(fp.bases), fam.degree) * fp.field.degree ** 2
-            > MAX_POLYTOPE_WORK):
-        return NoExact("the number-field polytope is beyond the checker's MAX_POLYTOPE_WORK", fp.word)
     at_value = scheme if value is None else scheme.at(value)
     mats = family(at_value.symbol, top, m).at(fmpq(0))
     K = fp.field
