@@ -147,6 +147,11 @@ def work(item, where, N, m, degree):
     return (m * n + n) * N * N * (degree + 1) ** 2 * (1 + longest // 64)
 
 
+def _dec(s, where):
+    d = decimal(s, where)[0]
+    return fmpq(d.numerator, d.denominator)
+
+
 work_of = work
 
 
