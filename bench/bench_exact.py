@@ -1,16 +1,17 @@
 """Timings of the exact joint spectral radius over Q(mu) (issue 18 items 1, 2, 5): ``prover jsr`` on the
 published peer cases and ``prover regularity`` where the value is an irrational exact number, each run
-and checked.  Measurements only, nothing is asserted; results go to reports/performance-exact.md.
+and checked (``prover check`` in a fresh process).  Measurements only, nothing is asserted; results go to reports/performance-exact.md.
 
     .venv/bin/python bench/bench_exact.py
 """
 
 import json
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
 
-from prover.check import check_file
 from prover.cli.commands import run_argv
 
 SAGE = 'name = "sage"\nmatrices = [[["3/5", "0"], ["1/5", "3/5"]], [["3/5", "-3/5"], ["0", "-1/5"]]]\n'
@@ -40,8 +41,9 @@ def main():
         run = run_argv(argv)
         run_s = time.perf_counter() - t
         j = json.loads(run.text)
-        t = time.perf_counter()
-        check_file(j["certificate"])
+        t = time.perf_counter()  # a fresh process: imports and no warm caches
+        subprocess.run([sys.executable, "-m", "prover", "check", "--quiet", j["certificate"]], check=True,
+                       capture_output=True)
         check_s = time.perf_counter() - t
         print(f"{label:44} {run_s:7.2f} {check_s:8.2f}  {j['exact']}", flush=True)
 
