@@ -322,3 +322,8 @@ def test_a_missing_field_polytope_is_rejected(golden):
     c = copy.deepcopy(golden)
     c["evidence"] = c["evidence"][:2]
     rejects(c, "items for 1 pieces")
+
+
+def test_irrational_exact_certificate_is_deterministic(tmp_path, golden):
+    again = regularity(tmp_path, "four-point", "--set", "w=-1/4")[1]
+    assert json.dumps(again, sort_keys=True) == json.dumps(golden, sort_keys=True)
