@@ -260,6 +260,7 @@ def test_irrational_exact_regularity(algebraic):
     independent = _jsr_float(_dl_matrices_float(odd, l))  # float products of matrices built in this test
     assert abs(mu - independent) < 1e-12
     assert Fraction(j["lower"]) <= l - math.log2(independent) <= Fraction(j["upper"])
+    assert Fraction(j["upper"]) - Fraction(j["lower"]) <= Fraction(1, 10**6)  # the decimals of the exact value
     assert [e["kind"] for e in cert["evidence"]] == ["holder-polytope", "holder-product", "holder-field-polytope"]
     check_certificate(cert)
 
@@ -327,3 +328,13 @@ def test_a_missing_field_polytope_is_rejected(golden):
 def test_irrational_exact_certificate_is_deterministic(tmp_path, golden):
     again = regularity(tmp_path, "four-point", "--set", "w=-1/4")[1]
     assert json.dumps(again, sort_keys=True) == json.dumps(golden, sort_keys=True)
+
+
+def test_decimals_beside_an_irrational_value_are_checked_against_it(golden):
+    # 2 - log2(1 + √5) = 0.30575808…: "0.305759" is not a lower end of it, "0.305758" not an upper end
+    c = copy.deepcopy(golden)
+    c["claim"]["pieces"][0]["lower"] = "0.305759"
+    rejects(c, "nor below the exact value")
+    c = copy.deepcopy(golden)
+    c["claim"]["pieces"][0]["upper"] = "0.305758"
+    rejects(c, "is not certainly above")

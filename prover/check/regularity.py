@@ -38,7 +38,7 @@ from prover.check.polytope import item_work, representation, vertices_of
 from prover.check.scheme import check_scheme
 from prover.check import jsr_family as JF
 from prover.check import numberfield as NF
-from prover.check.algebraic import cmp_q
+from prover.check.algebraic import Alg, cmp_q
 from prover.check.algebraic_json import alg_from_json
 
 FORMAT, VERSION = "prover-regularity-certificate", 3
@@ -192,6 +192,15 @@ def _algebraic_exact(exact, where, item, item_where, l, T, m, alpha, v, param):
     return mu, top, word
 
 
+def _alg_log_ball(l, mu, m):
+    """``l − log_m μ`` as a ball, ``μ`` an :class:`~prover.check.algebraic.Alg` refined to width ``2^-160``."""
+    a = Alg(mu.poly, mu.lo, mu.hi)
+    while a.hi - a.lo > fmpq(1, 2**160):
+        a.refine()
+    with ctx.workprec(256):
+        return arb(l) - arb(a.lo).union(arb(a.hi)).log() / arb(m).log()
+
+
 def _decimal(s, where):
     x = decimal(s, where)[0]
     return fmpq(x.numerator, x.denominator)
@@ -302,11 +311,18 @@ def check_regularity(cert, version=VERSION, kinds=None):
         if not 0 < lam < 1:
             fail(f"evidence[{n}].lambda", f"{lam}: the theorem needs rho_{l} <= lambda < 1 (and lambda > 0)")
         nv = _polytope(poly_item, f"evidence[{n}] (holder-polytope)", T, (a, b), lam)
+        exact_ball = None  # l − log_m μ for an irrational exact value, verified first: the decimals may use it
+        if algebraic[k] and uppers[k] is not None:
+            n_f, fitem = at[(k, "holder-field-polytope")]
+            rho, _, tw = _algebraic_exact(field(pc, "exact", w, dict), f"{w}.exact", fitem,
+                                          f"evidence[{n_f}] (holder-field-polytope)", l, T, m, alpha, v, param)
+            exact_ball = _alg_log_ball(l, rho, m)
         lower = _decimal(field(pc, "lower", w, str), f"{w}.lower")
         with ctx.workprec(200):
-            below = arb(lower) <= _log_ball(l, lam, m)
+            below = arb(lower) <= (_log_ball(l, lam, m) if exact_ball is None else exact_ball)
         if not (lower <= l + 1 and below):
-            fail(f"{w}.lower", f"{pc['lower']} is not certainly below min({l} - log_{m}({lam}), {l + 1})")
+            fail(f"{w}.lower", f"{pc['lower']} is not certainly below min({l} - log_{m}({lam}), {l + 1})"
+                 + ("" if exact_ball is None else " nor below the exact value"))
         where = "the scheme" if param is None else f"{param} in [{a}, {b}]"
         line = f"regularity on {where}: rho_{l} <= {lam} ({nv} vertices) so >= {pc['lower']}"
         upper = uppers[k]
@@ -315,7 +331,7 @@ def check_regularity(cert, version=VERSION, kinds=None):
             top, word, mu = _product(prod_item, f"evidence[{n}] (holder-product)", alpha, m, v, param)
             up = _decimal(upper, f"{w}.upper")
             with ctx.workprec(200):
-                above = arb(up) >= _log_ball(top, mu, m)
+                above = arb(up) >= (_log_ball(top, mu, m) if exact_ball is None else exact_ball)
             if not above:
                 fail(f"{w}.upper", f"{upper} is not certainly above {top} - log_{m}({mu})")
             if up < lower:
@@ -326,10 +342,7 @@ def check_regularity(cert, version=VERSION, kinds=None):
             exact = field(pc, "exact", w, dict)
             if upper is None:
                 fail(f"{w}.exact", "needs an upper end: without one the regularity is only bounded below")
-            if algebraic[k]:
-                n, fitem = at[(k, "holder-field-polytope")]
-                rho, _, tw = _algebraic_exact(exact, f"{w}.exact", fitem, f"evidence[{n}] (holder-field-polytope)", l,
-                                              T, m, alpha, v, param)
+            if algebraic[k]:  # verified above, before the decimals
                 line += (f"; rho_{l} = mu = {exact['rho']['latex']} exactly (a polytope over Q(mu), chi of P({tw}) "
                          f"vanishes): exactly {l} - log_{m}(mu)" + ("" if param is None else f" at {v}"))
             else:

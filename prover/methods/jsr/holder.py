@@ -163,8 +163,12 @@ class HolderPiece:
     algebraic: "AlgebraicExact | None" = None  # an irrational exact value (:func:`algebraic_exact`)
     why_not_exact: str | None = None          # why :func:`algebraic_exact` found none (when it was tried)
 
+    exact_upper: Fraction | None = None       # with ``algebraic``: the upper decimal of ``l − log_m μ`` itself
+
     @property
     def upper(self) -> Fraction | None:
+        if self.exact_upper is not None:
+            return self.exact_upper
         return None if self.end is None else self.end.upper
 
 
@@ -334,7 +338,18 @@ def bracket_at(scheme: Scheme, l: int, value: fmpq | None = None, tolerance: Fra
                 break
     if best is not None and best.algebraic is None and why_not_exact:
         best.why_not_exact = why_not_exact[0]
+    if best is not None and best.algebraic is not None:  # the decimals of l − log_m μ itself (the checker verifies
+        best.lower, best.exact_upper = algebraic_bounds(l, best.algebraic.closure.mu, m)  # them against μ)
     return best
+
+
+def algebraic_bounds(l: int, mu, m: int) -> tuple[Fraction, Fraction]:
+    """``l − log_m μ`` rounded down and up to ``DIGITS`` decimals (rigorous: arb on a ball holding μ)."""
+    a = mu.copy()
+    a.refine_to(fmpq(1, 2**160))
+    with ctx.workprec(256):
+        x = arb(l) - arb(a.lo).union(arb(a.hi)).log() / arb(m).log()
+    return _round(x, up=False), _round(x, up=True)
 
 
 def band(scheme: Scheme, l: int | None, lo: Fraction, hi: Fraction, pieces: int = 8,
