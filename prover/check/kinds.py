@@ -30,7 +30,7 @@ with its necessary condition ``spectral-product``):
 
 from typing import Callable, NamedTuple
 
-from prover.check import (contractivity, fourier, fourier_range, isolated, necessary, polytope, products, properties,
+from prover.check import (contractivity, curve_polytope, fourier, fourier_range, isolated, necessary, polytope, products, properties,
                           regularity, spectral, variety, walk)
 
 
@@ -56,6 +56,7 @@ DGL = Kinds(
         "isolated": "isolated",
         "spectral-product": "spectral-product",
         "polytope": "polytope",
+        "curve-polytope": "curve-polytope",
     },
     necessary={  # in the order a point is charged to the first failing condition
         "consistency": necessary.consistency,
@@ -67,11 +68,13 @@ DGL = Kinds(
         "contractivity": contractivity.verify,
         "isolated": isolated.verify,
         "polytope": polytope.verify,
+        "curve-polytope": curve_polytope.verify,
     },
     limits={
         "spectral": spectral.limits,
         "spectral-product": products.limits,
         "polytope": polytope.limits,
+        "curve-polytope": curve_polytope.limits,
     },
 )
 

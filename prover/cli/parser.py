@@ -153,6 +153,19 @@ def _positive_rational(name: str):
     return _typed(parse)
 
 
+def _gap_value(text: str) -> Fraction:
+    """``--gap`` of decide: a positive rational, or ``0`` / ``exact`` (no gap)."""
+    if text.strip().lower() == "exact":
+        return Fraction(0)
+    value = parse_rational(text, "--gap")
+    if value < 0:
+        raise InputError(f"--gap must be positive or 0 (exact), got {text!r}")
+    return value
+
+
+_gap = _typed(_gap_value)
+
+
 def _add_set(p) -> None:
     p.add_argument("--set", action="append", default=[], metavar="NAME=EXPR", help=SET_HELP)
 
@@ -241,8 +254,10 @@ def build_parser() -> argparse.ArgumentParser:
     _add_set(dec)
     dec.add_argument("--param-range", type=_typed(_param_range), metavar="LO,HI",
                      help="decide inside the open interval (LO, HI) (default: the whole line)")
-    dec.add_argument("--gap", type=_positive_rational("--gap"), default=Fraction(1, 1000), metavar="G",
-                     help="refine until every undecided piece is shorter than G (default 1/1000)")
+    dec.add_argument("--gap", type=_gap, default=Fraction(1, 1000), metavar="G",
+                     help="refine until every undecided piece is shorter than G (default 1/1000); 0 or 'exact': "
+                          "then close the pieces left by invariant polytopes on the curve of the leading "
+                          "eigenvalue (JSR = mu(w) exactly), saying which piece stays open and why")
     dec.add_argument("--max-length", type=_positive_int("--max-length"), default=None, metavar="K",
                      help="refute by products of length <= K (Lyndon words; default 6, for an m-ary scheme "
                           "the largest K with m^K <= 2^6: 3 for m = 3, 4)"),

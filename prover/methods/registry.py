@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 from prover.methods.dgl import contract, isolated, necessary
-from prover.methods.jsr import decide, holder, products
+from prover.methods.jsr import curve_polytope, decide, holder, products
 
 
 @dataclass(frozen=True)
@@ -135,6 +135,13 @@ REGISTRY: tuple[Entry, ...] = (
           "Guglielmi-Protasov, Found. Comput. Math. 13 (2013); JSR < 1 iff contractive (Rota-Strang); "
           "DGL88 Theorems 3.4, 4.1",
           decide.polytope_evidence, "prover.check.polytope:verify", "polytope"),
+    Entry("curve-polytope", "method", "invariant polytope on the curve of the eigenvalue",
+          "an invariant polytope of the matrices of ΔD^{l} S divided by mu(w), a root of F(w, mu) = 0 with mu^p an "
+          "eigenvalue of a product of p of {mats_T}, on a parameter interval: JSR = mu(w) there, and mu(w) < 1",
+          "\\mathrm{JSR}(w) = \\mu(w) < 1,\\ F(w, \\mu(w)) = 0 \\text{ for the matrices of } {DlS}",
+          "Guglielmi-Protasov, Found. Comput. Math. 13 (2013), with the eigenvalue as a variable (JSR.md §6, §7); "
+          "JSR < 1 iff contractive (Rota-Strang); DGL88 Theorems 3.4, 4.1",
+          curve_polytope.curve_evidence, "prover.check.curve_polytope:verify", "curve_polytope"),
 )
 
 

@@ -341,6 +341,30 @@ def polytope_view(doc: Doc, items: list[dict]) -> list[dict]:
     return out
 
 
+def curve_polytope_view(doc: Doc, items: list[dict]) -> list[dict]:
+    """One row per curve polytope: its start products, the degree of F in mu, the vertices and
+    boxes, the intervals where mu(w) < 1 (short decimals) and their irrational ends as the root of
+    the minimal polynomial (all from the checked JSON)."""
+    st, nums = doc.st, doc.nums
+    out = []
+    for e in items:
+        ivs = e.get("intervals") or []
+        ends = []
+        for iv in ivs:
+            for end in (iv.get("lower"), iv.get("upper")):
+                if end is not None and len(end.get("minpoly") or []) > 2:
+                    ends.append(st.m(nums.table(end)))
+        out.append({
+            "products": ", ".join(st.m(_word_math(s.get("word", ""))) for s in e.get("starts") or []),
+            "degree": max([t[1] for t in (e.get("curve") or {}).get("terms") or []] + [0]),
+            "vertices": len(e.get("vertices") or []),
+            "boxes": len(e.get("boxes") or []),
+            "intervals": ", ".join(nums.interval_decimals(iv) for iv in ivs),
+            "ends": ", ".join(ends) if ends else "rational",
+        })
+    return out
+
+
 # The view of each evidence kind (prover/methods/registry.py names the kinds and their order):
 # adding a proof method is one line here and one section template pair in templates/sections/.
 VIEWS = {
@@ -350,6 +374,7 @@ VIEWS = {
     "isolated": isolated_view,
     "spectral-product": products_view,
     "polytope": polytope_view,
+    "curve-polytope": curve_polytope_view,
 }
 
 

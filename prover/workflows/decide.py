@@ -65,8 +65,8 @@ def default_max_length(arity: int) -> int:
 
 
 def check_options(options: DecideOptions) -> None:
-    if not options.gap > 0:
-        raise InputError(f"--gap must be positive, got {options.gap}")
+    if not options.gap >= 0:
+        raise InputError(f"--gap must be positive or 0 (exact), got {options.gap}")
     if options.max_length is None:
         return
     if options.max_length < 1:
@@ -96,12 +96,18 @@ def run_decide(options: DecideOptions, *, executor=None, tick=None, log=None) ->
     if long_pieces:
         why = time_limit_text(options.time_limit) if should_stop is not None and should_stop() else \
             "no polytope found for them"
-        stopped = f"{why}; {len(long_pieces)} undecided piece(s) are still longer than --gap {options.gap}"
+        if options.gap == 0:
+            fails = [a["error"] for a in (analysis.facts.attempts or []) if a.get("curve") and a.get("error")]
+            why = why if not fails else "; ".join(fails)
+            stopped = f"{len(long_pieces)} undecided piece(s) remain with --gap 0 ({why})"
+        else:
+            stopped = f"{why}; {len(long_pieces)} undecided piece(s) are still longer than --gap {options.gap}"
     return DecideResult(spec, analysis, cert, path, stopped, analysis.facts.attempts)
 
 
 def _shorter(p, gap: Fraction) -> bool:
-    """Whether a piece is shorter than ``gap`` (float lengths: the stopping rule, not a claim)."""
-    if p.lower is None or p.upper is None:
+    """Whether a piece is shorter than ``gap`` (float lengths: the stopping rule, not a claim;
+    with ``gap = 0`` no piece is)."""
+    if gap == 0 or p.lower is None or p.upper is None:
         return False
     return float(p.upper) - float(p.lower) < float(gap)

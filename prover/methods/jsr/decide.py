@@ -310,7 +310,7 @@ def polytope_evidence(problem, facts) -> list[PolytopeEvidence]:
     """Invariant polytopes for the part of the problem's range that the necessary
     conditions do not refute and the methods before did not prove (``facts.failing``,
     ``facts.proved``), until every undecided piece is shorter than ``problem.gap``
-    or ``problem.should_stop()``.  Only when the problem asks for a gap, and only
+    or ``problem.should_stop()`` (``gap == 0``: :data:`EXACT_FIRST_GAP`).  Only when the problem asks for a gap, and only
     where ``ΔDˡS`` exists identically (DGL88 (2.21), (4.22))."""
     if problem.gap is None or facts.conditions.status != "identically":
         return []
@@ -318,8 +318,9 @@ def polytope_evidence(problem, facts) -> list[PolytopeEvidence]:
         return []  # ΔDˡS has a one-coefficient symbol: 0 x 0 matrices, no polytope to build (chaikin at l = 2)
     universe = problem.universe().minus(facts.failing).minus(facts.proved)
     known = [Interval(p.lower, p.upper) for p in facts.proved.pieces() if not (p.lower_closed and p.upper_closed)]
+    gap = EXACT_FIRST_GAP if problem.gap == 0 else problem.gap  # gap 0: the curve polytopes close the rest
     proved, attempts = prove_gaps(problem.scheme.symbol, problem.smoothness, universe, problem.lower, problem.upper,
-                                  problem.gap, known=known, should_stop=problem.should_stop, log=problem.log,
+                                  gap, known=known, should_stop=problem.should_stop, log=problem.log,
                                   arity=problem.scheme.arity)
     facts.attempts.extend(attempts)
     out = []
@@ -328,6 +329,10 @@ def polytope_evidence(problem, facts) -> list[PolytopeEvidence]:
         out.append(PolytopeEvidence(replace(pf, interval=short_inside(pf.interval, problem.lower, problem.upper))))
     return out
 
+
+EXACT_FIRST_GAP = Fraction(1, 1000)
+"""With ``gap = 0`` (``--gap 0``) the fixed polytopes refine to this gap first; the curve polytopes
+(:mod:`prover.methods.jsr.curve_polytope`, the next method of the registry) attack what is left."""
 
 SHRINK = Fraction(1, 10**6)
 """A polytope's interval is claimed a little inside its exact region (by this fraction of

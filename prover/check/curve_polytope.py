@@ -1,0 +1,352 @@
+"""The proof method ``curve-polytope``: an invariant polytope on the curve ``F(w, μ) = 0``.
+
+What is verified (JSR.md §6, §7; Guglielmi–Protasov, Found. Comput. Math. 13 (2013)):
+
+1. ``F`` (terms in Q[w, μ], degree ≥ 1 in μ) divides ``det(μ^p I − Π_s(w))`` exactly for every
+   start product ``Π_s = T_{word_s}`` (``p = |word_s|``; the checker's own matrices of ``ΔDˡS``,
+   determinant by Bareiss over ``fmpq_mpoly``).  So where ``F = 0``, ``μ^p`` is an eigenvalue of
+   ``Π_s`` and ``v0_s = adj(Π_s − μ^p I) e_c`` satisfies ``Π_s v0_s = μ^p v0_s``.
+2. The vertices ``T_word v0_s / μ^{|word|}`` and ``q e_k``; an ``image`` pair ``(i, j) -> k`` is
+   the word identity ``i·word_j`` minus trailing ``word_s`` = ``word_k`` (same start): exact.
+3. The boxes ``[a, b] × [m1, m2]`` (contiguous in w, ``m1 > 0``): with ``arb`` balls,
+   ``F(w, m1)``, ``F(w, m2)`` of strict opposite signs on ``[a, b]`` (mean-value form) and
+   ``∂F/∂μ ≠ 0`` on the box — a unique continuous root ``μ(w) ∈ [m1, m2]``; and for every
+   ``basis`` pair, on the whole box, ``V_S`` invertible (ball solve) with ``Σ|V_S⁻¹T_i v_j/μ| < 1``.
+   Then ``T_i K ⊆ μ K`` for all i: ``JSR(w) ≤ μ(w)``; with 1., ``JSR(w) = μ(w)``.
+4. Each claimed open interval lies in the boxes' range and ``μ(w) < 1`` on it: per box either
+   ``m2 < 1``, or ``F(w, 1)`` has no root in the part of the interval in the box and
+   ``F(q, m1)``, ``F(q, 1)`` have opposite signs at a rational ``q`` there (exact).
+   ``JSR < 1`` there: ``ΔDˡS`` contractive, ``S`` is ``Cˡ`` (DGL88 Theorems 3.4, 4.1).
+
+Any comparison a ball cannot decide rejects.  Work limits before any evaluation.
+"""
+
+from flint import arb, arb_mat, arb_poly, fmpq, fmpq_mpoly_ctx, fmpq_poly
+from flint import ctx as flint_ctx
+
+from prover.check import jsr_matrices as J
+from prover.check.algebraic import Alg, cmp_ext, no_root_between, show
+from prover.check.algebraic_json import alg_from_json
+from prover.check.evidence import Proved, item_fields
+from prover.check.exact import NONE, fail, field, only_fields, rational, within
+from prover.check.regions import Interval, fmt, union
+
+PRECISION = 128
+MAX_F_DEGREE = 64          # degree of F in w and in mu
+MAX_WORD = 64              # letters of a start or vertex word
+
+
+def curve_work(N, vertices, pairs, boxes):
+    """The work of one item from its list lengths: boxes x (pairs + vertices) x N^3."""
+    return boxes * (pairs + vertices + 1) * (N ** 3 + 8)
+
+
+def _ctx():
+    return fmpq_mpoly_ctx.get(("w", "mu"))
+
+
+def curve_of(item, where):
+    c = field(item, "curve", where, dict)
+    only_fields(c, f"{where}.curve", ("variables", "terms"))
+    if field(c, "variables", f"{where}.curve", list) != ["w", "mu"]:
+        fail(f"{where}.curve.variables", "must be ['w', 'mu']")
+    terms = {}
+    for t in field(c, "terms", f"{where}.curve", list):
+        if not (isinstance(t, list) and len(t) == 3 and type(t[0]) is int and type(t[1]) is int
+                and 0 <= t[0] <= MAX_F_DEGREE and 0 <= t[1] <= MAX_F_DEGREE):
+            fail(f"{where}.curve.terms", f"a term is [i, j, coefficient] with 0 <= i, j <= {MAX_F_DEGREE}")
+        if (t[0], t[1]) in terms:
+            fail(f"{where}.curve.terms", f"term {t[:2]} twice")
+        q = rational(t[2], f"{where}.curve.terms")
+        if q != 0:
+            terms[(t[0], t[1])] = q
+    if not terms or max(j for _, j in terms) < 1:
+        fail(f"{where}.curve", "F must have degree >= 1 in mu")
+    return terms
+
+
+def _mpoly(terms):
+    return _ctx().from_dict(dict(terms))
+
+
+def _lift(p):
+    ctx = _ctx()
+    w = ctx.gens()[0]
+    out = ctx.from_dict({})
+    for k, c in enumerate(p.coeffs()):
+        out += fmpq(c) * w ** k
+    return out
+
+
+def _det(A):
+    """Bareiss (exact divisions in Q[w, mu]; a non-exact one rejects)."""
+    ctx = _ctx()
+    n = len(A)
+    A = [list(r) for r in A]
+    sign, prev = 1, ctx.from_dict({(0, 0): 1})
+    for k in range(n - 1):
+        if A[k][k].is_zero():
+            swap = next((r for r in range(k + 1, n) if not A[r][k].is_zero()), None)
+            if swap is None:
+                return ctx.from_dict({})
+            A[k], A[swap] = A[swap], A[k]
+            sign = -sign
+        for i in range(k + 1, n):
+            for j in range(k + 1, n):
+                q, r = divmod(A[i][j] * A[k][k] - A[i][k] * A[k][j], prev)
+                if not r.is_zero():
+                    fail("curve-polytope", "internal: a Bareiss division is not exact")
+                A[i][j] = q
+        prev = A[k][k]
+    return A[n - 1][n - 1] * sign
+
+
+def divides_charpoly(F, T, word, where):
+    ctx = _ctx()
+    mu = ctx.gens()[1]
+    P = J.product(T, word)
+    n = len(P)
+    chi = _det([[(mu ** len(word) if i == j else ctx.from_dict({})) - _lift(P[i][j]) for j in range(n)]
+                for i in range(n)])
+    q, r = divmod(chi, F)
+    if not r.is_zero() or q * F != chi:
+        fail(where, f"F does not divide det(mu^{len(word)} I - T_{word}(w))")
+
+
+def reduce_word(word, start):
+    while len(word) >= len(start) and word.endswith(start):
+        word = word[:-len(start)]
+    return word
+
+
+def _ball(a, b):
+    return arb(a).union(arb(b))
+
+
+def _eval(terms, w, mu):
+    s = arb(0)
+    for (i, j), c in terms.items():
+        s += arb(c) * w ** i * mu ** j
+    return s
+
+
+def _deriv(terms, var):
+    out = {}
+    for (i, j), c in terms.items():
+        k = i if var == 0 else j
+        if k:
+            key = (i - 1, j) if var == 0 else (i, j - 1)
+            out[key] = out.get(key, fmpq(0)) + c * k
+    return out
+
+
+def _poly_ball(p, w):
+    return arb(0) if p.is_zero() else arb_poly([arb(fmpq(c)) for c in p.coeffs()])(w)
+
+
+def _adj_col(A, c):
+    n = A.nrows()
+    col = []
+    for r in range(n):
+        rows, cols = [i for i in range(n) if i != c], [j for j in range(n) if j != r]
+        m = arb_mat([[A[i, j] for j in cols] for i in rows]).det() if n > 1 else arb(1)
+        col.append(m * (-1) ** (r + c))
+    return arb_mat([[x] for x in col])
+
+
+def check_box(where, T, terms, dw, dmu, starts, vertices, basis_pairs, a, b, m1, m2):
+    if not (a < b and 0 < m1 < m2):
+        fail(where, "a box needs a < b and 0 < m1 < m2")
+    W, c, Mu = _ball(a, b), arb((a + b) / 2), _ball(m1, m2)
+    lo = _eval(terms, c, arb(m1)) + _eval(dw, W, arb(m1)) * (W - c)
+    hi = _eval(terms, c, arb(m2)) + _eval(dw, W, arb(m2)) * (W - c)
+    if not ((lo < 0 and hi > 0) or (lo > 0 and hi < 0)):
+        fail(where, "F(w, m1) and F(w, m2) are not proved of opposite signs on the box")
+    d = _eval(dmu, W, Mu)
+    if not (d > 0 or d < 0):
+        fail(where, "dF/dmu is not proved nonzero on the box")
+    Tb = [arb_mat([[_poly_ball(e, W) for e in row] for row in M]) for M in T]
+    n = Tb[0].nrows()
+    v0 = []
+    for word, col in starts:
+        P = Tb[int(word[0])]
+        for ch in word[1:]:
+            P = P * Tb[int(ch)]
+        v0.append(_adj_col(P - arb_mat([[Mu ** len(word) if i == j else 0 for j in range(n)] for i in range(n)]), col))
+    memo = {}
+
+    def value(s, word):
+        if (s, word) not in memo:
+            memo[(s, word)] = v0[s] if not word else Tb[int(word[0])] * value(s, word[1:]) / Mu
+        return memo[(s, word)]
+
+    vals = [value(s, w) if s is not None else arb_mat([[arb(q) if r == w else arb(0)] for r in range(n)])
+            for s, w, q in vertices]
+    for i, j, S in basis_pairs:
+        y = Tb[i] * vals[j] / Mu
+        try:
+            cs = arb_mat([[vals[k][r, 0] for k in S] for r in range(n)]).solve(y)
+        except (ZeroDivisionError, ValueError):
+            fail(where, f"basis {S} of (T_{i}, v_{j}) is not proved invertible on the box")
+        if not sum((abs(cs[r, 0]) for r in range(n)), arb(0)) < 1:
+            fail(where, f"sum |c| < 1 is not proved for (T_{i}, v_{j}) on the box")
+
+
+def _inside_rational(lo, hi):
+    """A rational strictly between the Alg ``lo < hi``."""
+    while not (lo.hi < hi.lo):
+        (lo if (lo.hi - lo.lo) >= (hi.hi - hi.lo) and lo.q is None else hi).refine()
+        if lo.q is not None and hi.q is not None:
+            break
+    x, y = (lo.q if lo.q is not None else lo.hi), (hi.q if hi.q is not None else hi.lo)
+    return (x + y) / 2
+
+
+_ITEM = ("curve", "starts", "vertices", "pairs", "boxes", "intervals")
+
+
+def curve_interval(item, where, claim, T):
+    item_fields(item, where, _ITEM)
+    N, m = len(T[0]), len(T)
+    terms = curve_of(item, where)
+    F = _mpoly(terms)
+    starts = []
+    for k, s in enumerate(field(item, "starts", where, list)):
+        w = f"{where}.starts[{k}]"
+        only_fields(s, w, ("word", "column"))
+        word = J.word_of(field(s, "word", w, str), w, m)
+        if len(word) > MAX_WORD:
+            fail(w, f"a word has at most {MAX_WORD} letters")
+        col = field(s, "column", w, int)
+        if not 0 <= col < N:
+            fail(w, f"column {col} out of range")
+        starts.append((word, col))
+    if not starts:
+        fail(f"{where}.starts", "at least one start product")
+    vertices = []
+    for k, v in enumerate(field(item, "vertices", where, list)):
+        w = f"{where}.vertices[{k}]"
+        if isinstance(v, dict) and "unit" in v:
+            only_fields(v, w, ("unit", "scale"))
+            u = field(v, "unit", w, int)
+            if not 0 <= u < N:
+                fail(w, f"unit {u} out of range")
+            q = rational(field(v, "scale", w, str), w)
+            vertices.append((None, u, q))
+        else:
+            only_fields(v, w, ("start", "word"))
+            s = field(v, "start", w, int)
+            if not 0 <= s < len(starts):
+                fail(w, f"start {s} out of range")
+            word = field(v, "word", w, str)
+            if word:
+                J.word_of(word, w, m)
+            if len(word) > MAX_WORD:
+                fail(w, f"a word has at most {MAX_WORD} letters")
+            vertices.append((s, word, None))
+    pairs = field(item, "pairs", where, list)
+    if len(pairs) != m * len(vertices):
+        fail(f"{where}.pairs", f"{len(pairs)} pairs for {m} matrices and {len(vertices)} vertices")
+    boxes = field(item, "boxes", where, list)
+    within(where, "the work of the curve polytope", curve_work(N, len(vertices), len(pairs), len(boxes)),
+           "MAX_POLYTOPE_WORK", 100)
+    for word, _ in starts:
+        divides_charpoly(F, T, word, f"{where}.curve")
+    basis_pairs = []
+    for n_, p in enumerate(pairs):
+        w = f"{where}.pairs[{n_}]"
+        i, j = field(p, "matrix", w, int), field(p, "vertex", w, int)
+        if (i, j) != divmod(n_, len(vertices)):
+            fail(w, f"pairs must be ordered matrix-major: expected {divmod(n_, len(vertices))}")
+        if "image" in p:
+            only_fields(p, w, ("matrix", "vertex", "image"))
+            k = field(p, "image", w, int)
+            s, word, _ = vertices[j]
+            if not 0 <= k < len(vertices) or s is None or vertices[k][0] != s or \
+                    vertices[k][1] != reduce_word(str(i) + word, starts[s][0]):
+                fail(w, f"T_{i} v_{j} / mu is not the vertex {k} by the word identity")
+        else:
+            only_fields(p, w, ("matrix", "vertex", "basis"))
+            S = field(p, "basis", w, list)
+            if len(S) != N or len(set(map(repr, S))) != N or any(type(k) is not int or not 0 <= k < len(vertices)
+                                                                 for k in S):
+                fail(w, f"a basis is a list of {N} distinct vertex indices")
+            basis_pairs.append((i, j, S))
+    if not basis_pairs:
+        fail(f"{where}.pairs", "no pair with a basis: the vertices are not proved to span")
+    dw, dmu = _deriv(terms, 0), _deriv(terms, 1)
+    parsed = []
+    old = flint_ctx.prec
+    flint_ctx.prec = max(old, PRECISION)
+    try:
+        for k, bx in enumerate(boxes):
+            w = f"{where}.boxes[{k}]"
+            if not (isinstance(bx, list) and len(bx) == 4):
+                fail(w, "a box is [a, b, m1, m2]")
+            a, b, m1, m2 = (rational(x, w) for x in bx)
+            if parsed and parsed[-1][1] != a:
+                fail(w, "the boxes must be contiguous in w")
+            check_box(w, T, terms, dw, dmu, starts, vertices, basis_pairs, a, b, m1, m2)
+            parsed.append((a, b, m1, m2))
+    finally:
+        flint_ctx.prec = old
+    if not parsed:
+        fail(f"{where}.boxes", "no box")
+    f1 = fmpq_poly([sum((c for (i, _), c in terms.items() if i == d), fmpq(0))
+                    for d in range(max(i for i, _ in terms) + 1)])
+    out = []
+    for k, iv in enumerate(field(item, "intervals", where, list)):
+        w = f"{where}.intervals[{k}]"
+        only_fields(iv, w, ("lower", "upper"))
+        lo = alg_from_json(field(iv, "lower", w, dict), f"{w}.lower")
+        hi = alg_from_json(field(iv, "upper", w, dict), f"{w}.upper")
+        if cmp_ext(lo, hi) >= 0 or cmp_ext(Alg.of(parsed[0][0]), lo) > 0 or cmp_ext(hi, Alg.of(parsed[-1][1])) > 0:
+            fail(w, f"({show(lo)}, {show(hi)}) is not an interval inside the boxes")
+        for a, b, m1, m2 in parsed:
+            A, B = Alg.of(a), Alg.of(b)
+            x = lo if cmp_ext(lo, A) > 0 else A
+            y = hi if cmp_ext(hi, B) < 0 else B
+            if cmp_ext(x, y) >= 0 or m2 < 1:
+                continue
+            if m1 >= 1 or f1.is_zero() or not no_root_between(f1, x, y):
+                fail(w, f"mu < 1 is not proved on ({show(x)}, {show(y)})")
+            q = _inside_rational(x, y)
+            g = fmpq_poly([sum((c * q ** i for (i, jj), c in terms.items() if jj == d), fmpq(0))
+                           for d in range(max(j for _, j in terms) + 1)])
+            s1, s0 = g(fmpq(1)), g(m1)
+            if s1 == 0 or (s1 > 0) == (s0 > 0):
+                fail(w, f"mu < 1 is not proved at {q}")
+        out.append(Interval(lo, hi))
+    if not out:
+        fail(f"{where}.intervals", "no interval claimed")
+    line = (f"curve polytope: F of degree {max(j for _, j in terms)} in mu divides the characteristic polynomial "
+            f"of {', '.join('T_' + s for s, _ in starts)}; {len(vertices)} vertices, {len(parsed)} boxes; "
+            f"JSR = mu(w) there; mu < 1 on {fmt(out)}")
+    return out, line
+
+
+@J.rejecting
+def limits(claim, items):
+    if not items["curve-polytope"]:
+        return None
+    T = J.claim_matrices(claim, "evidence (curve-polytope)")
+    N = len(T[0])
+    total = 0
+    for i, item in items["curve-polytope"]:
+        w = f"evidence[{i}] (curve-polytope)"
+        total += curve_work(N, len(field(item, "vertices", w, list)), len(field(item, "pairs", w, list)),
+                            len(field(item, "boxes", w, list)))
+    within("evidence (curve-polytope)", "the work of the curve polytopes", total, "MAX_POLYTOPE_WORK", 100)
+    return T
+
+
+@J.rejecting
+def verify(claim, items, conditions):
+    """The proof method ``curve-polytope``: each item proves ``JSR(w) = μ(w) < 1`` for ``ΔDˡS`` on
+    its intervals (DGL88 Theorems 3.4, 4.1: ``S`` is ``Cˡ``)."""
+    T, region, lines = limits(claim, items), [], []
+    for i, item in items["curve-polytope"]:
+        ivs, line = curve_interval(item, f"evidence[{i}] (curve-polytope)", claim, T)
+        region.append(ivs)
+        lines.append(line)
+    return Proved(union(region), [], lines)

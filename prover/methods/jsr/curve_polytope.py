@@ -1,0 +1,307 @@
+"""Zero gap at an end: an invariant polytope on the curve ``χ_Π(μ^p; w) = 0`` (JSR.md §6, §7).
+
+Let ``Π_s = T_{word_s}`` (``s`` = 1..r, lengths ``p_s``) be products and ``F(w, μ)`` a polynomial
+dividing ``det(μ^{p_s} I − Π_s(w))`` in Q[w, μ] for every ``s``.  Where ``F(w, μ) = 0`` each
+``v0_s = adj(Π_s(w) − μ^{p_s} I) e_{c_s}`` (a column of the adjugate, polynomial in (w, μ)) has
+``Π_s v0_s = μ^{p_s} v0_s`` (``(A) adj(A) = det(A) I = 0``).  The vertices are
+``v = T_word v0_s / μ^{|word|}`` and a few constant vectors ``q e_k``; ``K(w) = absco(V)``.
+For every matrix ``T_i`` and vertex ``v_j``:
+
+* *image*: the word ``i·word_j`` with trailing copies of ``word_s`` removed is the word of a
+  vertex ``v_k`` of the same start, so ``T_i v_j / μ = v_k`` identically on the curve (exact);
+* *basis* ``S``: ``c = V_S⁻¹ T_i v_j / μ`` has ``Σ|c_k| < 1``.
+
+Then ``T_i(w) K ⊆ μ K`` for every ``i``, so ``JSR(w) ≤ μ``, and ``μ^{p_s}`` is an eigenvalue of
+``Π_s(w)``, so ``JSR(w) ≥ μ``: **JSR(w) = μ(w) exactly** (Guglielmi–Protasov, Found. Comput.
+Math. 13 (2013), with the eigenvalue as a variable; no dominance needs to be proved).
+
+The branch: the parameter interval is cut into boxes ``[a, b] × [m1, m2]`` on which
+:func:`prover.exact.branch.encloses_branch` proves a unique continuous root ``μ(w)`` of
+``F(w, ·)`` in ``[m1, m2]``; on each box the basis conditions are proved with balls (arb) for
+all ``(w, μ)`` in the box at once (:func:`box_failure`).  ``Cˡ`` holds where ``μ(w) < 1``: its
+ends are roots of ``F(w, 1)``, the same algebraic numbers where products refute (JSR.md §2).
+
+The float proposal is :mod:`prover.methods.jsr.curve_search`; everything here is a proof.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+from flint import arb, arb_mat, fmpq, fmpq_mpoly
+
+from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
+from prover.exact.branch import (Curve, adjugate_column, ball, below_one_at, encloses_branch, matrix_ball,
+                                 precision)
+from prover.exact.region import Interval
+from prover.exact.serial import endpoint_json, q_str
+from prover.methods.jsr.curve_search import Proposal, mu_float, propose, reduce_word
+from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, family, scheme_matrices
+
+MIN_WIDTH_BITS = 24
+"""Boxes are bisected down to ``2^-24`` of the target's width at most."""
+FIRST_BOXES = 16
+
+
+@dataclass
+class CurvePolytope:
+    """A curve polytope (module docstring): ``F``, the start ``(word, column)`` pairs, the
+    vertices ``(start, word, None)`` or ``(None, k, scale)``, per pair ``("image", k)`` or
+    ``("basis", S)``, the boxes ``(a, b, m1, m2)`` (contiguous), and the claimed open
+    intervals where ``μ(w) < 1`` inside ``(boxes[0].a, boxes[-1].b)``."""
+
+    F: fmpq_mpoly
+    starts: list[tuple[str, int]]
+    vertices: list[tuple]
+    pairs: dict[tuple[int, int], tuple]
+    boxes: list[tuple[fmpq, fmpq, fmpq, fmpq]]
+    intervals: list[Interval] = field(default_factory=list)
+    info: dict = field(default_factory=dict)
+
+
+def box_failure(mats: tuple[PolyMatrix, ...], curve: Curve, cand, a, b, m1, m2) -> str | None:
+    """Why the box ``[a, b] × [m1, m2]`` does not prove the polytope (None: it does)."""
+    if not m1 > 0:
+        return "the enclosure of mu must be positive"
+    if not encloses_branch(curve, a, b, m1, m2):
+        return "the box does not enclose a unique branch of F"
+    with precision():
+        W, Mu = ball(a, b), ball(m1, m2)
+        T = [matrix_ball(M, W) for M in mats]
+        n = T[0].nrows()
+        v0 = []
+        for word, col in cand.starts:
+            P = T[int(word[0])]
+            for c in word[1:]:
+                P = P * T[int(c)]
+            A = P - arb_mat([[Mu ** len(word) if i == j else 0 for j in range(n)] for i in range(n)])
+            v0.append(adjugate_column(A, col))
+        memo: dict = {}
+
+        def value(s, word):
+            key = (s, word)
+            if key not in memo:
+                memo[key] = v0[s] if not word else T[int(word[0])] * value(s, word[1:]) / Mu
+            return memo[key]
+
+        vals = []
+        for s, word, scale in cand.vertices:
+            if s is None:
+                vals.append(arb_mat([[arb(scale) if r == word else arb(0)] for r in range(n)]))
+            else:
+                vals.append(value(s, word))
+        based = 0
+        for (i, j), (how, what) in sorted(cand.pairs.items()):
+            if how == "image":
+                continue
+            y = T[i] * vals[j] / Mu
+            VS = arb_mat([[vals[k][r, 0] for k in what] for r in range(n)])
+            try:
+                c = VS.solve(y)
+            except (ZeroDivisionError, ValueError):
+                return f"basis {list(what)} of (T_{i}, v_{j}) not proved invertible"
+            total = sum((abs(c[r, 0]) for r in range(n)), arb(0))
+            if not total < 1:
+                return f"sum |c| < 1 not proved for (T_{i}, v_{j})"
+            based += 1
+        if not based:
+            return "no pair with a basis: the vertices are not proved to span"
+    return None
+
+
+def image_pairs_hold(cand) -> bool:
+    """Every ``image`` pair is the exact word identity (module docstring)."""
+    for (i, j), (how, what) in cand.pairs.items():
+        if how != "image":
+            continue
+        s, word, _ = cand.vertices[j]
+        if s is None:
+            return False
+        ks, kw, _ = cand.vertices[what]
+        if ks != s or kw != reduce_word(str(i) + word, cand.starts[s][0]):
+            return False
+    return True
+
+
+def _enclosure(fam: MatrixFamily, word: str, a: fmpq, b: fmpq) -> tuple[fmpq, fmpq]:
+    """A float-proposed μ range for the box (checked by :func:`box_failure`), outward dyadics."""
+    x, y = mu_float(fam, word, float(a)), mu_float(fam, word, float(b))
+    lo, hi = min(x, y), max(x, y)
+    pad = (hi - lo) + 1e-12 * max(hi, 1e-300)
+    bits = 64
+    return (fmpq(math.floor((lo - pad) * 2**bits), 2**bits), fmpq(math.ceil((hi + pad) * 2**bits), 2**bits))
+
+
+def _fits_near(q, fam, mats, curve, cand, word, width) -> bool:
+    """Whether a tiny box at ``q`` proves the polytope: if not, bisecting further is futile (the
+    polytope does not fit there; heuristic stopping rule only)."""
+    x, y = q, q + width
+    m1, m2 = _enclosure(fam, word, x, y)
+    return box_failure(mats, curve, cand, x, y, m1, m2) is None
+
+
+def prove_curve(symbol, l: int, a: fmpq, b: fmpq, *, arity: int = 2, sample: fmpq | None = None,
+                should_stop=None) -> tuple[list[CurvePolytope], str | None]:
+    """Curve polytopes for ``[a, b]`` (rationals): the float proposal at ``sample`` (default: the
+    midpoint), then boxes bisected until each proves the polytope (down to ``2^-24`` of the width).
+    Returns one :class:`CurvePolytope` per maximal run of proved boxes, with its claimed
+    intervals, and why some part failed (None if every box was proved)."""
+    fam = family(symbol, l, arity)
+    mats = scheme_matrices(symbol, l, arity)
+    w0 = sample if sample is not None else (a + b) / 2
+    prop = propose(fam, mats, w0)
+    if prop is None:
+        return [], "no spectrum-maximising product with a closed orbit at the sample value"
+    cand = prop
+    if not image_pairs_hold(cand):
+        return [], "the proposal's identities are not exact"
+    curve = Curve(cand.F)
+    word = cand.starts[0][0]
+    min_width = (b - a) / 2**MIN_WIDTH_BITS
+    todo = [(a + (b - a) * k / FIRST_BOXES, a + (b - a) * (k + 1) / FIRST_BOXES) for k in range(FIRST_BOXES)]
+    done: list[tuple] = []
+    failed: list[tuple] = []
+    why = None
+    while todo:
+        if should_stop is not None and should_stop():
+            failed.extend(todo)
+            why = "stopped by the time limit"
+            break
+        x, y = todo.pop()
+        m1, m2 = _enclosure(fam, word, x, y)
+        reason = box_failure(mats, curve, cand, x, y, m1, m2)
+        if reason is None:
+            done.append((x, y, m1, m2))
+        elif y - x > min_width and _fits_near((x + y) / 2, fam, mats, curve, cand, word, min_width):
+            mid = (x + y) / 2
+            todo += [(mid, y), (x, mid)]
+        else:
+            failed.append((x, y))
+            why = why or f"near {float(x):.9g}: {reason}"
+    done.sort()
+    runs: list[list[tuple]] = []
+    for box in done:
+        if runs and runs[-1][-1][1] == box[0]:
+            runs[-1].append(box)
+        else:
+            runs.append([box])
+    out = []
+    for run in runs:
+        cp = CurvePolytope(cand.F, cand.starts, cand.vertices, cand.pairs, run,
+                           info={"sample": w0, "mu": prop.mu0, "boxes": len(run)})
+        cp.intervals = below_one(curve, run)
+        if cp.intervals:
+            out.append(cp)
+    return out, why
+
+
+def below_one(curve: Curve, boxes) -> list[Interval]:
+    """The open intervals inside ``(boxes[0].a, boxes[-1].b)`` where ``μ(w) < 1``: cut at the
+    roots of ``F(w, 1)`` and decided at a rational of each piece (exact)."""
+    A, B = boxes[0][0], boxes[-1][1]
+    qa, qb = RealAlgebraic.from_rational(A), RealAlgebraic.from_rational(B)
+    f1 = curve.at_mu_one()
+    cuts = [qa] + ([r for r in real_roots(f1) if qa < r < qb] if not f1.is_zero() else []) + [qb]
+    out = []
+    for lo, hi in zip(cuts, cuts[1:]):
+        q = rational_between(lo, hi)
+        box = next(bx for bx in boxes if bx[0] <= q <= bx[1])
+        if below_one_at(curve, q, box[2], box[3]):
+            if out and out[-1].upper == lo and False:
+                pass
+            out.append(Interval(lo, hi))
+    return out
+
+
+# -- the evidence ------------------------------------------------------------------------
+
+@dataclass
+class CurvePolytopeEvidence:
+    """Evidence kind ``curve-polytope``: ``JSR(w) = μ(w)`` on the boxes, ``Cˡ`` where ``μ < 1``."""
+
+    polytope: CurvePolytope
+    kind = "curve-polytope"
+
+    @property
+    def region(self) -> list[Interval]:
+        return list(self.polytope.intervals)
+
+    @property
+    def points(self) -> list:
+        return []
+
+    def json(self, problem=None, facts=None) -> dict:
+        cp = self.polytope
+        terms = sorted(((int(i), int(j), q_str(fmpq(c))) for (i, j), c in cp.F.to_dict().items()),
+                       key=lambda t: (t[1], t[0]))
+        verts = []
+        for s, word, scale in cp.vertices:
+            verts.append({"start": s, "word": word} if s is not None else {"unit": int(word), "scale": q_str(scale)})
+        pairs = []
+        for (i, j), (how, what) in sorted(cp.pairs.items()):
+            pairs.append({"matrix": i, "vertex": j, "image": what} if how == "image"
+                         else {"matrix": i, "vertex": j, "basis": list(map(int, what))})
+        return {"kind": self.kind,
+                "curve": {"variables": ["w", "mu"], "terms": [list(t) for t in terms]},
+                "starts": [{"word": w, "column": c} for w, c in cp.starts],
+                "vertices": verts,
+                "pairs": pairs,
+                "boxes": [[q_str(a), q_str(b), q_str(m1), q_str(m2)] for a, b, m1, m2 in cp.boxes],
+                "intervals": [{"lower": endpoint_json(iv.lower), "upper": endpoint_json(iv.upper)}
+                              for iv in cp.intervals]}
+
+
+# -- the proof method of the registry ------------------------------------------------
+
+def _rational_near(x: RealAlgebraic, d: fmpq, below: bool) -> fmpq:
+    """A short rational within ``d`` of ``x``, strictly below (``below``) or above it."""
+    y = x.copy()
+    while not y.is_rational() and y.hi - y.lo > d / 4:
+        y.bisect()
+    if below:
+        ub = y.rational() if y.is_rational() else y.lo
+        return rational_between(RealAlgebraic.from_rational(ub - d), RealAlgebraic.from_rational(ub))
+    lb = y.rational() if y.is_rational() else y.hi
+    return rational_between(RealAlgebraic.from_rational(lb), RealAlgebraic.from_rational(lb + d))
+
+
+def curve_evidence(problem, facts) -> list[CurvePolytopeEvidence]:
+    """Curve polytopes for the pieces left undecided by the methods before (``facts``), only
+    when the problem asks for the exact answer (``gap == 0``) and ``ΔDˡS`` exists identically.
+    Each piece ``(x, y)`` is attacked on ``[x − L/4, y + L/4]`` (``L`` its length, rational ends
+    next to it); the float search proposes, the boxes prove (module docstring)."""
+    if problem.gap is None or problem.gap != 0 or facts.conditions.status != "identically":
+        return []
+    universe = problem.universe().minus(facts.failing).minus(facts.proved)
+    out = []
+    for piece in universe.pieces():
+        if problem.should_stop is not None and problem.should_stop():
+            break
+        if piece.lower is None or piece.upper is None:
+            facts.attempts.append({"target": None, "value": None, "proved": None, "seconds": 0.0,
+                                   "error": "curve polytope: an unbounded piece is not attacked"})
+            continue
+        width = float(piece.upper) - float(piece.lower)
+        d = fmpq(max(int(width / 4 * 2**60), 1), 2**60)
+        a = _rational_near(piece.lower, d, True)
+        b = _rational_near(piece.upper, d, False)
+        t = time.perf_counter()
+        try:
+            cps, why = prove_curve(problem.scheme.symbol, problem.smoothness, a, b, arity=problem.scheme.arity,
+                                   should_stop=problem.should_stop)
+        except (ValueError, ArithmeticError, ZeroDivisionError) as exc:
+            cps, why = [], f"{type(exc).__name__}: {exc}"
+        entry = {"target": (a, b), "value": (a + b) / 2, "curve": True, "seconds": time.perf_counter() - t,
+                 "proved": [(iv.lower, iv.upper) for cp in cps for iv in cp.intervals] or None}
+        if why:
+            entry["error"] = "curve polytope: " + why
+        facts.attempts.append(entry)
+        if problem.log is not None:
+            problem.log(f"curve polytope on [{float(a):.9g}, {float(b):.9g}]: "
+                        + (", ".join(f"({float(iv.lower):.9g}, {float(iv.upper):.9g})" for cp in cps
+                                     for iv in cp.intervals) or "nothing")
+                        + f" in {entry['seconds']:.2f} s" + (f" ({why})" if why else ""))
+        out += [CurvePolytopeEvidence(cp) for cp in cps]
+    return out
