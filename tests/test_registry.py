@@ -13,13 +13,15 @@ def test_conditions_are_charged_in_dgl_order():
     # (products of length >= 2 after the single matrices of Corollary 3.3, JSR.md §2)
     assert [e.name for e in registry.entries("condition")] == ["consistency", "sum-rules", "spectral",
                                                                "spectral-product"]
-    # polytopes last: they attack what the L-step norms and the isolated values leave (JSR.md §3)
-    assert [e.name for e in registry.entries("method")] == ["contractivity", "isolated", "polytope"]
+    # polytopes last: they attack what the L-step norms and the isolated values leave (JSR.md §3);
+    # with --gap 0 the curve polytopes then close the pieces next to the ends (JSR.md §7)
+    assert [e.name for e in registry.entries("method")] == ["contractivity", "isolated", "polytope",
+                                                            "curve-polytope"]
 
 
 def test_evidence_order_is_the_certificate_order():
     assert registry.evidence_order() == ("contractivity", "spectral", "spectral-point", "spectral-product",
-                                         "isolated", "polytope")
+                                         "isolated", "polytope", "curve-polytope")
 
 
 @pytest.mark.parametrize("e", registry.REGISTRY, ids=lambda e: e.name)

@@ -134,67 +134,61 @@ def _enclosure(fam: MatrixFamily, word: str, a: fmpq, b: fmpq) -> tuple[fmpq, fm
     return (fmpq(math.floor((lo - pad) * 2**bits), 2**bits), fmpq(math.ceil((hi + pad) * 2**bits), 2**bits))
 
 
-def _fits_near(q, fam, mats, curve, cand, word, width) -> bool:
-    """Whether a tiny box at ``q`` proves the polytope: if not, bisecting further is futile (the
-    polytope does not fit there; heuristic stopping rule only)."""
-    x, y = q, q + width
-    m1, m2 = _enclosure(fam, word, x, y)
-    return box_failure(mats, curve, cand, x, y, m1, m2) is None
+def grow_run(mats, fam: MatrixFamily, curve: Curve, cand, s: fmpq, lo: fmpq, hi: fmpq,
+             should_stop=None) -> tuple[list[tuple], str | None]:
+    """Boxes grown from the sample ``s`` to both sides inside ``[lo, hi]``: a box of width ``h`` is
+    kept when :func:`box_failure` proves it (then ``h`` doubles), else ``h`` halves, down to
+    ``2^-MIN_WIDTH_BITS (hi − lo)`` (a heuristic stopping rule; each kept box is a proof).
+    Returns the contiguous boxes (sorted) and why the growth stopped short of ``lo`` or ``hi``."""
+    word = cand.starts[0][0]
+    h0 = (hi - lo) / 64
+    hmin = (hi - lo) / 2**MIN_WIDTH_BITS
+    why = None
+    sides = []
+    for direction in (1, -1):
+        boxes, x, h = [], s, h0
+        while (x < hi if direction > 0 else x > lo):
+            if should_stop is not None and should_stop():
+                why = why or "stopped by the time limit"
+                break
+            y = min(x + h, hi) if direction > 0 else max(x - h, lo)
+            a, b = (x, y) if direction > 0 else (y, x)
+            m1, m2 = _enclosure(fam, word, a, b)
+            reason = box_failure(mats, curve, cand, a, b, m1, m2)
+            if reason is None:
+                boxes.append((a, b, m1, m2))
+                x, h = y, h * 2
+            elif h / 2 >= hmin:
+                h /= 2
+            else:
+                why = why or f"at {float(x):.9g}: {reason}"
+                break
+        sides.append(boxes)
+    return sorted(sides[1]) + sides[0], why
 
 
 def prove_curve(symbol, l: int, a: fmpq, b: fmpq, *, arity: int = 2, sample: fmpq | None = None,
                 should_stop=None) -> tuple[list[CurvePolytope], str | None]:
-    """Curve polytopes for ``[a, b]`` (rationals): the float proposal at ``sample`` (default: the
-    midpoint), then boxes bisected until each proves the polytope (down to ``2^-24`` of the width).
-    Returns one :class:`CurvePolytope` per maximal run of proved boxes, with its claimed
-    intervals, and why some part failed (None if every box was proved)."""
+    """A curve polytope inside ``[a, b]`` (rationals): the float proposal at ``sample`` (default: the
+    midpoint), then boxes grown from it (:func:`grow_run`).  Returns the :class:`CurvePolytope`
+    (a list of one, or empty) with its claimed intervals, and why the boxes stopped short of
+    ``a`` or ``b`` (None if they cover ``[a, b]``)."""
     fam = family(symbol, l, arity)
     mats = scheme_matrices(symbol, l, arity)
     w0 = sample if sample is not None else (a + b) / 2
-    prop = propose(fam, mats, w0)
-    if prop is None:
-        return [], "no spectrum-maximising product with a closed orbit at the sample value"
-    cand = prop
+    cand = propose(fam, mats, w0)
+    if cand is None:
+        return [], f"no spectrum-maximising product with a closed orbit at {float(w0):.9g}"
     if not image_pairs_hold(cand):
         return [], "the proposal's identities are not exact"
     curve = Curve(cand.F)
-    word = cand.starts[0][0]
-    min_width = (b - a) / 2**MIN_WIDTH_BITS
-    todo = [(a + (b - a) * k / FIRST_BOXES, a + (b - a) * (k + 1) / FIRST_BOXES) for k in range(FIRST_BOXES)]
-    done: list[tuple] = []
-    failed: list[tuple] = []
-    why = None
-    while todo:
-        if should_stop is not None and should_stop():
-            failed.extend(todo)
-            why = "stopped by the time limit"
-            break
-        x, y = todo.pop()
-        m1, m2 = _enclosure(fam, word, x, y)
-        reason = box_failure(mats, curve, cand, x, y, m1, m2)
-        if reason is None:
-            done.append((x, y, m1, m2))
-        elif y - x > min_width and _fits_near((x + y) / 2, fam, mats, curve, cand, word, min_width):
-            mid = (x + y) / 2
-            todo += [(mid, y), (x, mid)]
-        else:
-            failed.append((x, y))
-            why = why or f"near {float(x):.9g}: {reason}"
-    done.sort()
-    runs: list[list[tuple]] = []
-    for box in done:
-        if runs and runs[-1][-1][1] == box[0]:
-            runs[-1].append(box)
-        else:
-            runs.append([box])
-    out = []
-    for run in runs:
-        cp = CurvePolytope(cand.F, cand.starts, cand.vertices, cand.pairs, run,
-                           info={"sample": w0, "mu": prop.mu0, "boxes": len(run)})
-        cp.intervals = below_one(curve, run)
-        if cp.intervals:
-            out.append(cp)
-    return out, why
+    run, why = grow_run(mats, fam, curve, cand, w0, a, b, should_stop)
+    if not run:
+        return [], why
+    cp = CurvePolytope(cand.F, cand.starts, cand.vertices, cand.pairs, run,
+                       info={"sample": w0, "mu": cand.mu0, "boxes": len(run)})
+    cp.intervals = below_one(curve, run)
+    return ([cp] if cp.intervals else []), why
 
 
 def below_one(curve: Curve, boxes) -> list[Interval]:

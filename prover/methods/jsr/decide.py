@@ -330,7 +330,7 @@ def polytope_evidence(problem, facts) -> list[PolytopeEvidence]:
     return out
 
 
-EXACT_FIRST_GAP = Fraction(1, 1000)
+EXACT_FIRST_GAP = Fraction(1, 100)
 """With ``gap = 0`` (``--gap 0``) the fixed polytopes refine to this gap first; the curve polytopes
 (:mod:`prover.methods.jsr.curve_polytope`, the next method of the registry) attack what is left."""
 

@@ -1,0 +1,136 @@
+"""Curve polytopes: JSR(w) = mu(w) on an interval reaching the end where mu = 1 (JSR.md §6, §7).
+
+P1 (Hechler–Mößner–Reif, Linear Algebra Appl. 430 (2009)): the 4-point scheme is C^1 iff
+0 < w < w*, w* the real root of 32w^3 + 4w - 1.  det(T_0T_1 - mu^2 I) factors over Q into two
+quartics in mu (JSR.md §2: det(T_0T_1 - I) = (32w^3+4w-1)(32w^3-16w^2-1) up to a constant); the
+leading branch lies on the one with F(w, 1) = -(32w^3 + 4w - 1).
+"""
+
+import copy
+import json
+
+import pytest
+from flint import fmpq
+
+from prover.check import curve_polytope as C
+from prover.errors import CheckFailure
+from prover.exact.algebraic import RealAlgebraic
+from prover.exact.serial import algebraic_json
+from prover.methods.jsr.curve_polytope import CurvePolytopeEvidence, prove_curve
+from prover.methods.jsr.matrices import scheme_matrices
+from tests.cli_helpers import run_cli
+
+W_STAR = 0.19272924926481203  # the real root of 32w^3 + 4w - 1 (P1)
+
+
+@pytest.fixture(scope="module")
+def near_end():
+    from prover.input.spec import load_scheme
+    symbol = load_scheme("four-point").scheme.symbol
+    cps, _ = prove_curve(symbol, 1, fmpq(1920, 10000), fmpq(1930, 10000), sample=fmpq(1926, 10000))
+    [cp] = cps
+    return symbol, cp, CurvePolytopeEvidence(cp).json()
+
+
+def verify(symbol, item):
+    """The checker's verification of one item (its matrices: the prover's, the same exact T_i)."""
+    return C.curve_interval(json.loads(json.dumps(item)), "item", None, scheme_matrices(symbol, 1))
+
+
+def test_the_end_is_the_root_of_32w3_4w_1(near_end):
+    symbol, cp, item = near_end
+    # F(w, 1) = -(32w^3 + 4w - 1): the proved end is the refuted end (P1)
+    w = cp.F.context().gens()[0]
+    assert cp.F.subs({"mu": 1}) == -(32 * w**3 + 4 * w - 1)
+    [iv] = cp.intervals
+    assert iv.lower == iv.lower.from_rational(fmpq(1920, 10000))
+    assert iv.upper.minpoly.coeffs() == [-1, 4, 0, 32] and abs(float(iv.upper) - W_STAR) < 1e-15
+    assert [s for s, _ in cp.starts] == ["01"]  # the s.m.p. T_0 T_1 near w* (JSR.md §7)
+    ivs, line = verify(symbol, item)
+    assert len(ivs) == 1 and "JSR = mu(w)" in line
+
+
+def rejects(symbol, item, needle):
+    with pytest.raises(CheckFailure) as exc:
+        verify(symbol, item)
+    assert needle in str(exc.value), str(exc.value)
+
+
+def test_a_changed_vertex_is_rejected(near_end):
+    symbol, _, item = near_end
+    bad = copy.deepcopy(item)
+    k = next(k for k, v in enumerate(bad["vertices"]) if v.get("word"))
+    bad["vertices"][k]["word"] = "1" + bad["vertices"][k]["word"]
+    with pytest.raises(CheckFailure):
+        verify(symbol, bad)
+
+
+def test_a_wrong_product_is_rejected(near_end):
+    symbol, _, item = near_end
+    bad = copy.deepcopy(item)
+    bad["starts"][0]["word"] = "0"  # F is not a factor of det(mu I - T_0)
+    rejects(symbol, bad, "F does not divide")
+
+
+def test_a_changed_curve_is_rejected(near_end):
+    symbol, _, item = near_end
+    bad = copy.deepcopy(item)
+    t = bad["curve"]["terms"][0]
+    t[2] = str(fmpq(t[2]) + 1)
+    rejects(symbol, bad, "F does not divide")
+
+
+def test_an_interval_beyond_the_end_is_rejected(near_end):
+    symbol, _, item = near_end
+    bad = copy.deepcopy(item)
+    # claim mu < 1 up to 0.1929 > w*: mu(w) > 1 there (JSR > 1: T_0T_1 refutes)
+    bad["intervals"][0]["upper"] = algebraic_json(RealAlgebraic.from_rational(fmpq(1929, 10000)))
+    rejects(symbol, bad, "mu < 1 is not proved")
+
+
+def test_an_interval_beyond_the_boxes_is_rejected(near_end):
+    symbol, _, item = near_end
+    bad = copy.deepcopy(item)
+    bad["intervals"][0]["lower"] = algebraic_json(RealAlgebraic.from_rational(fmpq(19, 100)))
+    rejects(symbol, bad, "not an interval inside the boxes")
+
+
+def test_a_missing_or_faked_containment_is_rejected(near_end):
+    symbol, _, item = near_end
+    dropped = copy.deepcopy(item)
+    del dropped["pairs"][-1]
+    rejects(symbol, dropped, "pairs for 2 matrices")
+    faked = copy.deepcopy(item)  # a strict containment claimed as an exact identity of the cycle
+    k = next(k for k, p in enumerate(faked["pairs"]) if "basis" in p)
+    faked["pairs"][k] = {"matrix": faked["pairs"][k]["matrix"], "vertex": faked["pairs"][k]["vertex"], "image": 0}
+    rejects(symbol, faked, "by the word identity")
+
+
+def test_a_wrong_basis_or_box_is_rejected(near_end):
+    symbol, _, item = near_end
+    bad = copy.deepcopy(item)
+    k = next(k for k, p in enumerate(bad["pairs"]) if "basis" in p)
+    bad["pairs"][k]["basis"] = list(range(len(bad["pairs"][k]["basis"])))  # 4 first vertices: not contained
+    with pytest.raises(CheckFailure):
+        verify(symbol, bad)
+    wide = copy.deepcopy(item)  # a mu range that misses the branch
+    wide["boxes"][0][3] = wide["boxes"][0][2]
+    rejects(symbol, wide, "0 < m1 < m2")
+    gap = copy.deepcopy(item)
+    del gap["boxes"][1]
+    rejects(symbol, gap, "contiguous")
+
+
+@pytest.mark.slow
+def test_decide_four_point_c1_exact(tmp_path):
+    # P1 exactly: C^1 iff 0 < w < w*, nothing undecided; the certificate passes the checker
+    code, out, err = run_cli(["decide", "four-point", "--smoothness", "1", "--gap", "0", "--out", str(tmp_path),
+                              "--json"])
+    assert code == 0, err
+    cert = json.loads((tmp_path / "four-point-C1-decide.json").read_text())
+    assert cert["claim"]["undecided"] == []
+    [region] = cert["claim"]["proved"]
+    assert region["lower"]["minpoly"] == [0, 1] and region["upper"]["minpoly"] == [-1, 4, 0, 32]
+    assert any(e["kind"] == "curve-polytope" for e in cert["evidence"])
+    code, out, err = run_cli(["check", str(tmp_path / "four-point-C1-decide.json")])
+    assert code == 0 and "ACCEPTED" in out, out + err
