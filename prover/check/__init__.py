@@ -18,7 +18,12 @@ Trust base — what a verdict of this package relies on, and nothing else:
   ``sin_cos_pi_fmpq``, ``cos_pi_fmpq``, +, *, /, ``sqrt``, powers, exact endpoints by
   ``man_exp``) and for the printed decimals of the Hölder bounds (``log``): a comparison
   a ball cannot decide rejects;
-* ``fmpq_mat`` ``inv``, ``rank``, products (invariant polytopes).
+* ``fmpq_mat`` ``inv``, ``rank``, products (invariant polytopes);
+* curve polytopes (``curve_polytope``): ``fmpq_mpoly`` in Q[w, mu] (+, -, *, powers, ``divmod`` by the
+  one curve polynomial F: the characteristic polynomials by Bareiss with exact divisions, F dividing
+  them and the identities of the cycle), ``arb`` / ``arb_poly`` / ``arb_mat`` balls (+, *, /, ``det`` of
+  minors, ``solve``) for the boxes in (w, mu): the branch enclosure and every strict containment; a
+  comparison a ball cannot decide rejects.
 
 Nothing from the rest of ``prover`` is used except ``prover.errors``; every decision
 is exact (rationals, root counts by Descartes' rule with bisection, real algebraic numbers) or, in the Fourier
@@ -53,6 +58,7 @@ Module map:
 * ``jsr_matrices``    the Daubechies-Lagarias matrices T_0, T_1 of ΔD^l S and their products
 * ``products``        condition ``spectral-product``: rho(P) >= 1 for products of T_0, T_1
 * ``polytope``        proof method ``polytope``: invariant polytope norms, JSR < 1
+* ``curve_polytope``  proof method ``curve-polytope``: a polytope on the curve of the eigenvalue, JSR = mu(w) < 1
 * ``regularity``      ``prover-regularity-certificate`` (certified Hölder brackets)
 * ``properties``      ``prover-properties-certificate`` (support, generation, reproduction, stencils)
 * ``variety``         ``prover-variety-certificate`` (C^l of a two-parameter scheme only on a curve f = 0)

@@ -7,11 +7,14 @@ What is verified (JSR.md §6, §7; Guglielmi–Protasov, Found. Comput. Math. 13
    determinant by Bareiss over ``fmpq_mpoly``).  So where ``F = 0``, ``μ^p`` is an eigenvalue of
    ``Π_s`` and ``v0_s = adj(Π_s − μ^p I) e_c`` satisfies ``Π_s v0_s = μ^p v0_s``.
 2. The vertices ``T_word v0_s / μ^{|word|}`` and ``q e_k``; an ``image`` pair ``(i, j) -> k`` is
-   the word identity ``i·word_j`` minus trailing ``word_s`` = ``word_k`` (same start): exact.
+   the word identity ``i·word_j`` minus trailing ``word_s`` = ``word_k`` (same start): exact; an
+   ``equals`` pair ``T_i v_j / μ = ±v_k`` is verified as ``F | (T_i P_j μ^{e_k} ∓ P_k μ^{e_j+1})``
+   over Q[w, μ] (``v = P / μ^e``; the remainder by the single divisor F is 0 iff it divides).
 3. The boxes ``[a, b] × [m1, m2]`` (contiguous in w, ``m1 > 0``): with ``arb`` balls,
    ``F(w, m1)``, ``F(w, m2)`` of strict opposite signs on ``[a, b]`` (mean-value form) and
    ``∂F/∂μ ≠ 0`` on the box — a unique continuous root ``μ(w) ∈ [m1, m2]``; and for every
-   ``basis`` pair, on the whole box, ``V_S`` invertible (ball solve) with ``Σ|V_S⁻¹T_i v_j/μ| < 1``.
+   ``basis`` pair, on the whole box, ``V_S`` invertible (ball solve) with ``Σ|V_S⁻¹T_i v_j/μ| < 1``
+   (a mean-value enclosure of ``c`` from the centre of the box and the derivatives on it).
    Then ``T_i K ⊆ μ K`` for all i: ``JSR(w) ≤ μ(w)``; with 1., ``JSR(w) = μ(w)``.
 4. Each claimed open interval lies in the boxes' range and ``μ(w) < 1`` on it: per box either
    ``m2 < 1``, or ``F(w, 1)`` has no root in the part of the interval in the box and
@@ -144,17 +147,75 @@ def _poly_ball(p, w):
     return arb(0) if p.is_zero() else arb_poly([arb(fmpq(c)) for c in p.coeffs()])(w)
 
 
-def _adj_col(A, c):
+def _det_d(A, dA):
+    """``det A`` and its derivatives along the matrices ``dA`` (row replacement)."""
     n = A.nrows()
-    col = []
+    out = []
+    for D in dA:
+        s = arb(0)
+        for k in range(n):
+            s += arb_mat([[(D if r == k else A)[r, c] for c in range(n)] for r in range(n)]).det()
+        out.append(s)
+    return A.det(), out
+
+
+def _adj_col(A, dA, c):
+    """Column ``c`` of ``adj(A)`` = ``(−1)^{r+c} M_{c,r}``, and its derivatives along ``dA``."""
+    n = A.nrows()
+    col, dcol = [], [[] for _ in dA]
     for r in range(n):
         rows, cols = [i for i in range(n) if i != c], [j for j in range(n) if j != r]
-        m = arb_mat([[A[i, j] for j in cols] for i in rows]).det() if n > 1 else arb(1)
-        col.append(m * (-1) ** (r + c))
-    return arb_mat([[x] for x in col])
+        if n > 1:
+            d, dd = _det_d(arb_mat([[A[i, j] for j in cols] for i in rows]),
+                           [arb_mat([[D[i, j] for j in cols] for i in rows]) for D in dA])
+        else:
+            d, dd = arb(1), [arb(0) for _ in dA]
+        col.append(d * (-1) ** (r + c))
+        for k, x in enumerate(dd):
+            dcol[k].append(x * (-1) ** (r + c))
+    return arb_mat([[x] for x in col]), [arb_mat([[x] for x in dc]) for dc in dcol]
+
+
+def _values(T, starts, vertices, W, Mu):
+    """Each vertex at the balls ``(W, Mu)`` with its partial derivatives in w and mu: ``(v, v_w, v_mu)``;
+    and the matrices as ``(T_i(W), T_i'(W))``."""
+    Tb = [(arb_mat([[_poly_ball(e, W) for e in row] for row in M]),
+           arb_mat([[_poly_ball(e.derivative(), W) if e.degree() >= 1 else arb(0) for e in row] for row in M]))
+          for M in T]
+    n = Tb[0][0].nrows()
+    eye = arb_mat([[1 if i == j else 0 for j in range(n)] for i in range(n)])
+    v0 = []
+    for word, col in starts:
+        P, Pw = Tb[int(word[0])]
+        for ch in word[1:]:
+            Q, Qw = Tb[int(ch)]
+            P, Pw = P * Q, Pw * Q + P * Qw
+        p = len(word)
+        v, (vw, vm) = _adj_col(P - eye * Mu ** p, [Pw, eye * (-p * Mu ** (p - 1))], col)
+        v0.append((v, vw, vm))
+    memo = {}
+
+    def value(s, word):
+        if (s, word) not in memo:
+            if not word:
+                memo[(s, word)] = v0[s]
+            else:
+                x, xw, xm = value(s, word[1:])
+                M, Mw = Tb[int(word[0])]
+                y = M * x
+                memo[(s, word)] = (y / Mu, (Mw * x + M * xw) / Mu, M * xm / Mu - y / Mu ** 2)
+        return memo[(s, word)]
+
+    zero = arb_mat(n, 1)
+    return [value(s, w) if s is not None else
+            (arb_mat([[arb(q) if r == w else arb(0)] for r in range(n)]), zero, zero)
+            for s, w, q in vertices], Tb
 
 
 def check_box(where, T, terms, dw, dmu, starts, vertices, basis_pairs, a, b, m1, m2):
+    """The box ``[a, b] x [m1, m2]`` (module docstring, 3.): the enclosure of the branch, then per basis
+    pair the mean-value enclosure ``c(B) ⊂ c(centre) + c_w(B)(W − c_w) + c_mu(B)(M − c_mu)`` with
+    ``c_w = V_S^-1 (y_w − V_S,w c)`` on the box (``V_S`` invertible on the whole box by the ball solve)."""
     if not (a < b and 0 < m1 < m2):
         fail(where, "a box needs a < b and 0 < m1 < m2")
     W, c, Mu = _ball(a, b), arb((a + b) / 2), _ball(m1, m2)
@@ -165,31 +226,68 @@ def check_box(where, T, terms, dw, dmu, starts, vertices, basis_pairs, a, b, m1,
     d = _eval(dmu, W, Mu)
     if not (d > 0 or d < 0):
         fail(where, "dF/dmu is not proved nonzero on the box")
-    Tb = [arb_mat([[_poly_ball(e, W) for e in row] for row in M]) for M in T]
-    n = Tb[0].nrows()
-    v0 = []
-    for word, col in starts:
-        P = Tb[int(word[0])]
-        for ch in word[1:]:
-            P = P * Tb[int(ch)]
-        v0.append(_adj_col(P - arb_mat([[Mu ** len(word) if i == j else 0 for j in range(n)] for i in range(n)]), col))
-    memo = {}
-
-    def value(s, word):
-        if (s, word) not in memo:
-            memo[(s, word)] = v0[s] if not word else Tb[int(word[0])] * value(s, word[1:]) / Mu
-        return memo[(s, word)]
-
-    vals = [value(s, w) if s is not None else arb_mat([[arb(q) if r == w else arb(0)] for r in range(n)])
-            for s, w, q in vertices]
+    cm = arb((m1 + m2) / 2)
+    box, Tb = _values(T, starts, vertices, W, Mu)
+    mid, Tc = _values(T, starts, vertices, c, cm)
+    n = Tb[0][0].nrows()
     for i, j, S in basis_pairs:
-        y = Tb[i] * vals[j] / Mu
+        x, xw, xm = box[j]
+        M, Mw = Tb[i]
+        y, yw, ym = M * x / Mu, (Mw * x + M * xw) / Mu, M * xm / Mu - M * x / Mu ** 2
+        VS, VSw, VSm, V0 = (arb_mat([[src[k][part][r, 0] for k in S] for r in range(n)])
+                            for src, part in ((box, 0), (box, 1), (box, 2), (mid, 0)))
         try:
-            cs = arb_mat([[vals[k][r, 0] for k in S] for r in range(n)]).solve(y)
+            c_box = VS.solve(y)
+            c0 = V0.solve(Tc[i][0] * mid[j][0] / cm)
+            cs = c0 + VS.solve(yw - VSw * c_box) * (W - c) + VS.solve(ym - VSm * c_box) * (Mu - cm)
         except (ZeroDivisionError, ValueError):
             fail(where, f"basis {S} of (T_{i}, v_{j}) is not proved invertible on the box")
         if not sum((abs(cs[r, 0]) for r in range(n)), arb(0)) < 1:
             fail(where, f"sum |c| < 1 is not proved for (T_{i}, v_{j}) on the box")
+
+
+def exact_vertices(T, starts, vertices):
+    """``(P, e)`` per vertex, ``v = P(w, mu) / mu^e`` over Q[w, mu]: ``P = T_word adj(Pi - mu^p I) e_c``."""
+    ctx = _ctx()
+    mu, zero, one = ctx.gens()[1], ctx.from_dict({}), ctx.from_dict({(0, 0): 1})
+    n = len(T[0])
+    TL = [[[_lift(e) for e in row] for row in M] for M in T]
+    cols = []
+    for word, c in starts:
+        P = J.product(T, word)
+        A = [[(mu ** len(word) if i == j else zero) - _lift(P[i][j]) for j in range(n)] for i in range(n)]
+        cols.append([_det([[A[i][j] for j in range(n) if j != r] for i in range(n) if i != c])
+                     * (-1) ** (r + c + n - 1) if n > 1 else one for r in range(n)])
+    memo = {}
+
+    def value(s, word):
+        if (s, word) not in memo:
+            if not word:
+                memo[(s, word)] = cols[s]
+            else:
+                x, M = value(s, word[1:]), TL[int(word[0])]
+                memo[(s, word)] = [sum((M[r][k] * x[k] for k in range(n) if not M[r][k].is_zero()), zero)
+                                   for r in range(n)]
+        return memo[(s, word)]
+
+    return [(value(s, w), len(w)) if s is not None else
+            ([ctx.from_dict({(0, 0): q}) if r == w else zero for r in range(n)], 0) for s, w, q in vertices]
+
+
+def check_equalities(F, T, starts, vertices, equal_pairs):
+    """``T_i v_j / mu = sign v_k`` where ``F = 0``: ``F`` divides ``T_i P_j mu^{e_k} - sign P_k mu^{e_j+1}``
+    (one divisor is a Groebner basis of its ideal: remainder 0 iff it divides)."""
+    V = exact_vertices(T, starts, vertices)
+    ctx = _ctx()
+    mu, zero = ctx.gens()[1], ctx.from_dict({})
+    n = len(T[0])
+    TL = [[[_lift(e) for e in row] for row in M] for M in T]
+    for w, i, j, k, sign in equal_pairs:
+        (Pj, ej), (Pk, ek) = V[j], V[k]
+        for r in range(n):
+            img = sum((TL[i][r][c] * Pj[c] for c in range(n) if not TL[i][r][c].is_zero()), zero)
+            if not divmod(img * mu ** ek - Pk[r] * (sign * mu ** (ej + 1)), F)[1].is_zero():
+                fail(w, f"T_{i} v_{j} / mu = {sign:+d} v_{k} is not an identity on F = 0")
 
 
 def _inside_rational(lo, hi):
@@ -252,7 +350,7 @@ def curve_interval(item, where, claim, T):
            "MAX_POLYTOPE_WORK", 100)
     for word, _ in starts:
         divides_charpoly(F, T, word, f"{where}.curve")
-    basis_pairs = []
+    basis_pairs, equal_pairs = [], []
     for n_, p in enumerate(pairs):
         w = f"{where}.pairs[{n_}]"
         i, j = field(p, "matrix", w, int), field(p, "vertex", w, int)
@@ -265,6 +363,12 @@ def curve_interval(item, where, claim, T):
             if not 0 <= k < len(vertices) or s is None or vertices[k][0] != s or \
                     vertices[k][1] != reduce_word(str(i) + word, starts[s][0]):
                 fail(w, f"T_{i} v_{j} / mu is not the vertex {k} by the word identity")
+        elif "equals" in p:
+            only_fields(p, w, ("matrix", "vertex", "equals", "sign"))
+            k, sign = field(p, "equals", w, int), field(p, "sign", w, int)
+            if not 0 <= k < len(vertices) or sign not in (1, -1):
+                fail(w, "equals names a vertex and a sign +1 or -1")
+            equal_pairs.append((w, i, j, k, sign))
         else:
             only_fields(p, w, ("matrix", "vertex", "basis"))
             S = field(p, "basis", w, list)
@@ -274,6 +378,8 @@ def curve_interval(item, where, claim, T):
             basis_pairs.append((i, j, S))
     if not basis_pairs:
         fail(f"{where}.pairs", "no pair with a basis: the vertices are not proved to span")
+    if equal_pairs:
+        check_equalities(F, T, starts, vertices, equal_pairs)
     dw, dmu = _deriv(terms, 0), _deriv(terms, 1)
     parsed = []
     old = flint_ctx.prec

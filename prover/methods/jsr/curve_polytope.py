@@ -33,12 +33,13 @@ from dataclasses import dataclass, field
 from flint import arb, arb_mat, fmpq, fmpq_mpoly
 
 from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
-from prover.exact.branch import (Curve, adjugate_column, ball, below_one_at, encloses_branch, matrix_ball,
-                                 precision)
+from prover.exact.branch import (Curve, adjugate_column, adjugate_column_pair, ball, below_one_at, encloses_branch,
+                                 matrix_ball, matrix_pair, precision)
 from prover.exact.region import Interval
 from prover.exact.serial import endpoint_json, q_str
-from prover.methods.jsr.curve_search import Proposal, mu_float, propose, reduce_word
-from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, family, scheme_matrices
+from prover.exact.branch import curve_context
+from prover.methods.jsr.curve_search import bareiss_det, lift, mu_float, propose, reduce_word
+from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, family, scheme_matrices, word_product
 
 MIN_WIDTH_BITS = 24
 """Boxes are bisected down to ``2^-24`` of the target's width at most."""
@@ -94,7 +95,7 @@ def box_failure(mats: tuple[PolyMatrix, ...], curve: Curve, cand, a, b, m1, m2) 
                 vals.append(value(s, word))
         based = 0
         for (i, j), (how, what) in sorted(cand.pairs.items()):
-            if how == "image":
+            if how != "basis":
                 continue
             y = T[i] * vals[j] / Mu
             VS = arb_mat([[vals[k][r, 0] for k in what] for r in range(n)])
@@ -102,6 +103,99 @@ def box_failure(mats: tuple[PolyMatrix, ...], curve: Curve, cand, a, b, m1, m2) 
                 c = VS.solve(y)
             except (ZeroDivisionError, ValueError):
                 return f"basis {list(what)} of (T_{i}, v_{j}) not proved invertible"
+            total = sum((abs(c[r, 0]) for r in range(n)), arb(0))
+            if not total < 1:
+                return f"sum |c| < 1 not proved for (T_{i}, v_{j})"
+            based += 1
+        if not based:
+            return "no pair with a basis: the vertices are not proved to span"
+    return None
+
+
+def _vertex_values(mats, cand, W: arb, Mu: arb, first_order: bool):
+    """The vertices at the ball point ``(W, Mu)``: a list of ``(v, v_w, v_mu)`` (the derivatives
+    None unless ``first_order``), and the matrices ``(T, T')``."""
+    T = [matrix_pair(M, W) if first_order else (matrix_ball(M, W), None) for M in mats]
+    n = T[0][0].nrows()
+    zero = arb_mat(n, 1)
+    eye = arb_mat([[1 if i == j else 0 for j in range(n)] for i in range(n)])
+    starts = []
+    for word, col in cand.starts:
+        P, Pw = T[int(word[0])]
+        for ch in word[1:]:
+            Q, Qw = T[int(ch)]
+            P, Pw = P * Q, (Pw * Q + P * Qw if first_order else None)
+        p = len(word)
+        A = P - eye * Mu ** p
+        if first_order:
+            v, (vw, vm) = adjugate_column_pair(A, [Pw, eye * (-p * Mu ** (p - 1))], col)
+        else:
+            v, vw, vm = adjugate_column(A, col), None, None
+        starts.append((v, vw, vm))
+    memo: dict = {}
+
+    def value(s, word):
+        key = (s, word)
+        if key not in memo:
+            if not word:
+                memo[key] = starts[s]
+            else:
+                x, xw, xm = value(s, word[1:])
+                M, Mw = T[int(word[0])]
+                y = M * x
+                if first_order:
+                    memo[key] = (y / Mu, (Mw * x + M * xw) / Mu, M * xm / Mu - y / Mu**2)
+                else:
+                    memo[key] = (y / Mu, None, None)
+        return memo[key]
+
+    vals = []
+    for s, word, scale in cand.vertices:
+        if s is None:
+            e = arb_mat([[arb(scale) if r == word else arb(0)] for r in range(n)])
+            vals.append((e, zero, zero))
+        else:
+            vals.append(value(s, word))
+    return vals, T
+
+
+def centered_failure(mats, curve: Curve, cand, a, b, m1, m2) -> str | None:
+    """:func:`box_failure` with first-order enclosures: on the box, for every basis pair,
+    ``c = V_S⁻¹ y`` (``y = T_i v_j / μ``) lies in ``c(centre) + c_w(B)(W − c_w) + c_μ(B)(M − c_μ)``
+    with ``c_w = V_S⁻¹(y_w − V_{S,w} c)`` (and ``μ``) evaluated on the whole box (mean value theorem;
+    ``V_S`` invertible on the box by the ball solve).  None when it proves the box."""
+    if not m1 > 0:
+        return "the enclosure of mu must be positive"
+    if not encloses_branch(curve, a, b, m1, m2):
+        return "the box does not enclose a unique branch of F"
+    with precision():
+        W, Mu = ball(a, b), ball(m1, m2)
+        cw, cm = arb((a + b) / 2), arb((m1 + m2) / 2)
+        box, Tb = _vertex_values(mats, cand, W, Mu, True)
+        mid, Tc = _vertex_values(mats, cand, cw, cm, False)
+        n = Tb[0][0].nrows()
+        based = 0
+        for (i, j), (how, what) in sorted(cand.pairs.items()):
+            if how != "basis":
+                continue
+            x, xw, xm = box[j]
+            M, Mw = Tb[i]
+            y = M * x / Mu
+            yw = (Mw * x + M * xw) / Mu
+            ym = M * xm / Mu - M * x / Mu**2
+            VS = arb_mat([[box[k][0][r, 0] for k in what] for r in range(n)])
+            VSw = arb_mat([[box[k][1][r, 0] for k in what] for r in range(n)])
+            VSm = arb_mat([[box[k][2][r, 0] for k in what] for r in range(n)])
+            V0 = arb_mat([[mid[k][0][r, 0] for k in what] for r in range(n)])
+            y0 = Tc[i][0] * mid[j][0] / cm
+            try:
+                c_box = VS.solve(y)
+                c0 = V0.solve(y0)
+                dcw = VS.solve(yw - VSw * c_box)
+                dcm = VS.solve(ym - VSm * c_box)
+            except (ZeroDivisionError, ValueError):
+                return f"basis {list(what)} of (T_{i}, v_{j}) not proved invertible"
+            c = c0 + dcw * (W - cw) + dcm * (Mu - cm)
             total = sum((abs(c[r, 0]) for r in range(n)), arb(0))
             if not total < 1:
                 return f"sum |c| < 1 not proved for (T_{i}, v_{j})"
@@ -123,6 +217,70 @@ def image_pairs_hold(cand) -> bool:
         if ks != s or kw != reduce_word(str(i) + word, cand.starts[s][0]):
             return False
     return True
+
+
+def exact_vertices(mats: tuple[PolyMatrix, ...], cand) -> list[tuple]:
+    """Each vertex as ``(P, e)`` with ``v = P(w, μ) / μ^e``, ``P`` a vector over Q[w, μ] (exact):
+    ``P = T_word adj(Π_s − μ^p I) e_c``, ``e = |word|``; a unit vertex ``(q e_k, 0)``."""
+    ctx = curve_context()
+    mu = ctx.gens()[1]
+    zero = ctx.from_dict({})
+    n = len(mats[0])
+    T = [[[lift(e) for e in row] for row in M] for M in mats]
+    cols = []
+    for word, c in cand.starts:
+        P = word_product(mats, word)
+        A = [[(mu ** len(word) if i == j else zero) - lift(P[i][j]) for j in range(n)] for i in range(n)]
+        # adj(Π − μ^p I) = (−1)^{n−1} adj(μ^p I − Π)
+        col = []
+        for r in range(n):
+            minor = [[A[i][j] for j in range(n) if j != r] for i in range(n) if i != c]
+            col.append(bareiss_det(minor, ctx) * ((-1) ** (r + c + n - 1)) if n > 1 else ctx.from_dict({(0, 0): 1}))
+        cols.append(col)
+    memo: dict = {}
+
+    def value(s, word):
+        if (s, word) not in memo:
+            if not word:
+                memo[(s, word)] = cols[s]
+            else:
+                x = value(s, word[1:])
+                M = T[int(word[0])]
+                memo[(s, word)] = [sum((M[r][k] * x[k] for k in range(n) if not M[r][k].is_zero()), zero)
+                                   for r in range(n)]
+        return memo[(s, word)]
+
+    out = []
+    for s, word, scale in cand.vertices:
+        if s is None:
+            out.append(([ctx.from_dict({(0, 0): scale}) if r == word else zero for r in range(n)], 0))
+        else:
+            out.append((value(s, word), len(word)))
+    return out
+
+
+def equalities_hold(mats, cand) -> list[tuple[int, int]]:
+    """The ``equals`` pairs ``T_i v_j / μ = σ v_k`` that are *not* identities on the curve
+    (exact: ``F`` divides ``T_i P_j μ^{e_k} − σ P_k μ^{e_j + 1}``, a single divisor being a Gröbner
+    basis of its ideal, so the remainder is 0 iff it divides)."""
+    pairs = [(ij, what) for ij, (how, what) in sorted(cand.pairs.items()) if how == "equals"]
+    if not pairs:
+        return []
+    V = exact_vertices(mats, cand)
+    ctx = curve_context()
+    mu = ctx.gens()[1]
+    T = [[[lift(e) for e in row] for row in M] for M in mats]
+    n = len(mats[0])
+    bad = []
+    for (i, j), (k, sign) in pairs:
+        (Pj, ej), (Pk, ek) = V[j], V[k]
+        for r in range(n):
+            img = sum((T[i][r][c] * Pj[c] for c in range(n) if not T[i][r][c].is_zero()), ctx.from_dict({}))
+            H = img * mu ** ek - Pk[r] * (sign * mu ** (ej + 1))
+            if not divmod(H, cand.F)[1].is_zero():
+                bad.append((i, j))
+                break
+    return bad
 
 
 def _enclosure(fam: MatrixFamily, word: str, a: fmpq, b: fmpq) -> tuple[fmpq, fmpq]:
@@ -154,7 +312,7 @@ def grow_run(mats, fam: MatrixFamily, curve: Curve, cand, s: fmpq, lo: fmpq, hi:
             y = min(x + h, hi) if direction > 0 else max(x - h, lo)
             a, b = (x, y) if direction > 0 else (y, x)
             m1, m2 = _enclosure(fam, word, a, b)
-            reason = box_failure(mats, curve, cand, a, b, m1, m2)
+            reason = centered_failure(mats, curve, cand, a, b, m1, m2)
             if reason is None:
                 boxes.append((a, b, m1, m2))
                 x, h = y, h * 2
@@ -181,6 +339,8 @@ def prove_curve(symbol, l: int, a: fmpq, b: fmpq, *, arity: int = 2, sample: fmp
         return [], f"no spectrum-maximising product with a closed orbit at {float(w0):.9g}"
     if not image_pairs_hold(cand):
         return [], "the proposal's identities are not exact"
+    for ij in equalities_hold(mats, cand):  # not an identity: then it must be a strict containment
+        return [], f"T_{ij[0]} v_{ij[1]} / mu lies on the boundary but is no vertex identically"
     curve = Curve(cand.F)
     run, why = grow_run(mats, fam, curve, cand, w0, a, b, should_stop)
     if not run:
@@ -235,8 +395,12 @@ class CurvePolytopeEvidence:
             verts.append({"start": s, "word": word} if s is not None else {"unit": int(word), "scale": q_str(scale)})
         pairs = []
         for (i, j), (how, what) in sorted(cp.pairs.items()):
-            pairs.append({"matrix": i, "vertex": j, "image": what} if how == "image"
-                         else {"matrix": i, "vertex": j, "basis": list(map(int, what))})
+            if how == "image":
+                pairs.append({"matrix": i, "vertex": j, "image": what})
+            elif how == "equals":
+                pairs.append({"matrix": i, "vertex": j, "equals": int(what[0]), "sign": int(what[1])})
+            else:
+                pairs.append({"matrix": i, "vertex": j, "basis": list(map(int, what))})
         return {"kind": self.kind,
                 "curve": {"variables": ["w", "mu"], "terms": [list(t) for t in terms]},
                 "starts": [{"word": w, "column": c} for w, c in cp.starts],

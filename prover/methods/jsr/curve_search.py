@@ -191,6 +191,10 @@ def propose(fam: MatrixFamily, mats: tuple[PolyMatrix, ...], w0: fmpq, *, max_le
                     pairs[(i, j)] = ("image", names.index((s, red)))
                     continue
             y = Tf[i] @ V[j] / mu0
+            same = _equal_vertex(V, y)
+            if same is not None:  # on the boundary: T_i v_j / mu = ±v_k, an identity to be proved exactly
+                pairs[(i, j)] = ("equals", same)
+                continue
             S = list(lp_support(A, y))
             for k in range(n):
                 if len(S) >= fam.size:
@@ -199,6 +203,16 @@ def propose(fam: MatrixFamily, mats: tuple[PolyMatrix, ...], w0: fmpq, *, max_le
                     S.append(k)
             pairs[(i, j)] = ("basis", tuple(sorted(S[:fam.size])))
     return Proposal(w0, mu0, F, [(s, c) for s, c, _ in starts], vertices, pairs, closed)
+
+
+def _equal_vertex(V: list[np.ndarray], y: np.ndarray) -> tuple[int, int] | None:
+    """``(k, ±1)`` with ``y ≈ ±V[k]`` (relative 1e-9; the first such k), else None (floats)."""
+    scale = max(float(np.max(np.abs(y))), 1e-300)
+    for k, v in enumerate(V):
+        for sign in (1, -1):
+            if float(np.max(np.abs(y - sign * v))) <= 1e-9 * scale:
+                return k, sign
+    return None
 
 
 def _dyadic(x: float) -> fmpq:
