@@ -341,6 +341,22 @@ def polytope_view(doc: Doc, items: list[dict]) -> list[dict]:
     return out
 
 
+def _curve_math(terms: list) -> str:
+    """``F(w, μ)`` as LaTeX from its ``[i, j, coefficient]`` terms (descending in μ, then in w)."""
+    from fractions import Fraction
+    parts = []
+    for i, j, c in sorted(terms, key=lambda t: (-t[1], -t[0])):
+        q = Fraction(c)
+        mono = "".join(x for x in ((f"w^{{{i}}}" if i > 1 else "w" if i == 1 else ""),
+                                   (f"\\mu^{{{j}}}" if j > 1 else "\\mu" if j == 1 else "")))
+        mag = abs(q)
+        coef = (f"\\tfrac{{{mag.numerator}}}{{{mag.denominator}}}" if mag.denominator != 1 else str(mag.numerator))
+        body = mono if mono and mag == 1 else coef + mono
+        parts.append(("-" if q < 0 else "+") + " " + body)
+    text = " ".join(parts) if parts else "0"
+    return text[2:] if text.startswith("+ ") else "-" + text[2:]
+
+
 def curve_polytope_view(doc: Doc, items: list[dict]) -> list[dict]:
     """One row per curve polytope: its start products, the degree of F in mu, the vertices and
     boxes, the intervals where mu(w) < 1 (short decimals) and their irrational ends as the root of
@@ -355,6 +371,7 @@ def curve_polytope_view(doc: Doc, items: list[dict]) -> list[dict]:
                 if end is not None and len(end.get("minpoly") or []) > 2:
                     ends.append(st.m(nums.table(end)))
         out.append({
+            "curve": st.m(_curve_math((e.get("curve") or {}).get("terms") or []) + " = 0"),
             "products": ", ".join(st.m(_word_math(s.get("word", ""))) for s in e.get("starts") or []),
             "degree": max([t[1] for t in (e.get("curve") or {}).get("terms") or []] + [0]),
             "vertices": len(e.get("vertices") or []),
