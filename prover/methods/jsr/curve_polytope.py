@@ -283,13 +283,34 @@ def equalities_hold(mats, cand) -> list[tuple[int, int]]:
     return bad
 
 
-def _enclosure(fam: MatrixFamily, word: str, a: fmpq, b: fmpq) -> tuple[fmpq, fmpq]:
-    """A float-proposed μ range for the box (checked by :func:`box_failure`), outward dyadics."""
-    x, y = mu_float(fam, word, float(a)), mu_float(fam, word, float(b))
-    lo, hi = min(x, y), max(x, y)
-    pad = (hi - lo) + 1e-12 * max(hi, 1e-300)
-    bits = 64
-    return (fmpq(math.floor((lo - pad) * 2**bits), 2**bits), fmpq(math.ceil((hi + pad) * 2**bits), 2**bits))
+class BranchValues:
+    """``μ(q)`` at rational ``q`` exactly: the real root of ``F(q, ·)`` nearest to the float
+    ``ρ(Π(q))^{1/p}`` (the float only picks among the exact roots), cached per ``q``."""
+
+    def __init__(self, fam: MatrixFamily, curve: Curve, word: str):
+        self.fam, self.curve, self.word, self.cache = fam, curve, word, {}
+
+    def at(self, q: fmpq) -> tuple[fmpq, fmpq]:
+        if q not in self.cache:
+            guess = mu_float(self.fam, self.word, float(q))
+            roots = real_roots(self.curve.at_w(q))
+            if not roots:
+                raise ArithmeticError(f"F(w, .) has no real root at w = {q}")
+            r = min(roots, key=lambda x: abs(float(x) - guess))
+            r.refine_to(fmpq(1, 2**70))
+            self.cache[q] = (r.rational(), r.rational()) if r.is_rational() else (r.lo, r.hi)
+        return self.cache[q]
+
+
+def _enclosure(values: BranchValues, a: fmpq, b: fmpq) -> tuple[fmpq, fmpq]:
+    """The μ range proposed for the box (checked by :func:`centered_failure`): the exact ``μ(a)``,
+    ``μ(b)`` widened by their distance (and ``2^-60``), rounded outward to ``2^-64`` — exact rules,
+    so the same bytes on every machine."""
+    (a1, a2), (b1, b2) = values.at(a), values.at(b)
+    lo, hi = min(a1, b1), max(a2, b2)
+    pad = (hi - lo) + fmpq(1, 2**60)
+    grid = 2**64
+    return fmpq(((lo - pad) * grid).floor(), grid), fmpq(-((-(hi + pad) * grid).floor()), grid)
 
 
 def grow_run(mats, fam: MatrixFamily, curve: Curve, cand, s: fmpq, lo: fmpq, hi: fmpq,
@@ -298,7 +319,7 @@ def grow_run(mats, fam: MatrixFamily, curve: Curve, cand, s: fmpq, lo: fmpq, hi:
     kept when :func:`box_failure` proves it (then ``h`` doubles), else ``h`` halves, down to
     ``2^-MIN_WIDTH_BITS (hi − lo)`` (a heuristic stopping rule; each kept box is a proof).
     Returns the contiguous boxes (sorted) and why the growth stopped short of ``lo`` or ``hi``."""
-    word = cand.starts[0][0]
+    values = BranchValues(fam, curve, cand.starts[0][0])
     h0 = (hi - lo) / 64
     hmin = (hi - lo) / 2**MIN_WIDTH_BITS
     why = None
@@ -311,7 +332,7 @@ def grow_run(mats, fam: MatrixFamily, curve: Curve, cand, s: fmpq, lo: fmpq, hi:
                 break
             y = min(x + h, hi) if direction > 0 else max(x - h, lo)
             a, b = (x, y) if direction > 0 else (y, x)
-            m1, m2 = _enclosure(fam, word, a, b)
+            m1, m2 = _enclosure(values, a, b)
             reason = centered_failure(mats, curve, cand, a, b, m1, m2)
             if reason is None:
                 boxes.append((a, b, m1, m2))
