@@ -134,3 +134,13 @@ def test_decide_four_point_c1_exact(tmp_path):
     assert any(e["kind"] == "curve-polytope" for e in cert["evidence"])
     code, out, err = run_cli(["check", str(tmp_path / "four-point-C1-decide.json")])
     assert code == 0 and "ACCEPTED" in out, out + err
+    # deterministic: the same bytes again (floats only propose; the enclosures are exact roots)
+    again = tmp_path / "again"
+    code, _, err = run_cli(["decide", "four-point", "--smoothness", "1", "--gap", "exact", "--out", str(again)])
+    assert code == 0, err
+    assert (again / "four-point-C1-decide.json").read_bytes() == (tmp_path / "four-point-C1-decide.json").read_bytes()
+
+
+def test_gap_must_not_be_negative():
+    code, _, err = run_cli(["decide", "four-point", "--smoothness", "1", "--gap", "-1"])
+    assert code == 2 and "--gap must be positive or 0" in err and "Traceback" not in err
