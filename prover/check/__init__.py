@@ -25,6 +25,11 @@ Trust base — what a verdict of this package relies on, and nothing else:
   ``fmpq_poly.xgcd``, zero tests exact, signs by ``arb`` Horner evaluation on a ball holding ``θ``'s
   interval, bisected with exact rational signs until the ball excludes 0 (capped: undecided rejects);
   linear systems by exact Gaussian elimination over the field.
+* curve polytopes (``curve_polytope``): ``fmpq_mpoly`` in Q[w, mu] (+, -, *, powers, ``divmod`` by the
+  one curve polynomial F: the characteristic polynomials by Bareiss with exact divisions, F dividing
+  them and the identities of the cycle), ``arb`` / ``arb_poly`` / ``arb_mat`` balls (+, *, /, ``det`` of
+  minors, ``solve``) for the boxes in (w, mu): the branch enclosure and every strict containment; a
+  comparison a ball cannot decide rejects.
 
 Nothing from the rest of ``prover`` is used except ``prover.errors``; every decision
 is exact (rationals, root counts by Descartes' rule with bisection, real algebraic numbers) or, in the Fourier
@@ -62,6 +67,8 @@ Module map:
 * ``regularity``      ``prover-regularity-certificate`` (certified Hölder brackets, exact values)
 * ``numberfield``     real number fields Q(θ): arithmetic, exact signs, elimination
 * ``jsr_family``      ``prover-jsr-certificate`` (exact JSR over Q(mu) or a bracket; ``closure`` is shared)
+* ``curve_polytope``  proof method ``curve-polytope``: a polytope on the curve of the eigenvalue, JSR = mu(w) < 1
+* ``regularity``      ``prover-regularity-certificate`` (certified Hölder brackets)
 * ``properties``      ``prover-properties-certificate`` (support, generation, reproduction, stencils)
 * ``variety``         ``prover-variety-certificate`` (C^l of a two-parameter scheme only on a curve f = 0)
 

@@ -1,0 +1,189 @@
+"""A branch of an algebraic curve ``F(w, μ) = 0`` over a box, in rigorous ball arithmetic.
+
+For a box ``[a, b] × [m1, m2]`` (rationals) :func:`encloses_branch` proves, with ``arb`` balls
+(every comparison a ball cannot decide is answered *no*):
+
+* ``F(w, m1)`` and ``F(w, m2)`` are nonzero of opposite signs for every ``w ∈ [a, b]``
+  (mean-value form in ``w``: ``F(w, m) ∈ F(c, m) + F_w([a, b], m)([a, b] − c)``);
+* ``∂F/∂μ ≠ 0`` on the whole box.
+
+Then for every ``w ∈ [a, b]`` the polynomial ``F(w, ·)`` has exactly one root ``μ(w)`` in
+``[m1, m2]`` (intermediate values and strict monotonicity), and ``w ↦ μ(w)`` is continuous
+(implicit function theorem).  Whether ``μ(w) < 1`` at a rational ``q`` of a box with
+``m1 < 1 ≤ m2`` is decided exactly (:func:`below_one_at`): iff ``F(q, m1)`` and ``F(q, 1)``
+have opposite signs.  Everything here is a proof; no floats.
+"""
+
+from __future__ import annotations
+
+from flint import arb, arb_mat, arb_poly, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
+from flint import ctx as flint_ctx
+
+PRECISION = 128
+"""Bits of the balls (``flint.ctx.prec`` is set to at least this while evaluating)."""
+
+VARIABLES = ("w", "mu")
+
+
+def curve_context() -> fmpq_mpoly_ctx:
+    """The ring Q[w, μ] of the curve polynomials."""
+    return fmpq_mpoly_ctx.get(VARIABLES)
+
+
+def from_terms(terms: dict[tuple[int, int], fmpq]) -> fmpq_mpoly:
+    return curve_context().from_dict({k: v for k, v in terms.items() if v != 0})
+
+
+def ball(a: fmpq, b: fmpq) -> arb:
+    """The ball containing ``[a, b]`` (rationals, outward)."""
+    return arb(fmpq(a)).union(arb(fmpq(b)))
+
+
+def eval_terms(terms: dict[tuple[int, int], fmpq], w: arb, mu: arb) -> arb:
+    """``Σ c w^i μ^j`` at balls (an enclosure)."""
+    s = arb(0)
+    for (i, j), c in terms.items():
+        s += arb(c) * w**i * mu**j
+    return s
+
+
+class Curve:
+    """``F(w, μ)`` with its partial derivatives (as term dictionaries)."""
+
+    def __init__(self, F: fmpq_mpoly):
+        self.F = F
+        self.terms = {tuple(map(int, k)): fmpq(v) for k, v in F.to_dict().items()}
+        self.dw = {tuple(map(int, k)): fmpq(v) for k, v in F.derivative("w").to_dict().items()}
+        self.dmu = {tuple(map(int, k)): fmpq(v) for k, v in F.derivative("mu").to_dict().items()}
+
+    def at_w(self, q: fmpq) -> fmpq_poly:
+        """``F(q, ·)`` in Q[μ] (exact)."""
+        deg = max(j for _, j in self.terms) if self.terms else 0
+        cs = [fmpq(0)] * (deg + 1)
+        for (i, j), c in self.terms.items():
+            cs[j] += c * fmpq(q) ** i
+        return fmpq_poly(cs)
+
+    def at_mu_one(self) -> fmpq_poly:
+        """``F(w, 1)`` in Q[w] (exact)."""
+        deg = max(i for i, _ in self.terms) if self.terms else 0
+        cs = [fmpq(0)] * (deg + 1)
+        for (i, _), c in self.terms.items():
+            cs[i] += c
+        return fmpq_poly(cs)
+
+    def mean_value(self, a: fmpq, b: fmpq, mu: arb) -> arb:
+        W, c = ball(a, b), arb((fmpq(a) + fmpq(b)) / 2)
+        return eval_terms(self.terms, c, mu) + eval_terms(self.dw, W, mu) * (W - c)
+
+
+def encloses_branch(curve: Curve, a: fmpq, b: fmpq, m1: fmpq, m2: fmpq) -> bool:
+    """Whether the box proves a unique continuous root ``μ(w) ∈ [m1, m2]`` of ``F(w, ·)`` for
+    every ``w ∈ [a, b]`` (module docstring; False when a ball cannot decide)."""
+    if not (a < b and m1 < m2):
+        return False
+    with _precision():
+        lo, hi = curve.mean_value(a, b, arb(m1)), curve.mean_value(a, b, arb(m2))
+        if not ((lo < 0 and hi > 0) or (lo > 0 and hi < 0)):
+            return False
+        d = eval_terms(curve.dmu, ball(a, b), ball(m1, m2))
+        return bool(d > 0 or d < 0)
+
+
+def below_one_at(curve: Curve, q: fmpq, m1: fmpq, m2: fmpq) -> bool:
+    """``μ(q) < 1`` for the root ``μ(q) ∈ [m1, m2]`` of a box enclosing the branch (exact)."""
+    if m2 < 1:
+        return True
+    if m1 >= 1:
+        return False
+    f = curve.at_w(q)
+    s1, s0 = f(fmpq(1)), f(fmpq(m1))
+    return s1 != 0 and (s1 > 0) != (s0 > 0)
+
+
+class _precision:
+    def __enter__(self):
+        self.old = flint_ctx.prec
+        flint_ctx.prec = max(self.old, PRECISION)
+
+    def __exit__(self, *exc):
+        flint_ctx.prec = self.old
+
+
+def precision():
+    """A context manager: ball arithmetic at :data:`PRECISION` bits at least."""
+    return _precision()
+
+
+def poly_ball(p: fmpq_poly, w: arb) -> arb:
+    """``p(w)`` at a ball (Horner, an enclosure)."""
+    if p.is_zero():
+        return arb(0)
+    return arb_poly([arb(fmpq(c)) for c in p.coeffs()])(w)
+
+
+def matrix_ball(M: list[list[fmpq_poly]], w: arb) -> arb_mat:
+    return arb_mat([[poly_ball(e, w) for e in row] for row in M])
+
+
+def adjugate_column(A: arb_mat, c: int) -> arb_mat:
+    """Column ``c`` of ``adj(A)`` (cofactors, ball arithmetic): ``adj(A)_{r,c} = (−1)^{r+c} M_{c,r}``."""
+    n = A.nrows()
+    col = []
+    for r in range(n):
+        rows = [i for i in range(n) if i != c]
+        cols = [j for j in range(n) if j != r]
+        minor = arb_mat([[A[i, j] for j in cols] for i in rows]).det() if n > 1 else arb(1)
+        col.append(minor * (-1) ** (r + c))
+    return arb_mat([[x] for x in col])
+
+
+# -- first-order (mean-value) enclosures ----------------------------------------------------
+#
+# A vector-valued function of (w, μ) is carried as ``(x, x_w, x_μ)``: balls of its value and of
+# its partial derivatives on a box.  On a box B with centre (c_w, c_μ) every smooth f has
+# f(B) ⊂ f(c) + f_w(B)(W − c_w) + f_μ(B)(M − c_μ) (mean value theorem on the convex box):
+# far tighter than the value ball of f(B) when the box is small.
+
+
+def poly_derivative_ball(p: fmpq_poly, w: arb) -> arb:
+    return poly_ball(p.derivative(), w) if p.degree() >= 1 else arb(0)
+
+
+def matrix_pair(M: list[list[fmpq_poly]], w: arb) -> tuple[arb_mat, arb_mat]:
+    """``(T(w), T'(w))`` as balls."""
+    return (arb_mat([[poly_ball(e, w) for e in row] for row in M]),
+            arb_mat([[poly_derivative_ball(e, w) for e in row] for row in M]))
+
+
+def det_with_derivatives(A: arb_mat, dA: list[arb_mat]) -> tuple[arb, list[arb]]:
+    """``det A`` and ``d det A`` along each ``dA`` (row replacement: Σ_k det(A with row k of dA))."""
+    n = A.nrows()
+    if n == 0:
+        return arb(1), [arb(0) for _ in dA]
+    d = A.det()
+    out = []
+    for D in dA:
+        s = arb(0)
+        for k in range(n):
+            rows = [[(D if r == k else A)[r, c] for c in range(n)] for r in range(n)]
+            s += arb_mat(rows).det()
+        out.append(s)
+    return d, out
+
+
+def adjugate_column_pair(A: arb_mat, dA: list[arb_mat], c: int) -> tuple[arb_mat, list[arb_mat]]:
+    """Column ``c`` of ``adj(A)`` and its derivatives along ``dA``."""
+    n = A.nrows()
+    col, dcols = [], [[] for _ in dA]
+    for r in range(n):
+        rows = [i for i in range(n) if i != c]
+        cols = [j for j in range(n) if j != r]
+        sub = arb_mat([[A[i, j] for j in cols] for i in rows]) if n > 1 else arb_mat(0, 0)
+        dsub = [arb_mat([[D[i, j] for j in cols] for i in rows]) if n > 1 else arb_mat(0, 0) for D in dA]
+        d, dd = det_with_derivatives(sub, dsub) if n > 1 else (arb(1), [arb(0) for _ in dA])
+        sign = (-1) ** (r + c)
+        col.append(d * sign)
+        for k, x in enumerate(dd):
+            dcols[k].append(x * sign)
+    return arb_mat([[x] for x in col]), [arb_mat([[x] for x in dc]) for dc in dcols]
