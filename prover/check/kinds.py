@@ -31,7 +31,7 @@ with its necessary condition ``spectral-product``):
 from typing import Callable, NamedTuple
 
 from prover.check import (contractivity, fourier, fourier_range, isolated, necessary, polytope, products, properties,
-                          regularity, spectral, variety, walk)
+                          region, regularity, spectral, variety, walk)
 
 
 class Kinds(NamedTuple):
@@ -82,4 +82,5 @@ FORMATS = {
     regularity.FORMAT: Format(regularity.VERSION, regularity.check_regularity, None, regularity.RETIRED),
     properties.FORMAT: Format(properties.VERSION, properties.check_properties, None),
     variety.FORMAT: Format(variety.VERSION, variety.check_variety, None),
+    region.FORMAT: Format(region.VERSION, region.check_region, None),
 }

@@ -67,3 +67,13 @@ MAX_GRID_POINTS = 10_001       # --points of a float parameter grid
 MAX_PRODUCT_LENGTH = 16        # --length: 2^ℓ products of control-point matrices per grid point
 MAX_PRODUCT_WORDS = 2**MAX_PRODUCT_LENGTH  # m^ℓ words of length ℓ over the m matrices of an m-ary scheme
 MAX_REFINE_LEVELS = 16         # --levels of refine: n·2^K points per polygon
+
+# Two-parameter regions (prover-region-certificate): quadtree leaves of a window.
+MAX_REGION_BOXES = 2**17       # leaves listed (proved + refuted + undecided)
+MAX_REGION_DEPTH = 24          # length of a leaf's path (box side = window side / 2^depth)
+MAX_REGION_STEPS = 10          # L of a proved box (m^L rows of the L-step operator)
+MAX_REGION_WORD = 12           # length of a product word of a refuted set
+MAX_REGION_MATRIX = 16         # order of the matrices whose products are expanded (Laplace determinants)
+MAX_REGION_WORK = 4 * 10**8    # sum over boxes of (Bernstein coefficients computed): for a proved box the
+                               # L-step entries x (L dx + 1)(L dy + 1), for a refuted one (deg_x f + 1)(deg_y f + 1);
+                               # about 30 ns a unit (12 s)

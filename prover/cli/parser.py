@@ -251,6 +251,13 @@ def build_parser() -> argparse.ArgumentParser:
     dec.add_argument("--out", default="certificates", metavar="DIR",
                      help="directory for the .json, .md and .tex certificate (default: certificates)")
     dec.add_argument("--jobs", type=_jobs, default=1, metavar="N", help=JOBS_HELP)
+    dec.add_argument("--window", action="append", metavar="NAME=LO,HI",
+                     help="two free parameters, sum rules on the whole plane: the window of one parameter; give it "
+                          "twice (--window a=0,2 --window b=-1,1) or once for both (--window a=0,2,b=-1,1); "
+                          "default: the bounded set left by rho(T_e) < 1 where the matrices are triangular")
+    dec.add_argument("--area-gap", type=_positive_rational("--area-gap"), default=None, metavar="G",
+                     help="two free parameters: refine boxes until the undecided area is at most G of the window "
+                          "(default 1/100)")
     _add_time(dec, " (checked between polytopes; what is proved by then stays proved)")
     dec.add_argument("--json", action="store_true", help="print one JSON object (shaped like certify's)")
 

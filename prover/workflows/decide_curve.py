@@ -25,7 +25,7 @@ from prover.input.spec import PlaneSpec, load_scheme
 from prover.render.variety import variety_markdown
 from prover.workflows.decide import DecideOptions, DecideResult, check_options, run_decide
 
-__all__ = ["CurveResult", "plane_spec", "run_decide_on_curve"]
+__all__ = ["CurveResult", "holds_identically", "plane_spec", "run_decide_on_curve"]
 
 
 @dataclass
@@ -45,6 +45,11 @@ def plane_spec(options: DecideOptions) -> PlaneSpec | None:
         return None
     spec = load_scheme(options.scheme, plane=True)
     return spec if isinstance(spec, PlaneSpec) else None
+
+
+def holds_identically(spec: PlaneSpec, l: int) -> bool:
+    """Whether the sum rules of C^l hold on the whole plane (then ``decide`` covers a window by boxes)."""
+    return sum_rule_variety(spec.mask, spec.params, spec.arity, l).status == "identically"
 
 
 def _refuse(spec: PlaneSpec, l: int, v: Variety) -> None:

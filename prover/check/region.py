@@ -1,0 +1,355 @@
+"""``prover-region-certificate``: C^l of a two-parameter scheme on the boxes of a window.
+
+Re-derived from the ``scheme`` section (as :func:`prover.check.variety.read_scheme`: a catalog
+entry or a file's digest), nothing taken on trust:
+
+* the sum rules of C^l (``alpha(1) = m``, ``sigma_m^(l+1) | alpha``; DGL88 (2.21), (4.22)) hold
+  identically in both parameters, and ``gamma = m^l alpha / sigma_m^(l+1)`` is the symbol of
+  ``Delta D^l S``;
+* the leaves (paths over ``0123`` from the window; digit d: x-half ``d & 1``, y-half ``d >> 1``)
+  are prefix-free with ``sum 4^-depth = 1``: they tile the window;
+* a **proved** leaf with L: for every residue r of the L-step symbol
+  ``Gamma = gamma(z) gamma(z^m) ... gamma(z^(m^(L-1)))`` the row ``Gamma_{r + m^L j}`` has, from its
+  tensor Bernstein coefficients on the closed box, bound < 1: entries with all coefficients >= 0
+  (<= 0) enter a signed sum with +1 (-1), whose largest coefficient is added to the largest
+  absolute coefficient of each remaining entry.  So the L-step operator has infinity norm < 1 at
+  every point of the box: C^l there (DGL88 Theorems 3.4, 4.1);
+* each **refuted set** (word, test, polynomial f) is recomputed from the matrices
+  ``(T_e)_ij = g_{mi-j+e}``: ``eigenvalue >= 1``: f = det(I - P); ``eigenvalue <= -1``:
+  f = det(I + P); ``det >= 1``: f = 1 - det P; ``det <= -1``: f = 1 + det P.  Where f <= 0,
+  rho(P) >= 1 (chi_P is monic; rho^n >= |det|), so the JSR is >= 1 and DGL's route to C^l is
+  refuted (JSR.md §2, §8);
+* a **refuted** leaf: every tensor Bernstein coefficient of its set's f on the box is <= 0;
+* the areas (window, proved, refuted, undecided and their fractions) are the exact sums.
+"""
+
+from fractions import Fraction
+from functools import lru_cache
+from math import comb
+
+from flint import fmpq, fmpq_mat
+
+from prover.check import limits
+from prover.check.exact import fail, field, integer, only_fields, rational, short, within
+from prover.check.grammar import MPoly
+from prover.check.variety import conditions, read_scheme
+
+FORMAT, VERSION = "prover-region-certificate", 1
+TESTS = ("eigenvalue >= 1", "eigenvalue <= -1", "det >= 1", "det <= -1")
+_TOP = {"format", "version", "scheme", "claim", "refuted_sets", "boxes", "generator"}
+_CLAIM = {"smoothness", "window", "area_gap", "areas"}
+_AREAS = {"window", "proved", "refuted", "undecided", "proved_fraction", "refuted_fraction", "undecided_fraction"}
+
+
+# -- Bernstein coefficients on a box -------------------------------------------------
+
+def _transform(lo, hi, d):
+    h = hi - lo
+    taylor = [[fmpq(comb(e, k)) * lo ** (e - k) * h ** k if e >= k else fmpq(0) for e in range(d + 1)]
+              for k in range(d + 1)]
+    to_bern = [[fmpq(comb(i, k), comb(d, k)) if k <= i else fmpq(0) for k in range(d + 1)] for i in range(d + 1)]
+    return [[sum((to_bern[i][k] * taylor[k][e] for k in range(d + 1)), fmpq(0)) for e in range(d + 1)]
+            for i in range(d + 1)]
+
+
+def bernstein(dense, degrees, box):
+    """``(N, q)``: the tensor Bernstein coefficients of the rows of ``dense`` on ``box`` are N / q."""
+    dx, dy = degrees
+    ax, ay = _transform(box[0], box[1], dx), _transform(box[2], box[3], dy)
+    n = (dx + 1) * (dy + 1)
+    k = fmpq_mat(n, n, [ax[i][e] * ay[j][f] for e in range(dx + 1) for f in range(dy + 1)
+                        for i in range(dx + 1) for j in range(dy + 1)])
+    num, den = (dense * k).numer_denom()
+    flat = [int(v) for v in num.entries()]
+    return [flat[r * n:(r + 1) * n] for r in range(dense.nrows())], int(den)
+
+
+def _dense(polys, degrees):
+    dx, dy = degrees
+    out = []
+    for p in polys:
+        row = [fmpq(0)] * ((dx + 1) * (dy + 1))
+        for (i, j), c in p.terms.items():
+            row[i * (dy + 1) + j] = c
+        out += row
+    return fmpq_mat(len(polys), (dx + 1) * (dy + 1), out)
+
+
+def _degrees(p):
+    return (max((m[0] for m in p.terms), default=0), max((m[1] for m in p.terms), default=0))
+
+
+# -- the scheme's derived symbol, rows, matrices ---------------------------------------
+
+def derived_symbol(alpha, names, m, l):
+    """``m^l alpha / sigma_m^(l+1)`` (the remainders are verified zero by the caller)."""
+    cs = list(alpha)
+    for _ in range(l + 1):
+        q = [None] * (len(cs) - m + 1)
+        for k in range(len(cs) - 1, m - 2, -1):
+            q[k - m + 1] = c = cs[k]
+            for i in range(k - m + 1, k + 1):
+                cs[i] = cs[i] - c
+        cs = q
+    cs = [c * MPoly.constant(names, m ** l) for c in cs]
+    while cs and not cs[-1].terms:
+        cs.pop()
+    while cs and not cs[0].terms:
+        cs.pop(0)
+    return cs
+
+
+def step_rows(g, names, m, L):
+    """The rows of the L-step symbol (nonzero entries, in order of j) for each residue."""
+    out = [MPoly.constant(names, 1)]
+    for k in range(L):
+        s = m ** k
+        new = [MPoly(names, {})] * (len(out) + s * (len(g) - 1))
+        for i, c in enumerate(out):
+            if c.terms:
+                for j, d in enumerate(g):
+                    if d.terms:
+                        new[i + s * j] = new[i + s * j] + c * d
+        out = new
+    step = m ** L
+    return [[c for c in out[r::step] if c.terms] for r in range(step)]
+
+
+def _matrices(g, names, m):
+    n, zero = len(g) - 1, MPoly(names, {})
+    return [[[g[m * i - j + e] if 0 <= m * i - j + e <= n else zero for j in range(n)] for i in range(n)]
+            for e in range(m)]
+
+
+def _matmul(x, y, names):
+    n = len(x)
+    return [[sum((x[i][k] * y[k][j] for k in range(n)), MPoly(names, {})) for j in range(n)] for i in range(n)]
+
+
+def _det(mat, names):
+    n = len(mat)
+
+    @lru_cache(maxsize=None)
+    def minor(row, cols):
+        if row == n:
+            return MPoly.constant(names, 1)
+        total, sign = MPoly(names, {}), 1
+        for k, c in enumerate(cols):
+            if mat[row][c].terms:
+                t = mat[row][c] * minor(row + 1, cols[:k] + cols[k + 1:])
+                total = total + t if sign > 0 else total - t
+            sign = -sign
+        return total
+    return minor(0, tuple(range(n)))
+
+
+def refuting_polynomial(mats, names, word, test):
+    p = mats[int(word[0])]
+    for c in word[1:]:
+        p = _matmul(p, mats[int(c)], names)
+    n, one = len(p), MPoly.constant(names, 1)
+    if test in ("eigenvalue >= 1", "eigenvalue <= -1"):
+        s = MPoly.constant(names, -1 if test == "eigenvalue >= 1" else 1)
+        return _det([[(one if i == j else MPoly(names, {})) + s * p[i][j] for j in range(n)] for i in range(n)], names)
+    d = _det(p, names)
+    return one - d if test == "det >= 1" else one + d
+
+
+# -- the walk ----------------------------------------------------------------------------
+
+def _terms(lst, names, where):
+    if not isinstance(lst, list):
+        fail(where, "must be a list of [i, j, coefficient] terms")
+    within(where, "a polynomial with terms", len(lst), "MAX_COEFFICIENTS", 64)
+    out, seen = {}, []
+    for k, t in enumerate(lst):
+        if not (isinstance(t, list) and len(t) == 3 and all(isinstance(e, int) and not isinstance(e, bool)
+                                                             and 0 <= e <= limits.MAX_DEGREE for e in t[:2])):
+            fail(f"{where}[{k}]", f"not a term [i, j, coefficient]: {short(t)}")
+        c = rational(t[2], f"{where}[{k}]")
+        if c == 0 or (t[0], t[1]) in out:
+            fail(f"{where}[{k}]", "a zero or repeated term")
+        out[(t[0], t[1])] = c
+        seen.append((t[0], t[1]))
+    if seen != sorted(seen, reverse=True):
+        fail(where, "terms must be sorted by falling exponents")
+    return MPoly(names, out)
+
+
+def _paths(boxes, key, count):
+    lst = field(boxes, key, "boxes", list)
+    out = []
+    for k, e in enumerate(lst):
+        where = f"boxes.{key}[{k}]"
+        if count:
+            if not (isinstance(e, list) and len(e) == 2 and isinstance(e[0], str) and isinstance(e[1], int)
+                    and not isinstance(e[1], bool)):
+                fail(where, f"must be [path, integer], got {short(e)}")
+            path, extra = e
+        else:
+            if not isinstance(e, str):
+                fail(where, f"must be a path string, got {short(e)}")
+            path, extra = e, None
+        within(where, "a path of length", len(path), "MAX_REGION_DEPTH")
+        if any(c not in "0123" for c in path):
+            fail(where, f"path {short(path)} is not a string over 0123")
+        out.append((path, extra))
+    return out
+
+
+def _box(window, path):
+    x0, x1, y0, y1 = window
+    for d in path:
+        k = int(d)
+        xm, ym = (x0 + x1) / 2, (y0 + y1) / 2
+        x0, x1 = (xm, x1) if k & 1 else (x0, xm)
+        y0, y1 = (ym, y1) if k >> 1 else (y0, ym)
+    return (x0, x1, y0, y1)
+
+
+def _row_bound_below_one(num, q, rows):
+    lo = [min(b) for b in num]
+    hi = [max(b) for b in num]
+    for ids in rows:
+        pos = [num[i] for i in ids if lo[i] >= 0]
+        neg = [num[i] for i in ids if lo[i] < 0 and hi[i] <= 0]
+        loose = sum(max(-lo[i], hi[i]) for i in ids if lo[i] < 0 < hi[i])
+        best = max(sum(p[k] for p in pos) - sum(n[k] for n in neg) for k in range(len(num[0]))) if pos or neg else 0
+        if best + loose >= q:
+            return False
+    return True
+
+
+def check_region(cert, version, kinds=None):
+    only_fields(cert, "top level", _TOP)
+    field(cert, "generator", "top level", dict)
+    name, names, m, alpha = read_scheme(cert)
+    cl = field(cert, "claim", "top level", dict)
+    only_fields(cl, "claim", _CLAIM)
+    l = integer(cl, "smoothness", "claim", 0, "MAX_SMOOTHNESS")
+    if any(c.terms for c in conditions(alpha, names, m, l)):
+        fail("claim.smoothness", f"the sum rules of C^{l} do not hold identically in {', '.join(names)}: "
+                                 "a region certificate needs them on the whole plane")
+    win = field(cl, "window", "claim", list)
+    if len(win) != 2 or any(not isinstance(w, list) or len(w) != 3 for w in win) or [w[0] for w in win] != list(names):
+        fail("claim.window", f"must be [[{names[0]}, LO, HI], [{names[1]}, LO, HI]]")
+    window = []
+    for k, (_, lo, hi) in enumerate(win):
+        a, b = rational(lo, f"claim.window[{k}]"), rational(hi, f"claim.window[{k}]")
+        if not a < b:
+            fail(f"claim.window[{k}]", "LO must be below HI")
+        window += [a, b]
+    window = tuple(window)
+    gap = rational(field(cl, "area_gap", "claim", str), "claim.area_gap")
+    if not 0 < gap < 1:
+        fail("claim.area_gap", "must lie strictly between 0 and 1")
+    g = derived_symbol(alpha, names, m, l)
+    if len(g) < 2:
+        fail("scheme", "the derived symbol has fewer than two coefficients")
+    n = len(g) - 1
+    dx, dy = max(_degrees(c)[0] for c in g), max(_degrees(c)[1] for c in g)
+
+    sets = field(cert, "refuted_sets", "top level", list)
+    within("refuted_sets", "a list of length", len(sets), "MAX_COEFFICIENTS")
+    parsed = []
+    for k, s in enumerate(sets):
+        where = f"refuted_sets[{k}]"
+        if not isinstance(s, dict):
+            fail(where, "must be an object")
+        only_fields(s, where, {"word", "test", "polynomial"})
+        word, test = field(s, "word", where, str), field(s, "test", where, str)
+        within(where, "a word of length", len(word), "MAX_REGION_WORD")
+        if not word or any(c not in "0123456789"[:m] for c in word):
+            fail(f"{where}.word", f"{short(word)} is not a word over the {m} matrices")
+        if test not in TESTS:
+            fail(f"{where}.test", f"{short(test)} is not one of {', '.join(TESTS)}")
+        parsed.append((word, test, _terms(s["polynomial"], names, f"{where}.polynomial")))
+
+    boxes = field(cert, "boxes", "top level", dict)
+    only_fields(boxes, "boxes", {"proved", "refuted", "undecided"})
+    proved, refuted, undecided = _paths(boxes, "proved", True), _paths(boxes, "refuted", True), _paths(boxes, "undecided", False)
+    leaves = proved + refuted + undecided
+    within("boxes", "a number of leaves", len(leaves), "MAX_REGION_BOXES")
+    for key, lst in (("proved", proved), ("refuted", refuted), ("undecided", undecided)):
+        if [p for p, _ in lst] != sorted(p for p, _ in lst):
+            fail(f"boxes.{key}", "paths must be sorted")
+    allp = sorted(p for p, _ in leaves)
+    for a, b in zip(allp, allp[1:]):
+        if b.startswith(a):
+            fail("boxes", f"leaf {short(a)} contains leaf {short(b)} (or repeats it): the leaves must not overlap")
+    if sum(Fraction(1, 4 ** len(p)) for p in allp) != 1:
+        fail("boxes", "the leaves do not cover the window (their areas do not add up to it)")
+
+    # cheap work limits before any evaluation
+    if n > limits.MAX_REGION_MATRIX and parsed:
+        fail("refuted_sets", f"matrices of order {n} above the limit MAX_REGION_MATRIX = {limits.MAX_REGION_MATRIX}")
+    work = 0
+    for k, (path, L) in enumerate(proved):
+        if not 1 <= L <= limits.MAX_REGION_STEPS:
+            fail(f"boxes.proved[{k}]", f"L = {L} outside 1..MAX_REGION_STEPS = {limits.MAX_REGION_STEPS}")
+        work += (1 + n * (m ** L - 1) // (m - 1)) * (L * dx + 1) * (L * dy + 1)
+    for k, (path, c) in enumerate(refuted):
+        if not 0 <= c < len(parsed):
+            fail(f"boxes.refuted[{k}]", f"refers to refuted set {c}, not in the list")
+        dfx, dfy = _degrees(parsed[c][2])
+        work += (dfx + 1) * (dfy + 1)
+    for word, test, _ in parsed:
+        work += 4 ** len(word) * n ** 3  # a crude bound of the products and minors
+    within("boxes", "the Bernstein work of", work, "MAX_REGION_WORK")
+
+    mats = _matrices(g, names, m)
+    for k, (word, test, f) in enumerate(parsed):
+        if refuting_polynomial(mats, names, word, test).terms != f.terms:
+            fail(f"refuted_sets[{k}].polynomial", f"is not the polynomial of {test!r} for the product {word}")
+    used = sorted({c for _, c in refuted})
+    if used != list(range(len(parsed))):
+        fail("refuted_sets", "every set must refute a listed box (and be listed in order of first use)")
+
+    rows_cache = {}
+    for k, (path, L) in enumerate(proved):
+        if L not in rows_cache:
+            rows = step_rows(g, names, m, L)
+            index, entries, idx = {}, [], []
+            for row in rows:
+                ids = []
+                for c in row:
+                    key = tuple(sorted(c.terms.items()))
+                    if key not in index:
+                        index[key] = len(entries)
+                        entries.append(c)
+                    ids.append(index[key])
+                idx.append(ids)
+            degs = (L * dx, L * dy)
+            rows_cache[L] = (degs, _dense(entries, degs), idx)
+        degs, dense, idx = rows_cache[L]
+        num, q = bernstein(dense, degs, _box(window, path))
+        if not _row_bound_below_one(num, q, idx):
+            fail(f"boxes.proved[{k}]", f"box {short(path)}: an L = {L} step row has Bernstein bound >= 1 on it")
+    fdense = {}
+    for k, (path, c) in enumerate(refuted):
+        if c not in fdense:
+            degs = _degrees(parsed[c][2])
+            fdense[c] = (degs, _dense([parsed[c][2]], degs))
+        degs, dense = fdense[c]
+        num, q = bernstein(dense, degs, _box(window, path))
+        if any(v > 0 for v in num[0]):
+            fail(f"boxes.refuted[{k}]", f"box {short(path)}: the polynomial of refuted set {c} is not <= 0 on it")
+
+    w_area = (window[1] - window[0]) * (window[3] - window[2])
+    got = {key: sum((fmpq(1, 4 ** len(p)) for p, _ in lst), fmpq(0))
+           for key, lst in (("proved", proved), ("refuted", refuted), ("undecided", undecided))}
+    want = {"window": w_area, **{k: v * w_area for k, v in got.items()}, **{k + "_fraction": v for k, v in got.items()}}
+    areas = field(cl, "areas", "claim", dict)
+    only_fields(areas, "claim.areas", _AREAS)
+    for key in sorted(_AREAS):
+        if rational(field(areas, key, "claim.areas", str), f"claim.areas.{key}") != want[key]:
+            fail(f"claim.areas.{key}", f"is not the exact area {want[key]}")
+    p, q = names
+    return [f"format {FORMAT}, version {version}",
+            f"scheme {name!r}: {'binary' if m == 2 else str(m) + '-ary'}, parameters {p}, {q}; source and coefficients verified",
+            f"the sum rules of C^{l} hold identically; gamma = {m}^{l} alpha / sigma_{m}^{l + 1}, matrices {n} x {n}",
+            f"window {win[0][1]} <= {p} <= {win[0][2]}, {win[1][1]} <= {q} <= {win[1][2]}: {len(leaves)} leaves tile it",
+            f"{len(proved)} proved boxes: every L-step row has Bernstein bound < 1 (DGL88 Theorems 3.4, 4.1)",
+            f"{len(parsed)} refuted sets re-derived from their products; {len(refuted)} refuted boxes inside them",
+            f"areas: proved {want['proved_fraction']}, refuted {want['refuted_fraction']}, "
+            f"undecided {want['undecided_fraction']} of the window (area {w_area})"]
