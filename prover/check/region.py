@@ -353,3 +353,34 @@ def check_region(cert, version, kinds=None):
             f"{len(parsed)} refuted sets re-derived from their products; {len(refuted)} refuted boxes inside them",
             f"areas: proved {want['proved_fraction']}, refuted {want['refuted_fraction']}, "
             f"undecided {want['undecided_fraction']} of the window (area {w_area})"]
+
+
+def classify_point(cert, point):
+    """``(verdict, detail)`` for a rational point ``(x, y)`` of a certificate that
+    :func:`check_region` accepted: ``refuted`` if some refuted set has f(point) <= 0 (a theorem at
+    every point, inside the window or not), ``proved`` if the point lies in a proved (closed) box,
+    else ``undecided``.  Both at once would contradict JSR < 1 <= rho(P): rejected."""
+    names = tuple(w[0] for w in cert["claim"]["window"])
+    x, y = (fmpq(v.numerator, v.denominator) for v in point)
+    refuted = None
+    for k, s in enumerate(cert["refuted_sets"]):
+        f = _terms(s["polynomial"], names, f"refuted_sets[{k}].polynomial")
+        value = sum((c * x ** i * y ** j for (i, j), c in f.terms.items()), fmpq(0))
+        if value <= 0:
+            refuted = {"set": k, "word": s["word"], "test": s["test"], "value": str(value)}
+            break
+    window = tuple(rational(v, "claim.window") for w in cert["claim"]["window"] for v in w[1:])
+    proved = None
+    for path, L in cert["boxes"]["proved"]:
+        x0, x1, y0, y1 = _box(window, path)
+        if x0 <= x <= x1 and y0 <= y <= y1:
+            proved = {"box": [str(x0), str(x1), str(y0), str(y1)], "L": L}
+            break
+    if refuted and proved:
+        fail("boxes.proved", f"the point is in proved box {proved['box']} and in refuted set {refuted['set']}")
+    if refuted:
+        return "refuted", refuted
+    if proved:
+        return "proved", proved
+    inside = window[0] <= x <= window[1] and window[2] <= y <= window[3]
+    return "undecided", {"inside_window": inside}

@@ -253,6 +253,31 @@ def cmd_check(args, interactive: bool) -> CommandRun:
     return CommandRun("check", check.worst(verdicts), "".join(f"{line}\n" for line in lines), verdicts, err)
 
 
+def cmd_query(args, interactive: bool) -> CommandRun:
+    from prover.render.text import json_text
+    from prover.workflows import query
+    from prover.workflows.reproduce import CommandRun
+
+    res = query.run_query(args.certificate, args.at)
+    p, q = res.params
+    where = f"{p} = {res.point[0]}, {q} = {res.point[1]}"
+    d = res.detail
+    if args.json:
+        out = {"verdict": res.verdict, "point": {p: str(res.point[0]), q: str(res.point[1])},
+               "condition": ({"product": d["word"], "test": d["test"], "value": d["value"]}
+                             if res.verdict == "refuted" else None)}
+        if res.verdict == "proved":
+            out["box"], out["L"] = d["box"], d["L"]
+        return CommandRun("query", 0, json_text(out), res)
+    if res.verdict == "proved":
+        text = f"{where}: proved (in the box {d['box'][0]} <= {p} <= {d['box'][1]}, {d['box'][2]} <= {q} <= {d['box'][3]}, L = {d['L']})"
+    elif res.verdict == "refuted":
+        text = f"{where}: refuted (product {d['word']}: {d['test']}; its polynomial is {d['value']} <= 0 there)"
+    else:
+        text = f"{where}: undecided" + ("" if d["inside_window"] else " (outside the window)")
+    return CommandRun("query", 0, text + "\n", res)
+
+
 def cmd_render(args, interactive: bool) -> CommandRun:
     from prover.workflows import render
     from prover.workflows.reproduce import CommandRun
@@ -336,7 +361,7 @@ def cmd_corridor(args, interactive: bool) -> CommandRun:
 
 
 COMMANDS = {"show": cmd_show, "integrate": cmd_integrate, "limit": cmd_limit, "certify": cmd_certify, "decide": cmd_decide, "regularity": cmd_regularity,
-            "check": cmd_check, "render": cmd_render, "fourier": cmd_fourier, "reproduce": cmd_reproduce, "corridor": cmd_corridor,
+            "check": cmd_check, "query": cmd_query, "render": cmd_render, "fourier": cmd_fourier, "reproduce": cmd_reproduce, "corridor": cmd_corridor,
             "sweep": cmd_sweep, "bracket": cmd_bracket, "refine": cmd_refine, "report": cmd_report}
 
 

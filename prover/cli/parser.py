@@ -363,6 +363,17 @@ def build_parser() -> argparse.ArgumentParser:
     chk.add_argument("certificate", nargs="+", help="certificate JSON file(s)")
     chk.add_argument("--quiet", action="store_true", help="print only the verdicts")
 
+    qry = sub.add_parser("query", help="what a region certificate says about a point (checked first)",
+                         description="Check a prover-region-certificate with the independent checker, then say "
+                                     "whether the point is proved (in a proved box), refuted (a refuted set "
+                                     "f <= 0 holds there: rho(P) >= 1 for a product) or undecided, in exact "
+                                     "rationals.  Exit 0 answered, 1 certificate rejected, 2 bad input.  "
+                                     "Example: prover query certificates/corner-cutting-C0-region.json --at a=1/2,b=1/4")
+    qry.add_argument("certificate", help="a prover-region-certificate JSON file")
+    qry.add_argument("--at", required=True, metavar="P=X,Q=Y", help="the point, both parameters (a=1/2,b=1/4)")
+    qry.add_argument("--json", action="store_true",
+                     help='print {"verdict": "proved"|"refuted"|"undecided", "condition": ..., ...}')
+
     ren = sub.add_parser("render", help="render a certificate as Markdown and/or LaTeX (checked first)",
                          description="Check a certificate with the independent checker and, if it is accepted, "
                                      "write its Markdown and/or LaTeX rendering (beside the JSON file unless "
