@@ -1,30 +1,231 @@
-"""Open regions with algebraic endpoints."""
+"""Two free parameters, sum rules on the whole plane: boxes of a window (issue 19).
 
-from flint import fmpq, fmpz_poly
+DGL88 §5.1, corner cutting S(a, b) ((5.1)–(5.9)): f_{2i} = a f_i + (1-a) f_{i+1},
+f_{2i+1} = b f_i + (1-b) f_{i+1}.  Its difference scheme has the rules (a-b) Δ_i and
+b Δ_i + (1-a) Δ_{i+1} ((5.3)), so the 1-step norm is max{|a-b|, |b| + |1-a|}, which is
+max{a-b, 1-(a-b)} < 1 for 1 >= a > b >= 0 ((5.4)–(5.5)): C^0 there.  The matrices of ΔS are
+T_0 = [[1-a, 0], [b, a-b]], T_1 = [[a-b, 1-a], [0, b]] (JSR.md §1), with eigenvalues 1-a, a-b, b:
+rho(T_e) >= 1 refutes C^0 on a <= 0, a >= 2, |a-b| >= 1, |b| >= 1 (JSR.md §2).
+"""
 
-from prover.exact.algebraic import RealAlgebraic, real_roots
-from prover.exact.region import Interval, contains, equal, intersect, union
+from __future__ import annotations
+
+import copy
+import json
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+import pytest
+from flint import fmpq, fmpq_mpoly_ctx
+
+from cli_helpers import run_cli
+from prover.algebra.bernstein2 import bernstein_rows, dense_rows
+from prover.certificates.region import box_corners, region_plain
+from prover.check import check_certificate
+from prover.check.region import classify_point
+from prover.errors import CheckFailure
+
+GAP = "1/5"
 
 
-def r(q):
-    return RealAlgebraic.from_rational(fmpq(q))
+@pytest.fixture(scope="module")
+def region(tmp_path_factory):
+    out = tmp_path_factory.mktemp("region")
+    code, text, err = run_cli(["decide", "corner-cutting", "--smoothness", "0", "--area-gap", GAP, "--out", out,
+                               "--json"])
+    assert code == 0, err
+    data = json.loads(text)
+    cert = json.loads(Path(data["certificate"]).read_text())
+    return out, data, cert
 
 
-def test_intersect_and_union():
-    a = [Interval(None, r(0)), Interval(r(1), r(3))]
-    b = [Interval(r(-1), r(2))]
-    got = intersect(a, b)
-    assert equal(got, [Interval(r(-1), r(0)), Interval(r(1), r(2))])
-    assert equal(union([a, b]), [Interval(None, r(3))])
+def _float_bounds(a, b, K=8):
+    """An independent float computation: (max rho(P)^(1/k) over products of length <= K,
+    min over L <= K of the L-step column-sum norm ^(1/L)) of T_0, T_1 above."""
+    T = [np.array([[1 - a, 0], [b, a - b]]), np.array([[a - b, 1 - a], [0, b]])]
+    level, lo, up = [np.eye(2)], 0.0, np.inf
+    for k in range(1, K + 1):
+        level = [M @ t for M in level for t in T]
+        lo = max(lo, max(max(abs(np.linalg.eigvals(M))) for M in level) ** (1 / k))
+        up = min(up, max(np.abs(M).sum(0).max() for M in level) ** (1 / k))
+    return lo, up
 
 
-def test_union_keeps_uncovered_point_out():
-    # (a, b) ∪ (b, c) does not contain b
-    u = union([[Interval(r(0), r(1))], [Interval(r(1), r(2))]])
-    assert len(u) == 2 and not contains(u, r(1))
+def test_bernstein_bounds_values_and_corners():
+    ctx = fmpq_mpoly_ctx.get(("a", "b"), "lex")
+    a, b = ctx.gens()
+    p = a ** 2 * b - 3 * a * b + b ** 2 / 2 - 1
+    box = (fmpq(-1, 2), fmpq(1, 4), fmpq(1, 3), fmpq(1))
+    beta = bernstein_rows(dense_rows([p.to_dict()], (2, 2)), (2, 2), box)[0]
+    # tensor Bernstein form: the corner coefficients are the values at the corners (Farin)
+    assert beta[0] == p(box[0], box[2]) and beta[2] == p(box[0], box[3])
+    assert beta[6] == p(box[1], box[2]) and beta[8] == p(box[1], box[3])
+    for x, y in [(fmpq(-1, 3), fmpq(1, 2)), (fmpq(0), fmpq(2, 3)), (fmpq(1, 5), fmpq(9, 10))]:
+        assert min(beta) <= p(x, y) <= max(beta)
+    # one variable: x^2 on [0, 1] has Bernstein coefficients 0, 0, 1
+    assert bernstein_rows(dense_rows([{(2, 0): 1}], (2, 0)), (2, 0), (fmpq(0), fmpq(1), fmpq(0), fmpq(1)))[0] == \
+        [0, 0, 1]
 
 
-def test_contains_irrational():
-    s2 = real_roots(fmpz_poly([-2, 0, 1]))[1]
-    assert contains([Interval(r(1), s2)], r(fmpq(7, 5)))
-    assert not contains([Interval(r(1), s2)], s2)
+def test_default_window_and_accepted(region):
+    out, data, cert = region
+    # the strips |1-a| < 1, |a-b| < 1, |b| < 1 (the eigenvalues of T_0, T_1) have the bounding box [0,2] x [-1,1]
+    assert cert["claim"]["window"] == [["a", "0", "2"], ["b", "-1", "1"]]
+    assert check_certificate(cert)[-1].startswith("areas: proved")
+    code, text, err = run_cli(["check", data["certificate"]])
+    assert code == 0 and "ACCEPTED" in text, err
+
+
+def test_areas_add_up(region):
+    ar = region[2]["claim"]["areas"]
+    assert Fraction(ar["proved"]) + Fraction(ar["refuted"]) + Fraction(ar["undecided"]) == Fraction(ar["window"]) == 4
+    assert Fraction(ar["undecided_fraction"]) <= Fraction(GAP)
+    # the exact C^0 region contains the rectangle |1-a| + |b| < 1, |a-b| < 1 of area 1 (the 1-step norm)
+    # and lies inside the strips: proved area <= 4 - refuted area
+    assert Fraction(ar["proved"]) > Fraction(1, 2)  # more than DGL88's triangle 1 >= a > b >= 0
+    assert Fraction(ar["refuted"]) >= 2
+
+
+def test_points_proved_refuted_never_both(region):
+    cert = region[2]
+    # DGL88 (5.4)-(5.5): well inside 1 >= a > b >= 0
+    for p in [(Fraction(1, 2), Fraction(1, 4)), (Fraction(3, 4), Fraction(1, 4)), (Fraction(5, 8), Fraction(3, 8))]:
+        assert classify_point(cert, p)[0] == "proved", p
+    # rho(T_0) >= 1: a = 0 (eigenvalue 1 - a = 1), a - b = 1 (eigenvalue a - b = 1)
+    for p in [(Fraction(0), Fraction(1, 2)), (Fraction(3, 2), Fraction(1, 2)), (Fraction(1, 4), Fraction(-7, 8))]:
+        verdict, detail = classify_point(cert, p)
+        assert verdict == "refuted", p
+    # held-out points against the independent float computation: nothing proved where a product refutes
+    for a in np.linspace(0.013, 1.987, 17):
+        for b in np.linspace(-0.987, 0.987, 17):
+            p = (Fraction(a).limit_denominator(1000), Fraction(b).limit_denominator(1000))
+            verdict, _ = classify_point(cert, p)
+            lo, up = _float_bounds(float(p[0]), float(p[1]))
+            if verdict == "proved":
+                assert lo < 1 - 1e-9, p
+            elif verdict == "refuted":
+                assert lo > 1 - 1e-9 and up > 1 - 1e-9, p
+
+
+def test_plain_data(region):
+    plain = region_plain(region[2])
+    assert plain["params"] == ["a", "b"] and plain["window"] == [0, 2, -1, 1]
+    total = sum((x1 - x0) * (y1 - y0) for k in ("proved", "refuted", "undecided") for x0, x1, y0, y1 in plain[k])
+    assert total == 4
+    assert box_corners((Fraction(0), Fraction(2), Fraction(-1), Fraction(1)), "3") == (1, 2, 0, 1)
+
+
+def _rejects(cert, change, what):
+    bad = copy.deepcopy(cert)
+    change(bad)
+    with pytest.raises(CheckFailure, match=what):
+        check_certificate(bad)
+
+
+def _leaves(cert):
+    b = cert["boxes"]
+    return ({p: ("proved", L) for p, L in b["proved"]} | {p: ("refuted", c) for p, c in b["refuted"]}
+            | {p: ("undecided", None) for p in b["undecided"]})
+
+
+def test_tampered_boxes_rejected(region):
+    cert = region[2]
+    leaves = _leaves(cert)
+    window = (Fraction(0), Fraction(2), Fraction(-1), Fraction(1))
+
+    # a refuted box claimed proved (it contains points with rho(T_e) >= 1)
+    path, c = cert["boxes"]["refuted"][0]
+
+    def refuted_as_proved(bad):
+        bad["boxes"]["refuted"].remove([path, c])
+        bad["boxes"]["proved"] = sorted(bad["boxes"]["proved"] + [[path, 1]])
+    _rejects(cert, refuted_as_proved, "Bernstein bound >= 1")
+
+    # a proved box enlarged past the boundary: a proved leaf grown to its ancestor at depth 1 (the quarter of the
+    # window holding it), the leaves inside removed; each quarter has a corner where an eigenvalue 1-a, a-b or b of
+    # T_0, T_1 has modulus >= 1, so every L-step norm, at least rho(T_e)^L, is >= 1 there
+    p, L = cert["boxes"]["proved"][0]
+    top = p[:1]
+    x0, x1, y0, y1 = box_corners(window, top)
+    assert any(max(abs(1 - a), abs(a - b), abs(b)) >= 1 for a in (x0, x1) for b in (y0, y1))
+
+    def enlarged(bad):
+        for key in ("proved", "refuted"):
+            bad["boxes"][key] = [e for e in bad["boxes"][key] if not e[0].startswith(top)]
+        bad["boxes"]["undecided"] = [q for q in bad["boxes"]["undecided"] if not q.startswith(top)]
+        bad["boxes"]["proved"] = sorted(bad["boxes"]["proved"] + [[top, L]])
+    _rejects(cert, enlarged, "Bernstein bound >= 1")
+
+    # a changed L: L = 1 on a proved box whose centre has 1-step norm max{|a-b|, |b| + |1-a|} >= 1 (DGL88 (5.4))
+    def one_step(p):
+        x0, x1, y0, y1 = box_corners(window, p)
+        a, b = (x0 + x1) / 2, (y0 + y1) / 2
+        return max(abs(a - b), abs(b) + abs(1 - a))
+    k, (p, L) = next((k, e) for k, e in enumerate(cert["boxes"]["proved"]) if e[1] > 1 and one_step(e[0]) >= 1)
+
+    def changed_l(bad):
+        bad["boxes"]["proved"][k][1] = 1
+    _rejects(cert, changed_l, "Bernstein bound >= 1")
+
+    # a leaf dropped, or repeated
+    _rejects(cert, lambda bad: bad["boxes"]["undecided"].pop(0), "do not cover the window")
+    _rejects(cert, lambda bad: bad["boxes"]["proved"].insert(0, [cert["boxes"]["proved"][0][0][:-1], 1]), "contains leaf")
+
+
+def test_tampered_sets_and_areas_rejected(region):
+    cert = region[2]
+
+    def wrong_polynomial(bad):
+        t = bad["refuted_sets"][0]["polynomial"][0]
+        t[2] = str(Fraction(t[2]) * 2)
+    _rejects(cert, wrong_polynomial, "is not the polynomial of")
+
+    def wrong_test(bad):
+        s = bad["refuted_sets"][0]
+        s["test"] = "det >= 1" if s["test"] != "det >= 1" else "eigenvalue >= 1"
+    _rejects(cert, wrong_test, "is not the polynomial of")
+
+    def areas(bad):
+        ar = bad["claim"]["areas"]
+        ar["proved"], ar["undecided"] = ar["undecided"], ar["proved"]
+    _rejects(cert, areas, "claim.areas")
+
+    def window(bad):
+        bad["claim"]["window"][0][2] = "3"
+    _rejects(cert, window, "Bernstein bound >= 1|is not <= 0 on it|claim.areas")
+
+
+def test_query_cli(region):
+    path = region[1]["certificate"]
+    code, text, err = run_cli(["query", path, "--at", "a=1/2,b=1/4", "--json"])
+    assert code == 0, err
+    data = json.loads(text)
+    assert data["verdict"] == "proved" and data["condition"] is None
+    code, text, err = run_cli(["query", path, "--at", "b=1/2,a=0", "--json"])
+    data = json.loads(text)
+    # a = 0: det(I - T_0) = a (1 - a + b) = 0 <= 0 (eigenvalue 1 - a = 1)
+    assert data["verdict"] == "refuted" and data["condition"]["value"] == "0"
+    code, text, err = run_cli(["query", path, "--at", "a=1/2,b=1/4"])
+    assert code == 0 and text.startswith("a = 1/2, b = 1/4: proved")
+    for bad in ["a=1/2", "a=1/2,c=1", "a=x,b=1", "a=1,a=2,b=0"]:
+        code, text, err = run_cli(["query", path, "--at", bad])
+        assert code == 2 and err.count("\n") == 1 and "Traceback" not in err, (bad, err)
+
+
+def test_window_forms_and_errors(tmp_path):
+    args = ["decide", "corner-cutting", "--smoothness", "0", "--area-gap", "1/2", "--json"]
+    code, one, err = run_cli(args + ["--window", "a=1/4,3/4,b=0,1/2", "--out", tmp_path / "one"])
+    assert code == 0, err
+    code, two, err = run_cli(args + ["--window", "b=0,1/2", "--window", "a=1/4,3/4", "--out", tmp_path / "two"])
+    assert code == 0, err
+    c1 = Path(json.loads(one)["certificate"]).read_bytes()
+    c2 = Path(json.loads(two)["certificate"]).read_bytes()
+    assert c1 == c2  # the same window, deterministic bytes
+    for bad in (["--window", "a=0,1"], ["--window", "a=1,0,b=0,1"], ["--window", "c=0,1,b=0,1"],
+                ["--window", "a=0,1,a=0,2"], ["--window", "a=0,x,b=0,1"]):
+        code, text, err = run_cli(args + bad + ["--out", tmp_path / "bad"])
+        assert code == 2 and err.count("\n") == 1, (bad, err)
+    assert not (tmp_path / "bad").exists()
+    code, text, err = run_cli(["decide", "four-point", "--smoothness", "1", "--window", "w=0,1", "--out", tmp_path])
+    assert code == 2 and "--window" in err

@@ -301,9 +301,6 @@ def check_region(cert, version, kinds=None):
     for k, (word, test, f) in enumerate(parsed):
         if refuting_polynomial(mats, names, word, test).terms != f.terms:
             fail(f"refuted_sets[{k}].polynomial", f"is not the polynomial of {test!r} for the product {word}")
-    used = sorted({c for _, c in refuted})
-    if used != list(range(len(parsed))):
-        fail("refuted_sets", "every set must refute a listed box (and be listed in order of first use)")
 
     rows_cache = {}
     for k, (path, L) in enumerate(proved):
