@@ -5,7 +5,7 @@ from fractions import Fraction as F
 import pytest
 from flint import fmpq, fmpq_mpoly_ctx
 
-from prover.render.region import plot_region
+from prover.render.region_plot import plot_region
 from prover.workflows.figure_data import curve_polylines, poly_terms
 
 PNG = b"\x89PNG\r\n\x1a\n"

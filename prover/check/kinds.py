@@ -31,7 +31,7 @@ with its necessary condition ``spectral-product``):
 from typing import Callable, NamedTuple
 
 from prover.check import (contractivity, curve_polytope, fourier, fourier_range, isolated, jsr_family, necessary,
-                          polytope, products, properties, regularity, spectral, variety, walk)
+                          polytope, products, properties, region, regularity, spectral, variety, walk)
 
 
 class Kinds(NamedTuple):
@@ -86,4 +86,5 @@ FORMATS = {
     properties.FORMAT: Format(properties.VERSION, properties.check_properties, None),
     variety.FORMAT: Format(variety.VERSION, variety.check_variety, None, variety.RETIRED),
     jsr_family.FORMAT: Format(jsr_family.VERSION, jsr_family.check_jsr, None),
+    region.FORMAT: Format(region.VERSION, region.check_region, None),
 }

@@ -74,3 +74,13 @@ MAX_JSR_VERTICES = 1000        # vertices of one polytope
 MAX_JSR_WORD = 256             # letters of a word (the product, the cycle)
 MAX_JSR_WORK = 2 * 10**7       # (pairs + vertices) x N^2 x (field degree + 1)^2 x (1 + longest coefficient / 64)
                                # + letters of the words x N^3 x matrices (honest: Sage's case 1e5, dd-10 2e6)
+
+# Two-parameter regions (prover-region-certificate): quadtree leaves of a window.
+MAX_REGION_BOXES = 2**17       # leaves listed (proved + refuted + undecided)
+MAX_REGION_DEPTH = 24          # length of a leaf's path (box side = window side / 2^depth)
+MAX_REGION_STEPS = 10          # L of a proved box (m^L rows of the L-step operator)
+MAX_REGION_WORD = 12           # length of a product word of a refuted set
+MAX_REGION_MATRIX = 16         # order of the matrices whose products are expanded (Laplace determinants)
+MAX_REGION_WORK = 4 * 10**8    # sum over boxes of (Bernstein coefficients computed): for a proved box the
+                               # L-step entries x (L dx + 1)(L dy + 1), for a refuted one (deg_x f + 1)(deg_y f + 1);
+                               # about 30 ns a unit (12 s)

@@ -266,6 +266,13 @@ def build_parser() -> argparse.ArgumentParser:
     dec.add_argument("--out", default="certificates", metavar="DIR",
                      help="directory for the .json, .md and .tex certificate (default: certificates)")
     dec.add_argument("--jobs", type=_jobs, default=1, metavar="N", help=JOBS_HELP)
+    dec.add_argument("--window", action="append", metavar="NAME=LO,HI",
+                     help="two free parameters, sum rules on the whole plane: the window of one parameter; give it "
+                          "twice (--window a=0,2 --window b=-1,1) or once for both (--window a=0,2,b=-1,1); "
+                          "default: the bounded set left by rho(T_e) < 1 where the matrices are triangular")
+    dec.add_argument("--area-gap", type=_positive_rational("--area-gap"), default=None, metavar="G",
+                     help="two free parameters: refine boxes until the undecided area is at most G of the window "
+                          "(default 1/100)")
     _add_time(dec, " (checked between polytopes; what is proved by then stays proved)")
     dec.add_argument("--json", action="store_true", help="print one JSON object (shaped like certify's)")
 
@@ -384,6 +391,17 @@ def build_parser() -> argparse.ArgumentParser:
                                      "accepted, 1 some rejected (naming the failed step), 2 some unreadable.")
     chk.add_argument("certificate", nargs="+", help="certificate JSON file(s)")
     chk.add_argument("--quiet", action="store_true", help="print only the verdicts")
+
+    qry = sub.add_parser("query", help="what a region certificate says about a point (checked first)",
+                         description="Check a prover-region-certificate with the independent checker, then say "
+                                     "whether the point is proved (in a proved box), refuted (a refuted set "
+                                     "f <= 0 holds there: rho(P) >= 1 for a product) or undecided, in exact "
+                                     "rationals.  Exit 0 answered, 1 certificate rejected, 2 bad input.  "
+                                     "Example: prover query certificates/corner-cutting-C0-region.json --at a=1/2,b=1/4")
+    qry.add_argument("certificate", help="a prover-region-certificate JSON file")
+    qry.add_argument("--at", required=True, metavar="P=X,Q=Y", help="the point, both parameters (a=1/2,b=1/4)")
+    qry.add_argument("--json", action="store_true",
+                     help='print {"verdict": "proved"|"refuted"|"undecided", "condition": ..., ...}')
 
     ren = sub.add_parser("render", help="render a certificate as Markdown and/or LaTeX (checked first)",
                          description="Check a certificate with the independent checker and, if it is accepted, "

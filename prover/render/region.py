@@ -1,118 +1,90 @@
-"""The region picture of a two-parameter scheme (issue 19 item 6): a drawing of certified data.
+"""Rendering a ``prover-region-certificate`` (checked first): Markdown, terminal text, JSON.
 
-:func:`plot_region` draws, in the window of the two parameters, the proved boxes (filled), the
-refuted boxes (hatched), the undecided boxes (grey) and curves (float polylines: the curve on
-which C^l lives, the one-parameter lines the registries know), with a legend, the parameters'
-names on the axes and a caption saying what is exact and what is a drawing.  It computes
-nothing: the boxes are the exact rational boxes of a certificate drawn at their float corners,
-the curves are sampled by the caller (:func:`prover.workflows.figure_data.curve_polylines`).
-Matplotlib through :mod:`prover.render.plotting` (deterministic PNG).
+Everything shown comes from the checked certificate: the window, the areas, the box counts and
+the refuted sets as equations ``f = 0`` bounding ``{f <= 0}``.
 """
 
 from __future__ import annotations
 
+from collections import Counter
 from fractions import Fraction
 
-from prover.render.figures import add_caption
-from prover.render.plotting import new_figure, save_figure
+from prover.check import check_certificate
 
-__all__ = ["plot_region"]
-
-PROVED, REFUTED, UNDECIDED = "tab:green", "firebrick", "0.85"
-CURVE_COLORS = ("tab:blue", "tab:purple", "tab:orange", "black", "tab:brown", "tab:cyan")
+__all__ = ["region_markdown", "region_text", "region_json", "set_equation"]
 
 
-def _float(x) -> float:
-    """A rational (Fraction, fmpq, int, or the text ``"p/q"``) or a float, as a float."""
-    if isinstance(x, str):
-        return float(Fraction(x))
-    if hasattr(x, "p") and hasattr(x, "q"):  # fmpq
-        return int(x.p) / int(x.q)
-    return float(x)
+def _monomial(i: int, j: int, names) -> str:
+    parts = [n if e == 1 else f"{n}^{e}" for n, e in zip(names, (i, j)) if e]
+    return "*".join(parts)
 
 
-def _boxes(data: dict, key: str) -> list[tuple[float, float, float, float]]:
-    out = []
-    for k, box in enumerate(data.get(key) or []):
-        if len(box) != 4:
-            raise ValueError(f"{key}[{k}] must be [x0, x1, y0, y1], got {box!r}")
-        x0, x1, y0, y1 = (_float(v) for v in box)
-        if not (x0 <= x1 and y0 <= y1):
-            raise ValueError(f"{key}[{k}] has x0 > x1 or y0 > y1: {box!r}")
-        out.append((x0, x1, y0, y1))
-    return out
+def set_equation(terms, names) -> str:
+    """The polynomial ``[[i, j, c], ...]`` as grammar text (``-a^2 + a*b + a``)."""
+    out = ""
+    for k, (i, j, c) in enumerate(terms):
+        c = Fraction(c)
+        mono = _monomial(i, j, names)
+        mag = abs(c)
+        body = (str(mag) if not mono else mono if mag == 1 else f"{mag}*{mono}")
+        out += ("-" if c < 0 else "") + body if k == 0 else (" - " if c < 0 else " + ") + body
+    return out or "0"
 
 
-def _rectangles(boxes, **style):
-    from matplotlib.collections import PatchCollection
-    from matplotlib.patches import Rectangle
+def _summary(cert):
+    cl = cert["claim"]
+    (p, a0, a1), (q, b0, b1) = cl["window"]
+    names = (p, q)
+    sets = [(s["word"], s["test"], set_equation(s["polynomial"], names)) for s in cert["refuted_sets"]]
+    used = Counter(c for _, c in cert["boxes"]["refuted"])
+    return cl, names, (a0, a1, b0, b1), sets, used
 
-    return PatchCollection([Rectangle((x0, y0), x1 - x0, y1 - y0) for x0, x1, y0, y1 in boxes],
-                           match_original=False, **style)
+
+def region_markdown(cert: dict) -> str:
+    check_certificate(cert)
+    cl, (p, q), (a0, a1, b0, b1), sets, used = _summary(cert)
+    ar, boxes = cl["areas"], cert["boxes"]
+    l = cl["smoothness"]
+    lines = [f"# C^{l} of {cert['scheme']['name']} on a window of ({p}, {q})", "",
+             "Checked by `prover check` (prover-region-certificate v1).", "",
+             "| | |", "|---|---|",
+             f"| window | {a0} ≤ {p} ≤ {a1}, {b0} ≤ {q} ≤ {b1} (area {ar['window']}) |",
+             f"| proved (C^{l}, L-step norms < 1 on boxes) | {len(boxes['proved'])} boxes, area {ar['proved']} "
+             f"({float(Fraction(ar['proved_fraction'])):.2%}) |",
+             f"| refuted (ρ(P) ≥ 1 for a product) | {len(boxes['refuted'])} boxes, area {ar['refuted']} "
+             f"({float(Fraction(ar['refuted_fraction'])):.2%}) |",
+             f"| undecided | {len(boxes['undecided'])} boxes, area {ar['undecided']} "
+             f"({float(Fraction(ar['undecided_fraction'])):.2%}) |", "",
+             "Refuted sets (ρ(P) ≥ 1 where f ≤ 0, so the JSR of the matrices of ΔD^l S is ≥ 1):", "",
+             "| product | test | f ≤ 0 with f = | boxes |", "|---|---|---|---|"]
+    for k, (w, t, eq) in enumerate(sets):
+        lines.append(f"| {w} | {t} | `{eq}` | {used[k]} |")
+    return "\n".join(lines) + "\n"
 
 
-def plot_region(data: dict, path: str) -> str:
-    """Write the region picture of ``data`` to the PNG ``path``; returns its base name.
+def region_text(res) -> str:
+    cert = res.cert
+    cl, (p, q), (a0, a1, b0, b1), sets, used = _summary(cert)
+    ar, boxes = cl["areas"], cert["boxes"]
+    pct = {k: float(Fraction(ar[k + "_fraction"])) for k in ("proved", "refuted", "undecided")}
+    out = [f"{cert['scheme']['name']}: C^{cl['smoothness']} on the window {a0} <= {p} <= {a1}, {b0} <= {q} <= {b1} "
+           f"(the sum rules hold on the whole plane)",
+           f"  proved:    {pct['proved']:.2%} of the window ({len(boxes['proved'])} boxes, L-step norms < 1)",
+           f"  refuted:   {pct['refuted']:.2%} ({len(boxes['refuted'])} boxes inside {len(sets)} exact sets rho(P) >= 1)",
+           f"  undecided: {pct['undecided']:.2%} ({len(boxes['undecided'])} boxes)"
+           + (f"; stopped by the {res.stopped}" if res.stopped else "")]
+    for w, t, eq in sets:
+        text = eq if len(eq) <= 100 else eq[:97] + "..."
+        out.append(f"  refuted where {text} <= 0  (product {w}: {t})")
+    out.append(f"  certificate: {res.path}  ({res.seconds:.1f} s)")
+    return "\n".join(out)
 
-    ``data``: ``{"params": [x, y], "window": [[x0, x1], [y0, y1]]`` (rationals),
-    ``"proved"``, ``"refuted"``, ``"undecided"``: lists of boxes ``[x0, x1, y0, y1]`` (rationals),
-    ``"curves"``: ``[{"label": str, "points": [[x, y], …]}]`` or ``"polylines": [[[x, y], …], …]``
-    (floats, a drawing), ``"smoothness"``: l, ``"caption"``: str (what the data is)}``.
-    Raises ValueError on malformed data."""
-    params = data.get("params")
-    if not (isinstance(params, (list, tuple)) and len(params) == 2 and all(isinstance(p, str) for p in params)):
-        raise ValueError(f"params must be two names, got {params!r}")
-    window = data.get("window")
-    if not (isinstance(window, (list, tuple)) and len(window) == 2 and all(len(w) == 2 for w in window)):
-        raise ValueError(f"window must be [[x0, x1], [y0, y1]], got {window!r}")
-    (x0, x1), (y0, y1) = [(_float(a), _float(b)) for a, b in window]
-    if not (x0 < x1 and y0 < y1):
-        raise ValueError(f"the window {window!r} is empty")
-    l = data.get("smoothness")
-    proved, refuted, undecided = (_boxes(data, k) for k in ("proved", "refuted", "undecided"))
 
-    from matplotlib.lines import Line2D
-    from matplotlib.patches import Patch
-
-    fig, ax = new_figure(figsize=(7.5, 6.4))
-    if undecided:
-        ax.add_collection(_rectangles(undecided, facecolor=UNDECIDED, edgecolor="0.6", linewidth=0.3))
-    if proved:
-        ax.add_collection(_rectangles(proved, facecolor=PROVED, alpha=0.55, edgecolor="darkgreen", linewidth=0.3))
-    if refuted:
-        ax.add_collection(_rectangles(refuted, facecolor="none", hatch="//", edgecolor=REFUTED, linewidth=0.3))
-    handles = [Patch(facecolor=PROVED, alpha=0.55, edgecolor="darkgreen", label=f"proved C^{l} (boxes, exact)"),
-               Patch(facecolor="none", hatch="//", edgecolor=REFUTED, label=f"refuted C^{l} (exact)"),
-               Patch(facecolor=UNDECIDED, edgecolor="0.6", label="undecided")]
-    for k, curve in enumerate(data.get("curves") or []):
-        label = curve.get("label")
-        color = CURVE_COLORS[k % len(CURVE_COLORS)]
-        lines = curve.get("polylines")
-        if lines is None:
-            lines = [curve.get("points") or []]
-        for line in lines:
-            if len(line) >= 2:
-                xs, ys = [float(p[0]) for p in line], [float(p[1]) for p in line]
-                ax.plot(xs, ys, color=color, lw=1.6)
-        longest = max(lines, key=len, default=[])
-        if label and len(longest) >= 2:
-            mx, my = longest[len(longest) // 2]
-            ax.annotate(label, (float(mx), float(my)), xytext=(4, 4), textcoords="offset points",
-                        fontsize=8, color=color)
-        if label:
-            handles.append(Line2D([], [], color=color, lw=1.6, label=label))
-    ax.set_xlim(x0, x1)
-    ax.set_ylim(y0, y1)
-    ax.set_xlabel(params[0])
-    ax.set_ylabel(params[1])
-    ax.set_title(f"C^{l} in the ({params[0]}, {params[1]}) plane" if l is not None else
-                 f"the ({params[0]}, {params[1]}) plane")
-    ax.legend(handles=handles, fontsize=8, loc="upper right", framealpha=0.9)
-    text = ("filled: proved boxes and hatched: refuted boxes, each exact (certified for every point of the box, "
-            "drawn at its float corners); grey: undecided; curves: float drawings of exact equations "
-            "(a picture, not a proof).")
-    if data.get("caption"):
-        text = f"{data['caption']} {text}"
-    bottom = add_caption(fig, text)
-    fig.tight_layout(rect=(0, bottom, 1, 1))
-    return save_figure(fig, path)
+def region_json(res) -> dict:
+    cert = res.cert
+    cl, names, window, sets, used = _summary(cert)
+    return {"scheme": cert["scheme"]["name"], "smoothness": cl["smoothness"], "params": list(names),
+            "window": cl["window"], "areas": cl["areas"],
+            "boxes": {k: len(v) for k, v in cert["boxes"].items()},
+            "refuted_sets": [{"word": w, "test": t, "polynomial": eq, "refuted_where": f"{eq} <= 0"} for w, t, eq in sets],
+            "certificate": res.path, "stopped": res.stopped}
