@@ -144,3 +144,10 @@ def test_decide_four_point_c1_exact(tmp_path):
 def test_gap_must_not_be_negative():
     code, _, err = run_cli(["decide", "four-point", "--smoothness", "1", "--gap", "-1"])
     assert code == 2 and "--gap must be positive or 0" in err and "Traceback" not in err
+
+
+def test_a_huge_certificate_is_refused_before_any_work(near_end):
+    symbol, _, item = near_end
+    bad = copy.deepcopy(item)
+    bad["boxes"] = bad["boxes"][:1] * 10**6  # a million boxes: the work limit, before any evaluation
+    rejects(symbol, bad, "MAX_POLYTOPE_WORK")

@@ -36,7 +36,9 @@ from prover.check.regions import Interval, fmt, union
 
 PRECISION = 128
 MAX_F_DEGREE = 64          # degree of F in w and in mu
-MAX_WORD = 64              # letters of a start or vertex word
+MAX_WORD = 64              # letters of a vertex word
+MAX_START = 16             # letters of a start product
+WORK_SCALE = 10            # curve_work <= WORK_SCALE x MAX_POLYTOPE_WORK (about 0.4 us a unit: some 40 s)
 
 
 def curve_work(N, vertices, pairs, boxes):
@@ -313,8 +315,8 @@ def curve_interval(item, where, claim, T):
         w = f"{where}.starts[{k}]"
         only_fields(s, w, ("word", "column"))
         word = J.word_of(field(s, "word", w, str), w, m)
-        if len(word) > MAX_WORD:
-            fail(w, f"a word has at most {MAX_WORD} letters")
+        if len(word) > MAX_START:
+            fail(w, f"a start product has at most {MAX_START} letters")
         col = field(s, "column", w, int)
         if not 0 <= col < N:
             fail(w, f"column {col} out of range")
@@ -347,7 +349,7 @@ def curve_interval(item, where, claim, T):
         fail(f"{where}.pairs", f"{len(pairs)} pairs for {m} matrices and {len(vertices)} vertices")
     boxes = field(item, "boxes", where, list)
     within(where, "the work of the curve polytope", curve_work(N, len(vertices), len(pairs), len(boxes)),
-           "MAX_POLYTOPE_WORK", 100)
+           "MAX_POLYTOPE_WORK", WORK_SCALE)
     for word, _ in starts:
         divides_charpoly(F, T, word, f"{where}.curve")
     basis_pairs, equal_pairs = [], []
@@ -442,7 +444,7 @@ def limits(claim, items):
         w = f"evidence[{i}] (curve-polytope)"
         total += curve_work(N, len(field(item, "vertices", w, list)), len(field(item, "pairs", w, list)),
                             len(field(item, "boxes", w, list)))
-    within("evidence (curve-polytope)", "the work of the curve polytopes", total, "MAX_POLYTOPE_WORK", 100)
+    within("evidence (curve-polytope)", "the work of the curve polytopes", total, "MAX_POLYTOPE_WORK", WORK_SCALE)
     return T
 
 

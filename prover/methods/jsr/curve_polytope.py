@@ -32,6 +32,8 @@ from dataclasses import dataclass, field
 
 from flint import arb, arb_mat, fmpq, fmpq_mpoly
 
+from prover.check.curve_polytope import WORK_SCALE, curve_work
+from prover.check.limits import MAX_POLYTOPE_WORK
 from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
 from prover.exact.branch import (Curve, adjugate_column, adjugate_column_pair, ball, below_one_at, encloses_branch,
                                  matrix_ball, matrix_pair, precision)
@@ -43,7 +45,9 @@ from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, family, scheme
 
 MIN_WIDTH_BITS = 24
 """Boxes are bisected down to ``2^-24`` of the target's width at most."""
-FIRST_BOXES = 16
+MAX_BOX_CHECKS = 1500
+"""Box checks per side of a run at most (a heuristic budget: where the boxes must be tiny, some image
+lies on or next to the boundary of the polytope, and growing further is too slow)."""
 
 
 @dataclass
@@ -325,8 +329,13 @@ def grow_run(mats, fam: MatrixFamily, curve: Curve, cand, s: fmpq, lo: fmpq, hi:
     why = None
     sides = []
     for direction in (1, -1):
-        boxes, x, h = [], s, h0
+        boxes, x, h, checks = [], s, h0, 0
         while (x < hi if direction > 0 else x > lo):
+            checks += 1
+            if checks > MAX_BOX_CHECKS:
+                why = why or (f"at {float(x):.9g}: boxes of width {float(h):.3g} after {MAX_BOX_CHECKS} checks "
+                              "(an image next to the boundary of the polytope?)")
+                break
             if should_stop is not None and should_stop():
                 why = why or "stopped by the time limit"
                 break
@@ -454,7 +463,7 @@ def curve_evidence(problem, facts) -> list[CurvePolytopeEvidence]:
     if problem.gap is None or problem.gap != 0 or facts.conditions.status != "identically":
         return []
     universe = problem.universe().minus(facts.failing).minus(facts.proved)
-    out = []
+    out, work = [], 0
     for piece in universe.pieces():
         if problem.should_stop is not None and problem.should_stop():
             break
@@ -482,5 +491,15 @@ def curve_evidence(problem, facts) -> list[CurvePolytopeEvidence]:
                         + (", ".join(f"({float(iv.lower):.9g}, {float(iv.upper):.9g})" for cp in cps
                                      for iv in cp.intervals) or "nothing")
                         + f" in {entry['seconds']:.2f} s" + (f" ({why})" if why else ""))
-        out += [CurvePolytopeEvidence(cp) for cp in cps]
+        for cp in cps:  # the checker's work limit (prover/check/curve_polytope.py), summed over the items
+            cost = curve_work(len(mats_size(problem)), len(cp.vertices), len(cp.pairs), len(cp.boxes))
+            if work + cost > WORK_SCALE * MAX_POLYTOPE_WORK:
+                entry["error"] = "curve polytope: the checker's work would exceed its limit"
+                continue
+            work += cost
+            out.append(CurvePolytopeEvidence(cp))
     return out
+
+
+def mats_size(problem):
+    return scheme_matrices(problem.scheme.symbol, problem.smoothness, problem.scheme.arity)[0]
