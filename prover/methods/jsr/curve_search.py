@@ -18,7 +18,7 @@ from flint import fmpq, fmpq_mpoly
 
 from prover.exact.branch import curve_context
 from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, word_product, word_product_float
-from prover.methods.jsr.polytope_search import Gauge, estimate_jsr, lp_support, spectral_radius
+from prover.methods.jsr.polytope_search import Gauge, estimate_jsr, lp_norm, lp_support, spectral_radius
 
 INSIDE = 1 + 1e-9
 
@@ -169,16 +169,33 @@ def propose(fam: MatrixFamily, mats: tuple[PolyMatrix, ...], w0: fmpq, *, max_le
         return None
     A = np.array(V).T
     scales = {}
-    if np.linalg.matrix_rank(A, tol=1e-10) < fam.size:  # unit vectors, scaled small, up to full rank
-        sc = _dyadic(1e-3 * max(float(np.max(np.abs(v))) for v in V))
+    if np.linalg.matrix_rank(A, tol=1e-10) < fam.size:  # unit vectors up to full rank, as large as fits
+        top = max(float(np.max(np.abs(v))) for v in V)
+        units = []
         for k in range(fam.size):
             e = np.zeros(fam.size)
+            e[k] = 1.0
+            if np.linalg.matrix_rank(np.column_stack([A] + [np.eye(fam.size)[:, u] for u in units] + [e]),
+                                     tol=1e-10) > np.linalg.matrix_rank(np.column_stack([A] + [np.eye(fam.size)[:, u]
+                                                                                         for u in units]), tol=1e-10):
+                units.append(k)
+        sc = None
+        for f in (0.5, 0.25, 0.125, 1 / 16, 1 / 64, 1 / 256, 1 / 1024):  # the largest scale that closes
+            trial = _dyadic(f * top)
+            W = np.column_stack([A] + [np.eye(fam.size)[:, u] * float(trial) for u in units])
+            if all(lp_norm(W, Tf[i] @ W[:, j] / mu0)[0] <= 1 - 1e-6 for i in range(fam.count)
+                   for j in range(W.shape[1] - len(units), W.shape[1])):
+                sc = trial
+                break
+        if sc is None:
+            sc = _dyadic(top / 1024)
+        for k in units:
+            e = np.zeros(fam.size)
             e[k] = float(sc)
-            if np.linalg.matrix_rank(np.column_stack([A, e]), tol=1e-10) > np.linalg.matrix_rank(A, tol=1e-10):
-                A = np.column_stack([A, e])
-                V.append(e)
-                names.append((None, k))
-                scales[k] = sc
+            A = np.column_stack([A, e])
+            V.append(e)
+            names.append((None, k))
+            scales[k] = sc
     vertices = [(s, word, None) if s is not None else (None, word, scales[word]) for (s, word) in names]
     pairs = {}
     n = len(V)
