@@ -6,8 +6,10 @@ What is verified (JSR.md §6, §7; Guglielmi–Protasov, Found. Comput. Math. 13
    start product ``Π_s = T_{word_s}`` (``p = |word_s|``; the checker's own matrices of ``ΔDˡS``,
    determinant by Bareiss over ``fmpq_mpoly``).  So where ``F = 0``, ``μ^p`` is an eigenvalue of
    ``Π_s`` and ``v0_s = adj(Π_s − μ^p I) e_c`` satisfies ``Π_s v0_s = μ^p v0_s``.
-2. The vertices ``T_word v0_s / μ^{|word|}`` and ``q e_k``; an ``image`` pair ``(i, j) -> k`` is
-   the word identity ``i·word_j`` minus trailing ``word_s`` = ``word_k`` (same start): exact; an
+2. The vertices ``T_word x_s / μ^{|word|}``, ``x_s`` = ``v0_s`` or a constant start ``q e_k``
+   (``units``, numbered after the eigenvector starts); an ``image`` pair ``(i, j) -> k`` is the word
+   identity ``i·word_j`` (minus trailing ``word_s`` for an eigenvector start) = ``word_k``, same
+   start: exact; an
    ``equals`` pair ``T_i v_j / μ = ±v_k`` is verified as ``F | (T_i P_j μ^{e_k} ∓ P_k μ^{e_j+1})``
    over Q[w, μ] (``v = P / μ^e``; the remainder by the single divisor F is 0 iff it divides).
 3. The boxes ``[a, b] × [m1, m2]`` (contiguous in w, ``m1 > 0``): with ``arb`` balls,
@@ -178,7 +180,7 @@ def _adj_col(A, dA, c):
     return arb_mat([[x] for x in col]), [arb_mat([[x] for x in dc]) for dc in dcol]
 
 
-def _values(T, starts, vertices, W, Mu):
+def _values(T, starts, units, vertices, W, Mu):
     """Each vertex at the balls ``(W, Mu)`` with its partial derivatives in w and mu: ``(v, v_w, v_mu)``;
     and the matrices as ``(T_i(W), T_i'(W))``."""
     Tb = [(arb_mat([[_poly_ball(e, W) for e in row] for row in M]),
@@ -195,6 +197,9 @@ def _values(T, starts, vertices, W, Mu):
         p = len(word)
         v, (vw, vm) = _adj_col(P - eye * Mu ** p, [Pw, eye * (-p * Mu ** (p - 1))], col)
         v0.append((v, vw, vm))
+    zero = arb_mat(n, 1)
+    for k, q in units:  # constant starts q e_k, numbered after the eigenvector starts
+        v0.append((arb_mat([[arb(q) if r == k else arb(0)] for r in range(n)]), zero, zero))
     memo = {}
 
     def value(s, word):
@@ -208,13 +213,10 @@ def _values(T, starts, vertices, W, Mu):
                 memo[(s, word)] = (y / Mu, (Mw * x + M * xw) / Mu, M * xm / Mu - y / Mu ** 2)
         return memo[(s, word)]
 
-    zero = arb_mat(n, 1)
-    return [value(s, w) if s is not None else
-            (arb_mat([[arb(q) if r == w else arb(0)] for r in range(n)]), zero, zero)
-            for s, w, q in vertices], Tb
+    return [value(s, w) for s, w in vertices], Tb
 
 
-def check_box(where, T, terms, dw, dmu, starts, vertices, basis_pairs, a, b, m1, m2):
+def check_box(where, T, terms, dw, dmu, starts, units, vertices, basis_pairs, a, b, m1, m2):
     """The box ``[a, b] x [m1, m2]`` (module docstring, 3.): the enclosure of the branch, then per basis
     pair the mean-value enclosure ``c(B) ⊂ c(centre) + c_w(B)(W − c_w) + c_mu(B)(M − c_mu)`` with
     ``c_w = V_S^-1 (y_w − V_S,w c)`` on the box (``V_S`` invertible on the whole box by the ball solve)."""
@@ -229,8 +231,8 @@ def check_box(where, T, terms, dw, dmu, starts, vertices, basis_pairs, a, b, m1,
     if not (d > 0 or d < 0):
         fail(where, "dF/dmu is not proved nonzero on the box")
     cm = arb((m1 + m2) / 2)
-    box, Tb = _values(T, starts, vertices, W, Mu)
-    mid, Tc = _values(T, starts, vertices, c, cm)
+    box, Tb = _values(T, starts, units, vertices, W, Mu)
+    mid, Tc = _values(T, starts, units, vertices, c, cm)
     n = Tb[0][0].nrows()
     for i, j, S in basis_pairs:
         x, xw, xm = box[j]
@@ -248,7 +250,7 @@ def check_box(where, T, terms, dw, dmu, starts, vertices, basis_pairs, a, b, m1,
             fail(where, f"sum |c| < 1 is not proved for (T_{i}, v_{j}) on the box")
 
 
-def exact_vertices(T, starts, vertices):
+def exact_vertices(T, starts, units, vertices):
     """``(P, e)`` per vertex, ``v = P(w, mu) / mu^e`` over Q[w, mu]: ``P = T_word adj(Pi - mu^p I) e_c``."""
     ctx = _ctx()
     mu, zero, one = ctx.gens()[1], ctx.from_dict({}), ctx.from_dict({(0, 0): 1})
@@ -260,6 +262,8 @@ def exact_vertices(T, starts, vertices):
         A = [[(mu ** len(word) if i == j else zero) - _lift(P[i][j]) for j in range(n)] for i in range(n)]
         cols.append([_det([[A[i][j] for j in range(n) if j != r] for i in range(n) if i != c])
                      * (-1) ** (r + c + n - 1) if n > 1 else one for r in range(n)])
+    for k, q in units:
+        cols.append([ctx.from_dict({(0, 0): q}) if r == k else zero for r in range(n)])
     memo = {}
 
     def value(s, word):
@@ -272,14 +276,13 @@ def exact_vertices(T, starts, vertices):
                                    for r in range(n)]
         return memo[(s, word)]
 
-    return [(value(s, w), len(w)) if s is not None else
-            ([ctx.from_dict({(0, 0): q}) if r == w else zero for r in range(n)], 0) for s, w, q in vertices]
+    return [(value(s, w), len(w)) for s, w in vertices]
 
 
-def check_equalities(F, T, starts, vertices, equal_pairs):
+def check_equalities(F, T, starts, units, vertices, equal_pairs):
     """``T_i v_j / mu = sign v_k`` where ``F = 0``: ``F`` divides ``T_i P_j mu^{e_k} - sign P_k mu^{e_j+1}``
     (one divisor is a Groebner basis of its ideal: remainder 0 iff it divides)."""
-    V = exact_vertices(T, starts, vertices)
+    V = exact_vertices(T, starts, units, vertices)
     ctx = _ctx()
     mu, zero = ctx.gens()[1], ctx.from_dict({})
     n = len(T[0])
@@ -302,7 +305,7 @@ def _inside_rational(lo, hi):
     return (x + y) / 2
 
 
-_ITEM = ("curve", "starts", "vertices", "pairs", "boxes", "intervals")
+_ITEM = ("curve", "starts", "units", "vertices", "pairs", "boxes", "intervals")
 
 
 def curve_interval(item, where, claim, T):
@@ -323,27 +326,30 @@ def curve_interval(item, where, claim, T):
         starts.append((word, col))
     if not starts:
         fail(f"{where}.starts", "at least one start product")
+    units = []
+    for k, u in enumerate(field(item, "units", where, list)):
+        w = f"{where}.units[{k}]"
+        only_fields(u, w, ("unit", "scale"))
+        e = field(u, "unit", w, int)
+        if not 0 <= e < N:
+            fail(w, f"unit {e} out of range")
+        q = rational(field(u, "scale", w, str), w)
+        if q == 0:
+            fail(w, "a unit start needs a nonzero scale")
+        units.append((e, q))
     vertices = []
     for k, v in enumerate(field(item, "vertices", where, list)):
         w = f"{where}.vertices[{k}]"
-        if isinstance(v, dict) and "unit" in v:
-            only_fields(v, w, ("unit", "scale"))
-            u = field(v, "unit", w, int)
-            if not 0 <= u < N:
-                fail(w, f"unit {u} out of range")
-            q = rational(field(v, "scale", w, str), w)
-            vertices.append((None, u, q))
-        else:
-            only_fields(v, w, ("start", "word"))
-            s = field(v, "start", w, int)
-            if not 0 <= s < len(starts):
-                fail(w, f"start {s} out of range")
-            word = field(v, "word", w, str)
-            if word:
-                J.word_of(word, w, m)
-            if len(word) > MAX_WORD:
-                fail(w, f"a word has at most {MAX_WORD} letters")
-            vertices.append((s, word, None))
+        only_fields(v, w, ("start", "word"))
+        s_ = field(v, "start", w, int)
+        if not 0 <= s_ < len(starts) + len(units):
+            fail(w, f"start {s_} out of range")
+        word = field(v, "word", w, str)
+        if word:
+            J.word_of(word, w, m)
+        if len(word) > MAX_WORD:
+            fail(w, f"a word has at most {MAX_WORD} letters")
+        vertices.append((s_, word))
     pairs = field(item, "pairs", where, list)
     if len(pairs) != m * len(vertices):
         fail(f"{where}.pairs", f"{len(pairs)} pairs for {m} matrices and {len(vertices)} vertices")
@@ -361,9 +367,9 @@ def curve_interval(item, where, claim, T):
         if "image" in p:
             only_fields(p, w, ("matrix", "vertex", "image"))
             k = field(p, "image", w, int)
-            s, word, _ = vertices[j]
-            if not 0 <= k < len(vertices) or s is None or vertices[k][0] != s or \
-                    vertices[k][1] != reduce_word(str(i) + word, starts[s][0]):
+            s_, word = vertices[j]
+            want = (s_, reduce_word(str(i) + word, starts[s_][0]) if s_ < len(starts) else str(i) + word)
+            if not 0 <= k < len(vertices) or vertices[k] != want:
                 fail(w, f"T_{i} v_{j} / mu is not the vertex {k} by the word identity")
         elif "equals" in p:
             only_fields(p, w, ("matrix", "vertex", "equals", "sign"))
@@ -381,7 +387,7 @@ def curve_interval(item, where, claim, T):
     if not basis_pairs:
         fail(f"{where}.pairs", "no pair with a basis: the vertices are not proved to span")
     if equal_pairs:
-        check_equalities(F, T, starts, vertices, equal_pairs)
+        check_equalities(F, T, starts, units, vertices, equal_pairs)
     dw, dmu = _deriv(terms, 0), _deriv(terms, 1)
     parsed = []
     old = flint_ctx.prec
@@ -394,7 +400,7 @@ def curve_interval(item, where, claim, T):
             a, b, m1, m2 = (rational(x, w) for x in bx)
             if parsed and parsed[-1][1] != a:
                 fail(w, "the boxes must be contiguous in w")
-            check_box(w, T, terms, dw, dmu, starts, vertices, basis_pairs, a, b, m1, m2)
+            check_box(w, T, terms, dw, dmu, starts, units, vertices, basis_pairs, a, b, m1, m2)
             parsed.append((a, b, m1, m2))
     finally:
         flint_ctx.prec = old

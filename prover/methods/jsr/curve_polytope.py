@@ -53,67 +53,19 @@ lies on or next to the boundary of the polytope, and growing further is too slow
 @dataclass
 class CurvePolytope:
     """A curve polytope (module docstring): ``F``, the start ``(word, column)`` pairs, the
-    vertices ``(start, word, None)`` or ``(None, k, scale)``, per pair ``("image", k)`` or
+    constant starts ``(k, scale)`` (numbered after them), the vertices ``(start, word)``, per pair
+    ``("image", k)``, ``("equals", (k, ±1))`` or
     ``("basis", S)``, the boxes ``(a, b, m1, m2)`` (contiguous), and the claimed open
     intervals where ``μ(w) < 1`` inside ``(boxes[0].a, boxes[-1].b)``."""
 
     F: fmpq_mpoly
     starts: list[tuple[str, int]]
+    units: list[tuple[int, fmpq]]
     vertices: list[tuple]
     pairs: dict[tuple[int, int], tuple]
     boxes: list[tuple[fmpq, fmpq, fmpq, fmpq]]
     intervals: list[Interval] = field(default_factory=list)
     info: dict = field(default_factory=dict)
-
-
-def box_failure(mats: tuple[PolyMatrix, ...], curve: Curve, cand, a, b, m1, m2) -> str | None:
-    """Why the box ``[a, b] × [m1, m2]`` does not prove the polytope (None: it does)."""
-    if not m1 > 0:
-        return "the enclosure of mu must be positive"
-    if not encloses_branch(curve, a, b, m1, m2):
-        return "the box does not enclose a unique branch of F"
-    with precision():
-        W, Mu = ball(a, b), ball(m1, m2)
-        T = [matrix_ball(M, W) for M in mats]
-        n = T[0].nrows()
-        v0 = []
-        for word, col in cand.starts:
-            P = T[int(word[0])]
-            for c in word[1:]:
-                P = P * T[int(c)]
-            A = P - arb_mat([[Mu ** len(word) if i == j else 0 for j in range(n)] for i in range(n)])
-            v0.append(adjugate_column(A, col))
-        memo: dict = {}
-
-        def value(s, word):
-            key = (s, word)
-            if key not in memo:
-                memo[key] = v0[s] if not word else T[int(word[0])] * value(s, word[1:]) / Mu
-            return memo[key]
-
-        vals = []
-        for s, word, scale in cand.vertices:
-            if s is None:
-                vals.append(arb_mat([[arb(scale) if r == word else arb(0)] for r in range(n)]))
-            else:
-                vals.append(value(s, word))
-        based = 0
-        for (i, j), (how, what) in sorted(cand.pairs.items()):
-            if how != "basis":
-                continue
-            y = T[i] * vals[j] / Mu
-            VS = arb_mat([[vals[k][r, 0] for k in what] for r in range(n)])
-            try:
-                c = VS.solve(y)
-            except (ZeroDivisionError, ValueError):
-                return f"basis {list(what)} of (T_{i}, v_{j}) not proved invertible"
-            total = sum((abs(c[r, 0]) for r in range(n)), arb(0))
-            if not total < 1:
-                return f"sum |c| < 1 not proved for (T_{i}, v_{j})"
-            based += 1
-        if not based:
-            return "no pair with a basis: the vertices are not proved to span"
-    return None
 
 
 def _vertex_values(mats, cand, W: arb, Mu: arb, first_order: bool):
@@ -153,14 +105,10 @@ def _vertex_values(mats, cand, W: arb, Mu: arb, first_order: bool):
                     memo[key] = (y / Mu, None, None)
         return memo[key]
 
-    vals = []
-    for s, word, scale in cand.vertices:
-        if s is None:
-            e = arb_mat([[arb(scale) if r == word else arb(0)] for r in range(n)])
-            vals.append((e, zero, zero))
-        else:
-            vals.append(value(s, word))
-    return vals, T
+    for k, scale in cand.units:  # constant starts scale * e_k, numbered after the eigenvector starts
+        starts.append((arb_mat([[arb(scale) if r == k else arb(0)] for r in range(n)]), zero, zero) if first_order
+                      else (arb_mat([[arb(scale) if r == k else arb(0)] for r in range(n)]), None, None))
+    return [value(s, word) for s, word in cand.vertices], T
 
 
 def centered_failure(mats, curve: Curve, cand, a, b, m1, m2) -> str | None:
@@ -214,11 +162,8 @@ def image_pairs_hold(cand) -> bool:
     for (i, j), (how, what) in cand.pairs.items():
         if how != "image":
             continue
-        s, word, _ = cand.vertices[j]
-        if s is None:
-            return False
-        ks, kw, _ = cand.vertices[what]
-        if ks != s or kw != reduce_word(str(i) + word, cand.starts[s][0]):
+        s, word = cand.vertices[j]
+        if cand.vertices[what] != (s, cand.reduce(s, str(i) + word)):
             return False
     return True
 
@@ -254,13 +199,9 @@ def exact_vertices(mats: tuple[PolyMatrix, ...], cand) -> list[tuple]:
                                    for r in range(n)]
         return memo[(s, word)]
 
-    out = []
-    for s, word, scale in cand.vertices:
-        if s is None:
-            out.append(([ctx.from_dict({(0, 0): scale}) if r == word else zero for r in range(n)], 0))
-        else:
-            out.append((value(s, word), len(word)))
-    return out
+    for k, scale in cand.units:
+        cols.append([ctx.from_dict({(0, 0): scale}) if r == k else zero for r in range(n)])
+    return [(value(s, word), len(word)) for s, word in cand.vertices]
 
 
 def equalities_hold(mats, cand) -> list[tuple[int, int]]:
@@ -375,7 +316,7 @@ def prove_curve(symbol, l: int, a: fmpq, b: fmpq, *, arity: int = 2, sample: fmp
     run, why = grow_run(mats, fam, curve, cand, w0, a, b, should_stop)
     if not run:
         return [], why
-    cp = CurvePolytope(cand.F, cand.starts, cand.vertices, cand.pairs, run,
+    cp = CurvePolytope(cand.F, cand.starts, cand.units, cand.vertices, cand.pairs, run,
                        info={"sample": w0, "mu": cand.mu0, "boxes": len(run)})
     cp.intervals = below_one(curve, run)
     return ([cp] if cp.intervals else []), why
@@ -421,8 +362,8 @@ class CurvePolytopeEvidence:
         terms = sorted(((int(i), int(j), q_str(fmpq(c))) for (i, j), c in cp.F.to_dict().items()),
                        key=lambda t: (t[1], t[0]))
         verts = []
-        for s, word, scale in cp.vertices:
-            verts.append({"start": s, "word": word} if s is not None else {"unit": int(word), "scale": q_str(scale)})
+        for s, word in cp.vertices:
+            verts.append({"start": s, "word": word})
         pairs = []
         for (i, j), (how, what) in sorted(cp.pairs.items()):
             if how == "image":
@@ -434,6 +375,7 @@ class CurvePolytopeEvidence:
         return {"kind": self.kind,
                 "curve": {"variables": ["w", "mu"], "terms": [list(t) for t in terms]},
                 "starts": [{"word": w, "column": c} for w, c in cp.starts],
+                "units": [{"unit": int(k), "scale": q_str(q)} for k, q in cp.units],
                 "vertices": verts,
                 "pairs": pairs,
                 "boxes": [[q_str(a), q_str(b), q_str(m1), q_str(m2)] for a, b, m1, m2 in cp.boxes],

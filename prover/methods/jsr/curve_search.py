@@ -108,17 +108,47 @@ def adjugate_column_float(A: np.ndarray, c: int) -> np.ndarray:
 
 
 class Proposal:
-    """Floats at ``w0``: ``starts`` = [(word, column)], ``F``, ``vertices`` = [(start or None,
-    word or unit index, scale)], and per pair ``("image", k)`` or ``("basis", S)``."""
+    """Floats at ``w0``: ``starts`` = [(word, column)] (eigenvector starts), ``units`` = [(k, scale)]
+    (constant starts ``scale · e_k``, numbered after the eigenvector starts), ``F``, ``vertices`` =
+    [(start, word)] (``v = T_word x_start / μ^{|word|}``), and per pair ``("image", k)``,
+    ``("equals", (k, ±1))`` or ``("basis", S)``."""
 
-    def __init__(self, w0, mu0, F, starts, vertices, pairs, closed):
-        self.w0, self.mu0, self.F, self.starts = w0, mu0, F, starts
+    def __init__(self, w0, mu0, F, starts, units, vertices, pairs, closed):
+        self.w0, self.mu0, self.F, self.starts, self.units = w0, mu0, F, starts, units
         self.vertices, self.pairs, self.closed = vertices, pairs, closed
+
+    def reduce(self, s: int, word: str) -> str:
+        """The word of the vertex ``T_word x_s`` after the cycle identity (eigenvector starts only)."""
+        return reduce_word(word, self.starts[s][0]) if s < len(self.starts) else word
+
+
+def _orbit(Tf, mu0, V, names, new, reduce, max_vertices, gauge):
+    """Extend ``V`` (and ``names``) by the Guglielmi–Protasov orbit of the vertices ``new``; True if
+    it closed below ``max_vertices``."""
+    while len(V) <= max_vertices:
+        if not new:
+            return True
+        nxt = []
+        for j in new:
+            s, word = names[j]
+            for i in range(len(Tf)):
+                red = reduce(s, str(i) + word)
+                if (s, red) in names:
+                    continue
+                y = Tf[i] @ V[j] / mu0
+                if not gauge.at_most(y, INSIDE):
+                    V.append(y)
+                    names.append((s, red))
+                    nxt.append(len(V) - 1)
+        new = nxt
+    return False
 
 
 def propose(fam: MatrixFamily, mats: tuple[PolyMatrix, ...], w0: fmpq, *, max_length: int = 8,
             max_vertices: int = 120) -> Proposal | None:
-    """The proposal at ``w0`` (module docstring); None when no factor or no closed orbit is found."""
+    """The proposal at ``w0`` (module docstring); None when no factor or no closed orbit is found.
+    When the orbit does not span, unit vectors (the largest scale ``2^-k`` of the largest vertex
+    coordinate for which the orbit closes again) start orbits of their own."""
     Tf = fam.floats(float(w0))
     est = estimate_jsr(Tf, max_length)
     mu0 = est.rho
@@ -143,83 +173,64 @@ def propose(fam: MatrixFamily, mats: tuple[PolyMatrix, ...], w0: fmpq, *, max_le
         starts.append((s, c, cols[c]))
     if not starts:
         return None
+    eig = [(s, c) for s, c, _ in starts]
+    probe = Proposal(w0, mu0, F, eig, [], [], {}, False)
     V = [x for _, _, x in starts]
     names: list[tuple] = [(k, "") for k in range(len(starts))]
-    gauge = Gauge(V)
-    new = list(range(len(V)))
-    closed = False
-    while len(V) <= max_vertices:
-        if not new:
-            closed = True
-            break
-        nxt = []
-        for j in new:
-            s, word = names[j]
-            for i in range(fam.count):
-                red = reduce_word(str(i) + word, starts[s][0])
-                if (s, red) in names:
-                    continue
-                y = Tf[i] @ V[j] / mu0
-                if not gauge.at_most(y, INSIDE):
-                    V.append(y)
-                    names.append((s, red))
-                    nxt.append(len(V) - 1)
-        new = nxt
-    if not closed:
+    if not _orbit(Tf, mu0, V, names, list(range(len(V))), probe.reduce, max_vertices, Gauge(V)):
         return None
-    A = np.array(V).T
-    scales = {}
-    if np.linalg.matrix_rank(A, tol=1e-10) < fam.size:  # unit vectors up to full rank, as large as fits
+    n = fam.size
+    units = []
+    if np.linalg.matrix_rank(np.array(V).T, tol=1e-10) < n:
+        ks = []
+        for k in range(n):
+            M = np.column_stack(V + [np.eye(n)[:, u] for u in ks])
+            if np.linalg.matrix_rank(np.column_stack([M, np.eye(n)[:, k]]), tol=1e-10) > np.linalg.matrix_rank(M, tol=1e-10):
+                ks.append(k)
         top = max(float(np.max(np.abs(v))) for v in V)
-        units = []
-        for k in range(fam.size):
-            e = np.zeros(fam.size)
-            e[k] = 1.0
-            if np.linalg.matrix_rank(np.column_stack([A] + [np.eye(fam.size)[:, u] for u in units] + [e]),
-                                     tol=1e-10) > np.linalg.matrix_rank(np.column_stack([A] + [np.eye(fam.size)[:, u]
-                                                                                         for u in units]), tol=1e-10):
-                units.append(k)
-        sc = None
-        for f in (0.5, 0.25, 0.125, 1 / 16, 1 / 64, 1 / 256, 1 / 1024):  # the largest scale that closes
-            trial = _dyadic(f * top)
-            W = np.column_stack([A] + [np.eye(fam.size)[:, u] * float(trial) for u in units])
-            if all(lp_norm(W, Tf[i] @ W[:, j] / mu0)[0] <= 1 - 1e-6 for i in range(fam.count)
-                   for j in range(W.shape[1] - len(units), W.shape[1])):
-                sc = trial
+        done = None
+        for f in (1 / 2, 1 / 4, 1 / 16, 1 / 64, 1 / 256, 1 / 1024):
+            sc = _dyadic(f * top)
+            V2, names2 = list(V), list(names)
+            units = [(k, sc) for k in ks]
+            for u, (k, _) in enumerate(units):
+                V2.append(np.eye(n)[:, k] * float(sc))
+                names2.append((len(starts) + u, ""))
+            probe.units = units
+            first = len(V)
+            if _orbit(Tf, mu0, V2, names2, list(range(first, len(V2))), probe.reduce, max_vertices, Gauge(V2)):
+                done = (V2, names2)
                 break
-        if sc is None:
-            sc = _dyadic(top / 1024)
-        for k in units:
-            e = np.zeros(fam.size)
-            e[k] = float(sc)
-            A = np.column_stack([A, e])
-            V.append(e)
-            names.append((None, k))
-            scales[k] = sc
-    vertices = [(s, word, None) if s is not None else (None, word, scales[word]) for (s, word) in names]
+        if done is None:
+            return None
+        V, names = done
+    prop = Proposal(w0, mu0, F, eig, units, list(names), {}, True)
+    A = np.array(V).T
     pairs = {}
-    n = len(V)
     for i in range(fam.count):
-        for j in range(n):
+        for j in range(len(V)):
             s, word = names[j]
-            if s is not None:
-                red = reduce_word(str(i) + word, starts[s][0])
-                if (s, red) in names:
-                    pairs[(i, j)] = ("image", names.index((s, red)))
-                    continue
+            red = prop.reduce(s, str(i) + word)
+            if s < len(starts) and (s, red) in names:
+                pairs[(i, j)] = ("image", names.index((s, red)))
+                continue
+            if s >= len(starts) and (s, red) in names:  # a unit's orbit: the image is that vertex
+                pairs[(i, j)] = ("image", names.index((s, red)))
+                continue
             y = Tf[i] @ V[j] / mu0
             same = _equal_vertex(V, y)
             if same is not None:  # on the boundary: T_i v_j / mu = ±v_k, an identity to be proved exactly
                 pairs[(i, j)] = ("equals", same)
                 continue
             S = list(lp_support(A, y))
-            for k in range(n):
-                if len(S) >= fam.size:
+            for k in range(len(V)):
+                if len(S) >= n:
                     break
                 if k not in S and np.linalg.matrix_rank(A[:, S + [k]], tol=1e-10) == len(S) + 1:
                     S.append(k)
-            pairs[(i, j)] = ("basis", tuple(sorted(S[:fam.size])))
-    return Proposal(w0, mu0, F, [(s, c) for s, c, _ in starts], vertices, pairs, closed)
+            pairs[(i, j)] = ("basis", tuple(sorted(S[:n])))
+    prop.pairs = pairs
+    return prop
 
 
 def _equal_vertex(V: list[np.ndarray], y: np.ndarray) -> tuple[int, int] | None:
