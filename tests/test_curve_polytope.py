@@ -151,3 +151,19 @@ def test_a_huge_certificate_is_refused_before_any_work(near_end):
     bad = copy.deepcopy(item)
     bad["boxes"] = bad["boxes"][:1] * 10**6  # a million boxes: the work limit, before any evaluation
     rejects(symbol, bad, "MAX_POLYTOPE_WORK")
+
+
+def test_four_point_c0_end_one_half_with_unit_starts():
+    # P0 (DGL88 (5.16)): the 4-point scheme is C^0 iff |w| < 1/2.  Near 1/2 the eigenvalue branch is
+    # mu = 2w (F = mu - 2w divides the characteristic polynomial of T_0):
+    # the end is exactly 1/2; the orbit does not span, so unit vectors start orbits of their own
+    from prover.input.spec import load_scheme
+    symbol = load_scheme("four-point").scheme.symbol
+    [cp], _ = prove_curve(symbol, 0, fmpq(497, 1000), fmpq(501, 1000), sample=fmpq(499, 1000))
+    w, mu = cp.F.context().gens()
+    assert cp.F == mu - 2 * w and cp.units
+    [iv] = cp.intervals
+    assert iv.upper == iv.upper.from_rational(fmpq(1, 2))
+    ivs, _ = C.curve_interval(json.loads(json.dumps(CurvePolytopeEvidence(cp).json())), "item", None,
+                              scheme_matrices(symbol, 0))
+    assert len(ivs) == 1
