@@ -40,6 +40,7 @@ PRECISION = 128
 MAX_F_DEGREE = 64          # degree of F in w and in mu
 MAX_WORD = 64              # letters of a vertex word
 MAX_START = 16             # letters of a start product
+MAX_SIZE = 16              # N of the N x N matrices (the characteristic polynomials are Bareiss over Q[w, mu])
 WORK_SCALE = 10            # curve_work <= WORK_SCALE x MAX_POLYTOPE_WORK (about 0.4 us a unit: some 40 s)
 
 
@@ -311,6 +312,8 @@ _ITEM = ("curve", "starts", "units", "vertices", "pairs", "boxes", "intervals")
 def curve_interval(item, where, claim, T):
     item_fields(item, where, _ITEM)
     N, m = len(T[0]), len(T)
+    if N > MAX_SIZE:
+        fail(where, f"curve polytopes need matrices of size <= {MAX_SIZE}, got {N}")
     terms = curve_of(item, where)
     F = _mpoly(terms)
     starts = []

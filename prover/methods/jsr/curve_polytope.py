@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 
 from flint import arb, arb_mat, fmpq, fmpq_mpoly
 
-from prover.check.curve_polytope import WORK_SCALE, curve_work
+from prover.check.curve_polytope import MAX_SIZE, WORK_SCALE, curve_work
 from prover.check.limits import MAX_POLYTOPE_WORK
 from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
 from prover.exact.branch import (Curve, adjugate_column, adjugate_column_pair, ball, below_one_at, encloses_branch,
@@ -403,6 +403,8 @@ def curve_evidence(problem, facts) -> list[CurvePolytopeEvidence]:
     Each piece ``(x, y)`` is attacked on ``[x − L/4, y + L/4]`` (``L`` its length, rational ends
     next to it); the float search proposes, the boxes prove (module docstring)."""
     if problem.gap is None or problem.gap != 0 or facts.conditions.status != "identically":
+        return []
+    if len(mats_size(problem)) > MAX_SIZE:  # the checker's limit on the size of the matrices
         return []
     universe = problem.universe().minus(facts.failing).minus(facts.proved)
     out, work = [], 0
