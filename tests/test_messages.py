@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.mark.parametrize("args, message", [
-    (["decide", "four-point", "--smoothness", "1", "--gap", "0"], "--gap must be positive"),
+    (["decide", "four-point", "--smoothness", "1", "--gap", "-1"], "--gap must be positive or 0 (exact)"),
     (["report", "four-point", "--gap", "0"], "--gap must be positive"),
     (["regularity", "dd-4", "--tolerance", "0"], "--tolerance must be positive"),
 ])
