@@ -167,3 +167,36 @@ def test_four_point_c0_end_one_half_with_unit_starts():
     ivs, _ = C.curve_interval(json.loads(json.dumps(CurvePolytopeEvidence(cp).json())), "item", None,
                               scheme_matrices(symbol, 0))
     assert len(ivs) == 1
+
+
+@pytest.fixture(scope="module")
+def exact_cert():
+    # the whole certificate of decide --gap 0 for the 4-point C^1 case on (0, 1/4) (P1)
+    from prover.certificates.dgl import build_certificate
+    from prover.input.spec import load_scheme
+    from prover.methods.dgl.smoothness import analyse_smoothness
+    spec = load_scheme("four-point")
+    a = analyse_smoothness(spec.scheme, 1, 2, max_steps=True, param_range=(fmpq(0), fmpq(1, 4)),
+                           max_length=4, gap=fmpq(0))
+    assert a.undecided == []
+    return json.loads(json.dumps(build_certificate(spec, a)))
+
+
+def cert_rejects(cert, needle):
+    from prover.check import check_certificate
+    with pytest.raises(CheckFailure) as exc:
+        check_certificate(cert)
+    assert needle in str(exc.value), str(exc.value)
+
+
+@pytest.mark.slow
+def test_the_exact_certificate_is_accepted_and_guarded(exact_cert):
+    from prover.check import check_certificate
+    assert any("curve polytope" in line for line in check_certificate(copy.deepcopy(exact_cert)))
+    dropped = copy.deepcopy(exact_cert)  # without the curve polytope the end piece is not proved
+    dropped["evidence"] = [e for e in dropped["evidence"] if e["kind"] != "curve-polytope"]
+    with pytest.raises(CheckFailure):
+        check_certificate(dropped)
+    wrong = copy.deepcopy(exact_cert)  # the curve of T_0 alone: F does not divide its characteristic polynomial
+    next(e for e in wrong["evidence"] if e["kind"] == "curve-polytope")["starts"][0]["word"] = "0"
+    cert_rejects(wrong, "F does not divide")
