@@ -224,6 +224,9 @@ def decide_json(res) -> dict:
         "max_length": res.cert["claim"].get("max_length"),
         "polytopes": [{"interval": e["interval"], "vertices": len(e["vertices"])}
                       for e in ev if e["kind"] == "polytope"],
+        "curve_polytopes": [{"intervals": e["intervals"], "products": [st["word"] for st in e["starts"]],
+                             "vertices": len(e["vertices"]), "boxes": len(e["boxes"])}
+                            for e in ev if e["kind"] == "curve-polytope"],
         "products": sum(1 for e in ev if e["kind"] == "spectral-product"),
         "longest_undecided": _longest(res.analysis.undecided),
     })
@@ -242,9 +245,10 @@ def decide_text(res) -> str:
     ev = res.cert["evidence"]
     polys = [e for e in ev if e["kind"] == "polytope"]
     words = [e["word"] for e in ev if e["kind"] == "spectral-product"]
+    curves = [e for e in ev if e["kind"] == "curve-polytope"]
     lines = [f"{res.spec.scheme.name}: C^{a.smoothness} decided by L-step norms (L = 1..{max(a.steps_used)}), "
              f"{len(words)} products (length <= {res.cert['claim'].get('max_length')}) and {len(polys)} invariant "
-             "polytopes"]
+             "polytopes" + (f" and {len(curves)} on the curve of the eigenvalue (JSR = mu(w) exactly)" if curves else "")]
     if a.param_range is not None:
         lines.append(f"  within {a.param_range[0]} < {p} < {a.param_range[1]}")
     if res.stopped:
