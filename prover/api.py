@@ -79,6 +79,16 @@ def _positive(name: str, value) -> Fraction:
     return q
 
 
+def _gap(value) -> Fraction:
+    """``gap`` of :func:`decide`: a positive rational, or ``0`` / ``"exact"`` (the curve polytopes)."""
+    if isinstance(value, str) and value.strip().lower() == "exact":
+        return Fraction(0)
+    q = _rational("--gap", value)
+    if q < 0:
+        raise InputError(f"--gap must be positive or 0 (exact), got {str(value)!r}")
+    return q
+
+
 def _param_range(value) -> tuple[Fraction, Fraction] | None:
     """``(LO, HI)`` or ``"LO,HI"`` -> two rationals with ``LO < HI`` (``--param-range``)."""
     if value is None:
@@ -460,11 +470,13 @@ def decide(scheme, smoothness: int, *, sets=(), param_range=None, gap=DEFAULT_GA
     """``prover decide``: the two-sided Cˡ answer, L-step norms (L = 1..``steps``), spectral
     radii of products of length <= ``max_length`` (default 6; m-ary: the largest K with
     m^K <= 2^6) that refute, invariant polytopes that prove, until every undecided piece is
-    shorter than ``gap`` or ``time_limit`` seconds have passed (``stopped`` then says so)."""
+    shorter than ``gap`` or ``time_limit`` seconds have passed (``stopped`` then says so);
+    ``gap = 0`` (or ``"exact"``): then invariant polytopes on the curve of the leading eigenvalue
+    close the pieces next to the ends (``JSR(w) = μ(w)`` exactly)."""
     from prover.workflows import decide as wf
 
     options = wf.DecideOptions(_scheme(scheme), _integer("--smoothness", smoothness), sets=_sets(sets),
-                               param_range=_param_range(param_range), gap=_positive("--gap", gap),
+                               param_range=_param_range(param_range), gap=_gap(gap),
                                max_length=None if max_length is None else _integer("--max-length", max_length, 1),
                                steps=_steps("--steps", steps), time_limit=_seconds(time_limit))
     with _directory(out) as directory:
