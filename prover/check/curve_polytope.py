@@ -33,7 +33,7 @@ from prover.check import jsr_matrices as J
 from prover.check.algebraic import Alg, cmp_ext, no_root_between, show
 from prover.check.algebraic_json import alg_from_json
 from prover.check.evidence import Proved, item_fields
-from prover.check.exact import NONE, fail, field, only_fields, rational, within
+from prover.check.exact import fail, field, only_fields, rational, within
 from prover.check.regions import Interval, fmt, union
 
 PRECISION = 128

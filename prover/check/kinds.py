@@ -30,8 +30,8 @@ with its necessary condition ``spectral-product``):
 
 from typing import Callable, NamedTuple
 
-from prover.check import (contractivity, curve_polytope, fourier, fourier_range, isolated, necessary, polytope, products, properties,
-                          regularity, spectral, variety, walk)
+from prover.check import (contractivity, curve_polytope, fourier, fourier_range, isolated, necessary, polytope,
+                          products, properties, regularity, spectral, variety, walk)
 
 
 class Kinds(NamedTuple):

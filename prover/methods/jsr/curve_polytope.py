@@ -4,11 +4,13 @@ Let ``Π_s = T_{word_s}`` (``s`` = 1..r, lengths ``p_s``) be products and ``F(w,
 dividing ``det(μ^{p_s} I − Π_s(w))`` in Q[w, μ] for every ``s``.  Where ``F(w, μ) = 0`` each
 ``v0_s = adj(Π_s(w) − μ^{p_s} I) e_{c_s}`` (a column of the adjugate, polynomial in (w, μ)) has
 ``Π_s v0_s = μ^{p_s} v0_s`` (``(A) adj(A) = det(A) I = 0``).  The vertices are
-``v = T_word v0_s / μ^{|word|}`` and a few constant vectors ``q e_k``; ``K(w) = absco(V)``.
-For every matrix ``T_i`` and vertex ``v_j``:
+``v = T_word x / μ^{|word|}`` for a start ``x``: some ``v0_s``, or a constant ``q e_k`` when the
+orbits of the ``v0_s`` do not span; ``K(w) = absco(V)``.  For every matrix ``T_i`` and vertex ``v_j``:
 
-* *image*: the word ``i·word_j`` with trailing copies of ``word_s`` removed is the word of a
-  vertex ``v_k`` of the same start, so ``T_i v_j / μ = v_k`` identically on the curve (exact);
+* *image*: the word ``i·word_j`` (with trailing copies of ``word_s`` removed for a start ``v0_s``)
+  is the word of a vertex ``v_k`` of the same start, so ``T_i v_j / μ = v_k`` on the curve (exact);
+* *equals*: ``T_i v_j / μ = ±v_k`` on the curve: ``F`` divides the difference (exact,
+  :func:`equalities_hold`);
 * *basis* ``S``: ``c = V_S⁻¹ T_i v_j / μ`` has ``Σ|c_k| < 1``.
 
 Then ``T_i(w) K ⊆ μ K`` for every ``i``, so ``JSR(w) ≤ μ``, and ``μ^{p_s}`` is an eigenvalue of
@@ -18,7 +20,7 @@ Math. 13 (2013), with the eigenvalue as a variable; no dominance needs to be pro
 The branch: the parameter interval is cut into boxes ``[a, b] × [m1, m2]`` on which
 :func:`prover.exact.branch.encloses_branch` proves a unique continuous root ``μ(w)`` of
 ``F(w, ·)`` in ``[m1, m2]``; on each box the basis conditions are proved with balls (arb) for
-all ``(w, μ)`` in the box at once (:func:`box_failure`).  ``Cˡ`` holds where ``μ(w) < 1``: its
+all ``(w, μ)`` in the box at once (:func:`centered_failure`, a mean-value enclosure).  ``Cˡ`` holds where ``μ(w) < 1``: its
 ends are roots of ``F(w, 1)``, the same algebraic numbers where products refute (JSR.md §2).
 
 The float proposal is :mod:`prover.methods.jsr.curve_search`; everything here is a proof.
@@ -26,7 +28,6 @@ The float proposal is :mod:`prover.methods.jsr.curve_search`; everything here is
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 
@@ -35,12 +36,11 @@ from flint import arb, arb_mat, fmpq, fmpq_mpoly
 from prover.check.curve_polytope import MAX_SIZE, WORK_SCALE, curve_work
 from prover.check.limits import MAX_POLYTOPE_WORK
 from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
-from prover.exact.branch import (Curve, adjugate_column, adjugate_column_pair, ball, below_one_at, encloses_branch,
-                                 matrix_ball, matrix_pair, precision)
+from prover.exact.branch import (Curve, adjugate_column, adjugate_column_pair, ball, below_one_at, curve_context,
+                                 encloses_branch, matrix_ball, matrix_pair, precision)
 from prover.exact.region import Interval
 from prover.exact.serial import endpoint_json, q_str
-from prover.exact.branch import curve_context
-from prover.methods.jsr.curve_search import bareiss_det, lift, mu_float, propose, reduce_word
+from prover.methods.jsr.curve_search import bareiss_det, lift, mu_float, propose
 from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, family, scheme_matrices, word_product
 
 MIN_WIDTH_BITS = 24
@@ -112,7 +112,8 @@ def _vertex_values(mats, cand, W: arb, Mu: arb, first_order: bool):
 
 
 def centered_failure(mats, curve: Curve, cand, a, b, m1, m2) -> str | None:
-    """:func:`box_failure` with first-order enclosures: on the box, for every basis pair,
+    """Why the box ``[a, b] × [m1, m2]`` does not prove the polytope (None: it does): the branch
+    enclosure, then for every basis pair, on the box,
     ``c = V_S⁻¹ y`` (``y = T_i v_j / μ``) lies in ``c(centre) + c_w(B)(W − c_w) + c_μ(B)(M − c_μ)``
     with ``c_w = V_S⁻¹(y_w − V_{S,w} c)`` (and ``μ``) evaluated on the whole box (mean value theorem;
     ``V_S`` invertible on the box by the ball solve).  None when it proves the box."""
@@ -261,7 +262,7 @@ def _enclosure(values: BranchValues, a: fmpq, b: fmpq) -> tuple[fmpq, fmpq]:
 def grow_run(mats, fam: MatrixFamily, curve: Curve, cand, s: fmpq, lo: fmpq, hi: fmpq,
              should_stop=None) -> tuple[list[tuple], str | None]:
     """Boxes grown from the sample ``s`` to both sides inside ``[lo, hi]``: a box of width ``h`` is
-    kept when :func:`box_failure` proves it (then ``h`` doubles), else ``h`` halves, down to
+    kept when :func:`centered_failure` proves it (then ``h`` doubles), else ``h`` halves, down to
     ``2^-MIN_WIDTH_BITS (hi − lo)`` (a heuristic stopping rule; each kept box is a proof).
     Returns the contiguous boxes (sorted) and why the growth stopped short of ``lo`` or ``hi``."""
     values = BranchValues(fam, curve, cand.starts[0][0])

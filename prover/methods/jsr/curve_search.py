@@ -18,7 +18,7 @@ from flint import fmpq, fmpq_mpoly
 
 from prover.exact.branch import curve_context
 from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, word_product, word_product_float
-from prover.methods.jsr.polytope_search import Gauge, estimate_jsr, lp_norm, lp_support, spectral_radius
+from prover.methods.jsr.polytope_search import Gauge, estimate_jsr, lp_support, spectral_radius
 
 INSIDE = 1 + 1e-9
 
@@ -74,14 +74,14 @@ def bareiss_det(A, ctx):
 
 def leading_factor(chi: fmpq_mpoly, w0: float, mu0: float) -> fmpq_mpoly | None:
     """The irreducible factor of ``chi`` nearest to zero at ``(w0, μ0)`` (relative to its size),
-    normalised to a primitive form with positive leading coefficient in μ; None if none is close."""
+    normalised by :func:`normalise`; None if none is close."""
     best, score = None, None
     for f, _ in chi.factor()[1]:
         if f.degrees()[1] == 0:
             continue
-        d = f.to_dict()
-        val = sum(float(c) * w0**i * mu0**j for (i, j), c in ((tuple(map(int, k)), v) for k, v in d.items()))
-        size = sum(abs(float(c)) * abs(w0)**i * abs(mu0)**j for (i, j), c in ((tuple(map(int, k)), v) for k, v in d.items()))
+        d = [(int(k[0]), int(k[1]), float(v)) for k, v in f.to_dict().items()]
+        val = sum(c * w0**i * mu0**j for i, j, c in d)
+        size = sum(abs(c) * abs(w0)**i * abs(mu0)**j for i, j, c in d)
         s = abs(val) / max(size, 1e-300)
         if score is None or s < score:
             best, score = f, s
@@ -185,7 +185,8 @@ def propose(fam: MatrixFamily, mats: tuple[PolyMatrix, ...], w0: fmpq, *, max_le
         ks = []
         for k in range(n):
             M = np.column_stack(V + [np.eye(n)[:, u] for u in ks])
-            if np.linalg.matrix_rank(np.column_stack([M, np.eye(n)[:, k]]), tol=1e-10) > np.linalg.matrix_rank(M, tol=1e-10):
+            rank = np.linalg.matrix_rank(M, tol=1e-10)
+            if np.linalg.matrix_rank(np.column_stack([M, np.eye(n)[:, k]]), tol=1e-10) > rank:
                 ks.append(k)
         top = max(float(np.max(np.abs(v))) for v in V)
         done = None
