@@ -164,9 +164,15 @@ def test_four_point_c0_end_one_half_with_unit_starts():
     assert cp.F == mu - 2 * w and cp.units
     [iv] = cp.intervals
     assert iv.upper == iv.upper.from_rational(fmpq(1, 2))
-    ivs, _ = C.curve_interval(json.loads(json.dumps(CurvePolytopeEvidence(cp).json())), "item", None,
-                              scheme_matrices(symbol, 0))
+    item = json.loads(json.dumps(CurvePolytopeEvidence(cp).json()))
+    ivs, _ = C.curve_interval(item, "item", None, scheme_matrices(symbol, 0))
     assert len(ivs) == 1
+    # an image on the boundary, T_i v_j / mu = ±v_k, is an exact identity on F = 0: a flipped sign is not
+    k = next(k for k, p in enumerate(item["pairs"]) if "equals" in p)
+    item["pairs"][k]["sign"] *= -1
+    with pytest.raises(CheckFailure) as exc:
+        C.curve_interval(item, "item", None, scheme_matrices(symbol, 0))
+    assert "is not an identity on F = 0" in str(exc.value)
 
 
 @pytest.fixture(scope="module")

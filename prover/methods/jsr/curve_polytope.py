@@ -20,8 +20,9 @@ Math. 13 (2013), with the eigenvalue as a variable; no dominance needs to be pro
 The branch: the parameter interval is cut into boxes ``[a, b] × [m1, m2]`` on which
 :func:`prover.exact.branch.encloses_branch` proves a unique continuous root ``μ(w)`` of
 ``F(w, ·)`` in ``[m1, m2]``; on each box the basis conditions are proved with balls (arb) for
-all ``(w, μ)`` in the box at once (:func:`centered_failure`, a mean-value enclosure).  ``Cˡ`` holds where ``μ(w) < 1``: its
-ends are roots of ``F(w, 1)``, the same algebraic numbers where products refute (JSR.md §2).
+all ``(w, μ)`` in the box at once (:func:`centered_failure`, a mean-value enclosure).  ``Cˡ``
+holds where ``μ(w) < 1``: its ends are roots of ``F(w, 1)``, the same algebraic numbers where
+products refute (JSR.md §2).
 
 The float proposal is :mod:`prover.methods.jsr.curve_search`; everything here is a proof.
 """
@@ -250,11 +251,11 @@ class BranchValues:
 
 def _enclosure(values: BranchValues, a: fmpq, b: fmpq) -> tuple[fmpq, fmpq]:
     """The μ range proposed for the box (checked by :func:`centered_failure`): the exact ``μ(a)``,
-    ``μ(b)`` widened by their distance (and ``2^-60``), rounded outward to ``2^-64`` — exact rules,
-    so the same bytes on every machine."""
+    ``μ(b)`` widened by a quarter of their distance (and ``2^-60``), rounded outward to ``2^-64``;
+    exact rules, so the same bytes on every machine."""
     (a1, a2), (b1, b2) = values.at(a), values.at(b)
     lo, hi = min(a1, b1), max(a2, b2)
-    pad = (hi - lo) + fmpq(1, 2**60)
+    pad = (hi - lo) / 4 + fmpq(1, 2**60)
     grid = 2**64
     return fmpq(((lo - pad) * grid).floor(), grid), fmpq(-((-(hi + pad) * grid).floor()), grid)
 
