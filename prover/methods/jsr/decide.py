@@ -310,8 +310,8 @@ def polytope_evidence(problem, facts) -> list[PolytopeEvidence]:
     """Invariant polytopes for the part of the problem's range that the necessary
     conditions do not refute and the methods before did not prove (``facts.failing``,
     ``facts.proved``), until every undecided piece is shorter than ``problem.gap``
-    or ``problem.should_stop()`` (``gap == 0``: :data:`EXACT_FIRST_GAP`).  Only when the problem asks for a gap, and only
-    where ``ΔDˡS`` exists identically (DGL88 (2.21), (4.22))."""
+    or ``problem.should_stop()`` (``gap == 0``: :data:`EXACT_FIRST_GAP`).  Only when the problem asks
+    for a gap, and only where ``ΔDˡS`` exists identically (DGL88 (2.21), (4.22))."""
     if problem.gap is None or facts.conditions.status != "identically":
         return []
     if len(derived_symbol(problem.scheme.symbol, problem.smoothness, 1, problem.scheme.arity).coeffs) < 2:
