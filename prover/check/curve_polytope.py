@@ -41,6 +41,10 @@ MAX_F_DEGREE = 64          # degree of F in w and in mu
 MAX_WORD = 64              # letters of a vertex word
 MAX_START = 16             # letters of a start product
 MAX_SIZE = 16              # N of the N x N matrices (the characteristic polynomials are Bareiss over Q[w, mu])
+MAX_START_WORK = 64        # N x (letters of a start product): the degree in mu of its characteristic polynomial
+MAX_STARTS = 8             # start products of one item
+MAX_EQUALS = 256           # equals pairs (each an exact identity over Q[w, mu])
+MAX_INTERVALS = 64         # claimed intervals of one item
 WORK_SCALE = 10            # curve_work <= WORK_SCALE x MAX_POLYTOPE_WORK (about 0.4 us a unit: some 40 s)
 
 
@@ -251,8 +255,9 @@ def check_box(where, T, terms, dw, dmu, starts, units, vertices, basis_pairs, a,
             fail(where, f"sum |c| < 1 is not proved for (T_{i}, v_{j}) on the box")
 
 
-def exact_vertices(T, starts, units, vertices):
-    """``(P, e)`` per vertex, ``v = P(w, mu) / mu^e`` over Q[w, mu]: ``P = T_word adj(Pi - mu^p I) e_c``."""
+def exact_vertices(T, starts, units, vertices, needed):
+    """``{k: (P, e)}`` for the vertices ``needed``, ``v = P(w, mu) / mu^e`` over Q[w, mu]:
+    ``P = T_word x_s`` (``x_s = adj(Pi - mu^p I) e_c`` or a unit start)."""
     ctx = _ctx()
     mu, zero, one = ctx.gens()[1], ctx.from_dict({}), ctx.from_dict({(0, 0): 1})
     n = len(T[0])
@@ -277,13 +282,13 @@ def exact_vertices(T, starts, units, vertices):
                                    for r in range(n)]
         return memo[(s, word)]
 
-    return [(value(s, w), len(w)) for s, w in vertices]
+    return {k: (value(*vertices[k]), len(vertices[k][1])) for k in sorted(needed)}
 
 
 def check_equalities(F, T, starts, units, vertices, equal_pairs):
     """``T_i v_j / mu = sign v_k`` where ``F = 0``: ``F`` divides ``T_i P_j mu^{e_k} - sign P_k mu^{e_j+1}``
     (one divisor is a Groebner basis of its ideal: remainder 0 iff it divides)."""
-    V = exact_vertices(T, starts, units, vertices)
+    V = exact_vertices(T, starts, units, vertices, {x for _, _, j, k, _ in equal_pairs for x in (j, k)})
     ctx = _ctx()
     mu, zero = ctx.gens()[1], ctx.from_dict({})
     n = len(T[0])
@@ -321,15 +326,17 @@ def curve_interval(item, where, claim, T):
         w = f"{where}.starts[{k}]"
         only_fields(s, w, ("word", "column"))
         word = J.word_of(field(s, "word", w, str), w, m)
-        if len(word) > MAX_START:
-            fail(w, f"a start product has at most {MAX_START} letters")
+        if len(word) > MAX_START or len(word) * N > MAX_START_WORK:
+            fail(w, f"a start product has at most {MAX_START} letters and N x letters <= {MAX_START_WORK}")
         col = field(s, "column", w, int)
         if not 0 <= col < N:
             fail(w, f"column {col} out of range")
         starts.append((word, col))
-    if not starts:
-        fail(f"{where}.starts", "at least one start product")
+    if not 1 <= len(starts) <= MAX_STARTS:
+        fail(f"{where}.starts", f"1 to {MAX_STARTS} start products")
     units = []
+    if len(field(item, "units", where, list)) > N:
+        fail(f"{where}.units", f"at most {N} unit starts")
     for k, u in enumerate(field(item, "units", where, list)):
         w = f"{where}.units[{k}]"
         only_fields(u, w, ("unit", "scale"))
@@ -389,6 +396,8 @@ def curve_interval(item, where, claim, T):
             basis_pairs.append((i, j, S))
     if not basis_pairs:
         fail(f"{where}.pairs", "no pair with a basis: the vertices are not proved to span")
+    if len(equal_pairs) > MAX_EQUALS:
+        fail(f"{where}.pairs", f"{len(equal_pairs)} equals pairs: at most {MAX_EQUALS}")
     if equal_pairs:
         check_equalities(F, T, starts, units, vertices, equal_pairs)
     dw, dmu = _deriv(terms, 0), _deriv(terms, 1)
@@ -412,6 +421,8 @@ def curve_interval(item, where, claim, T):
     f1 = fmpq_poly([sum((c for (i, _), c in terms.items() if i == d), fmpq(0))
                     for d in range(max(i for i, _ in terms) + 1)])
     out = []
+    if len(field(item, "intervals", where, list)) > MAX_INTERVALS:
+        fail(f"{where}.intervals", f"at most {MAX_INTERVALS} intervals")
     for k, iv in enumerate(field(item, "intervals", where, list)):
         w = f"{where}.intervals[{k}]"
         only_fields(iv, w, ("lower", "upper"))
