@@ -34,7 +34,7 @@ from dataclasses import dataclass, field
 
 from flint import arb, arb_mat, fmpq, fmpq_mpoly
 
-from prover.check.curve_polytope import MAX_SIZE, WORK_SCALE, curve_work
+from prover.check.curve_polytope import MAX_EQUALS, MAX_SIZE, WORK_SCALE, curve_work
 from prover.check.limits import MAX_POLYTOPE_WORK
 from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
 from prover.exact.branch import (Curve, adjugate_column, adjugate_column_pair, ball, below_one_at, curve_context,
@@ -312,6 +312,8 @@ def prove_curve(symbol, l: int, a: fmpq, b: fmpq, *, arity: int = 2, sample: fmp
         return [], f"no spectrum-maximising product with a closed orbit at {float(w0):.9g}"
     if not image_pairs_hold(cand):
         return [], "the proposal's identities are not exact"
+    if sum(1 for how, _ in cand.pairs.values() if how == "equals") > MAX_EQUALS:
+        return [], "too many images on the boundary for the checker's limit"
     for ij in equalities_hold(mats, cand):  # not an identity: then it must be a strict containment
         return [], f"T_{ij[0]} v_{ij[1]} / mu lies on the boundary but is no vertex identically"
     curve = Curve(cand.F)

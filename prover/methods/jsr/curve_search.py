@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 from flint import fmpq, fmpq_mpoly
 
+from prover.check.curve_polytope import MAX_START_WORK
 from prover.exact.branch import curve_context
 from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, word_product, word_product_float
 from prover.methods.jsr.polytope_search import Gauge, estimate_jsr, lp_support, spectral_radius
@@ -156,6 +157,8 @@ def propose(fam: MatrixFamily, mats: tuple[PolyMatrix, ...], w0: fmpq, *, max_le
     F = None
     starts = []
     for s in words:
+        if len(s) * fam.size > MAX_START_WORK:  # the checker's limit (prover/check/curve_polytope.py)
+            continue
         chi = char_poly_mu(word_product(mats, s), len(s))
         if F is None:
             F = leading_factor(chi, float(w0), mu0)
