@@ -144,3 +144,65 @@ def test_decide_four_point_c1_exact(tmp_path):
 def test_gap_must_not_be_negative():
     code, _, err = run_cli(["decide", "four-point", "--smoothness", "1", "--gap", "-1"])
     assert code == 2 and "--gap must be positive or 0" in err and "Traceback" not in err
+
+
+def test_a_huge_certificate_is_refused_before_any_work(near_end):
+    symbol, _, item = near_end
+    bad = copy.deepcopy(item)
+    bad["boxes"] = bad["boxes"][:1] * 10**6  # a million boxes: the work limit, before any evaluation
+    rejects(symbol, bad, "MAX_POLYTOPE_WORK")
+
+
+def test_four_point_c0_end_one_half_with_unit_starts():
+    # P0 (DGL88 (5.16)): the 4-point scheme is C^0 iff |w| < 1/2.  Near 1/2 the eigenvalue branch is
+    # mu = 2w (F = mu - 2w divides the characteristic polynomial of T_0):
+    # the end is exactly 1/2; the orbit does not span, so unit vectors start orbits of their own
+    from prover.input.spec import load_scheme
+    symbol = load_scheme("four-point").scheme.symbol
+    [cp], _ = prove_curve(symbol, 0, fmpq(497, 1000), fmpq(501, 1000), sample=fmpq(499, 1000))
+    w, mu = cp.F.context().gens()
+    assert cp.F == mu - 2 * w and cp.units
+    [iv] = cp.intervals
+    assert iv.upper == iv.upper.from_rational(fmpq(1, 2))
+    item = json.loads(json.dumps(CurvePolytopeEvidence(cp).json()))
+    ivs, _ = C.curve_interval(item, "item", None, scheme_matrices(symbol, 0))
+    assert len(ivs) == 1
+    # an image on the boundary, T_i v_j / mu = ±v_k, is an exact identity on F = 0: a flipped sign is not
+    k = next(k for k, p in enumerate(item["pairs"]) if "equals" in p)
+    item["pairs"][k]["sign"] *= -1
+    with pytest.raises(CheckFailure) as exc:
+        C.curve_interval(item, "item", None, scheme_matrices(symbol, 0))
+    assert "is not an identity on F = 0" in str(exc.value)
+
+
+@pytest.fixture(scope="module")
+def exact_cert():
+    # the whole certificate of decide --gap 0 for the 4-point C^1 case on (0, 1/4) (P1)
+    from prover.certificates.dgl import build_certificate
+    from prover.input.spec import load_scheme
+    from prover.methods.dgl.smoothness import analyse_smoothness
+    spec = load_scheme("four-point")
+    a = analyse_smoothness(spec.scheme, 1, 2, max_steps=True, param_range=(fmpq(0), fmpq(1, 4)),
+                           max_length=4, gap=fmpq(0))
+    assert a.undecided == []
+    return json.loads(json.dumps(build_certificate(spec, a)))
+
+
+def cert_rejects(cert, needle):
+    from prover.check import check_certificate
+    with pytest.raises(CheckFailure) as exc:
+        check_certificate(cert)
+    assert needle in str(exc.value), str(exc.value)
+
+
+@pytest.mark.slow
+def test_the_exact_certificate_is_accepted_and_guarded(exact_cert):
+    from prover.check import check_certificate
+    assert any("curve polytope" in line for line in check_certificate(copy.deepcopy(exact_cert)))
+    dropped = copy.deepcopy(exact_cert)  # without the curve polytope the end piece is not proved
+    dropped["evidence"] = [e for e in dropped["evidence"] if e["kind"] != "curve-polytope"]
+    with pytest.raises(CheckFailure):
+        check_certificate(dropped)
+    wrong = copy.deepcopy(exact_cert)  # the curve of T_0 alone: F does not divide its characteristic polynomial
+    next(e for e in wrong["evidence"] if e["kind"] == "curve-polytope")["starts"][0]["word"] = "0"
+    cert_rejects(wrong, "F does not divide")

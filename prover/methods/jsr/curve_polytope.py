@@ -4,11 +4,13 @@ Let ``Π_s = T_{word_s}`` (``s`` = 1..r, lengths ``p_s``) be products and ``F(w,
 dividing ``det(μ^{p_s} I − Π_s(w))`` in Q[w, μ] for every ``s``.  Where ``F(w, μ) = 0`` each
 ``v0_s = adj(Π_s(w) − μ^{p_s} I) e_{c_s}`` (a column of the adjugate, polynomial in (w, μ)) has
 ``Π_s v0_s = μ^{p_s} v0_s`` (``(A) adj(A) = det(A) I = 0``).  The vertices are
-``v = T_word v0_s / μ^{|word|}`` and a few constant vectors ``q e_k``; ``K(w) = absco(V)``.
-For every matrix ``T_i`` and vertex ``v_j``:
+``v = T_word x / μ^{|word|}`` for a start ``x``: some ``v0_s``, or a constant ``q e_k`` when the
+orbits of the ``v0_s`` do not span; ``K(w) = absco(V)``.  For every matrix ``T_i`` and vertex ``v_j``:
 
-* *image*: the word ``i·word_j`` with trailing copies of ``word_s`` removed is the word of a
-  vertex ``v_k`` of the same start, so ``T_i v_j / μ = v_k`` identically on the curve (exact);
+* *image*: the word ``i·word_j`` (with trailing copies of ``word_s`` removed for a start ``v0_s``)
+  is the word of a vertex ``v_k`` of the same start, so ``T_i v_j / μ = v_k`` on the curve (exact);
+* *equals*: ``T_i v_j / μ = ±v_k`` on the curve: ``F`` divides the difference (exact,
+  :func:`equalities_hold`);
 * *basis* ``S``: ``c = V_S⁻¹ T_i v_j / μ`` has ``Σ|c_k| < 1``.
 
 Then ``T_i(w) K ⊆ μ K`` for every ``i``, so ``JSR(w) ≤ μ``, and ``μ^{p_s}`` is an eigenvalue of
@@ -18,98 +20,53 @@ Math. 13 (2013), with the eigenvalue as a variable; no dominance needs to be pro
 The branch: the parameter interval is cut into boxes ``[a, b] × [m1, m2]`` on which
 :func:`prover.exact.branch.encloses_branch` proves a unique continuous root ``μ(w)`` of
 ``F(w, ·)`` in ``[m1, m2]``; on each box the basis conditions are proved with balls (arb) for
-all ``(w, μ)`` in the box at once (:func:`box_failure`).  ``Cˡ`` holds where ``μ(w) < 1``: its
-ends are roots of ``F(w, 1)``, the same algebraic numbers where products refute (JSR.md §2).
+all ``(w, μ)`` in the box at once (:func:`centered_failure`, a mean-value enclosure).  ``Cˡ``
+holds where ``μ(w) < 1``: its ends are roots of ``F(w, 1)``, the same algebraic numbers where
+products refute (JSR.md §2).
 
 The float proposal is :mod:`prover.methods.jsr.curve_search`; everything here is a proof.
 """
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 
 from flint import arb, arb_mat, fmpq, fmpq_mpoly
 
+from prover.check.curve_polytope import MAX_EQUALS, MAX_SIZE, WORK_SCALE, curve_work
+from prover.check.limits import MAX_POLYTOPE_WORK
 from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
-from prover.exact.branch import (Curve, adjugate_column, adjugate_column_pair, ball, below_one_at, encloses_branch,
-                                 matrix_ball, matrix_pair, precision)
+from prover.exact.branch import (Curve, adjugate_column, adjugate_column_pair, ball, below_one_at, curve_context,
+                                 encloses_branch, matrix_ball, matrix_pair, precision)
 from prover.exact.region import Interval
 from prover.exact.serial import endpoint_json, q_str
-from prover.exact.branch import curve_context
-from prover.methods.jsr.curve_search import bareiss_det, lift, mu_float, propose, reduce_word
+from prover.methods.jsr.curve_search import bareiss_det, lift, mu_float, propose
 from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, family, scheme_matrices, word_product
 
 MIN_WIDTH_BITS = 24
 """Boxes are bisected down to ``2^-24`` of the target's width at most."""
-FIRST_BOXES = 16
+MAX_BOX_CHECKS = 1500
+"""Box checks per side of a run at most (a heuristic budget: where the boxes must be tiny, some image
+lies on or next to the boundary of the polytope, and growing further is too slow)."""
 
 
 @dataclass
 class CurvePolytope:
     """A curve polytope (module docstring): ``F``, the start ``(word, column)`` pairs, the
-    vertices ``(start, word, None)`` or ``(None, k, scale)``, per pair ``("image", k)`` or
+    constant starts ``(k, scale)`` (numbered after them), the vertices ``(start, word)``, per pair
+    ``("image", k)``, ``("equals", (k, ±1))`` or
     ``("basis", S)``, the boxes ``(a, b, m1, m2)`` (contiguous), and the claimed open
     intervals where ``μ(w) < 1`` inside ``(boxes[0].a, boxes[-1].b)``."""
 
     F: fmpq_mpoly
     starts: list[tuple[str, int]]
+    units: list[tuple[int, fmpq]]
     vertices: list[tuple]
     pairs: dict[tuple[int, int], tuple]
     boxes: list[tuple[fmpq, fmpq, fmpq, fmpq]]
     intervals: list[Interval] = field(default_factory=list)
     info: dict = field(default_factory=dict)
-
-
-def box_failure(mats: tuple[PolyMatrix, ...], curve: Curve, cand, a, b, m1, m2) -> str | None:
-    """Why the box ``[a, b] × [m1, m2]`` does not prove the polytope (None: it does)."""
-    if not m1 > 0:
-        return "the enclosure of mu must be positive"
-    if not encloses_branch(curve, a, b, m1, m2):
-        return "the box does not enclose a unique branch of F"
-    with precision():
-        W, Mu = ball(a, b), ball(m1, m2)
-        T = [matrix_ball(M, W) for M in mats]
-        n = T[0].nrows()
-        v0 = []
-        for word, col in cand.starts:
-            P = T[int(word[0])]
-            for c in word[1:]:
-                P = P * T[int(c)]
-            A = P - arb_mat([[Mu ** len(word) if i == j else 0 for j in range(n)] for i in range(n)])
-            v0.append(adjugate_column(A, col))
-        memo: dict = {}
-
-        def value(s, word):
-            key = (s, word)
-            if key not in memo:
-                memo[key] = v0[s] if not word else T[int(word[0])] * value(s, word[1:]) / Mu
-            return memo[key]
-
-        vals = []
-        for s, word, scale in cand.vertices:
-            if s is None:
-                vals.append(arb_mat([[arb(scale) if r == word else arb(0)] for r in range(n)]))
-            else:
-                vals.append(value(s, word))
-        based = 0
-        for (i, j), (how, what) in sorted(cand.pairs.items()):
-            if how != "basis":
-                continue
-            y = T[i] * vals[j] / Mu
-            VS = arb_mat([[vals[k][r, 0] for k in what] for r in range(n)])
-            try:
-                c = VS.solve(y)
-            except (ZeroDivisionError, ValueError):
-                return f"basis {list(what)} of (T_{i}, v_{j}) not proved invertible"
-            total = sum((abs(c[r, 0]) for r in range(n)), arb(0))
-            if not total < 1:
-                return f"sum |c| < 1 not proved for (T_{i}, v_{j})"
-            based += 1
-        if not based:
-            return "no pair with a basis: the vertices are not proved to span"
-    return None
 
 
 def _vertex_values(mats, cand, W: arb, Mu: arb, first_order: bool):
@@ -149,18 +106,15 @@ def _vertex_values(mats, cand, W: arb, Mu: arb, first_order: bool):
                     memo[key] = (y / Mu, None, None)
         return memo[key]
 
-    vals = []
-    for s, word, scale in cand.vertices:
-        if s is None:
-            e = arb_mat([[arb(scale) if r == word else arb(0)] for r in range(n)])
-            vals.append((e, zero, zero))
-        else:
-            vals.append(value(s, word))
-    return vals, T
+    for k, scale in cand.units:  # constant starts scale * e_k, numbered after the eigenvector starts
+        starts.append((arb_mat([[arb(scale) if r == k else arb(0)] for r in range(n)]), zero, zero) if first_order
+                      else (arb_mat([[arb(scale) if r == k else arb(0)] for r in range(n)]), None, None))
+    return [value(s, word) for s, word in cand.vertices], T
 
 
 def centered_failure(mats, curve: Curve, cand, a, b, m1, m2) -> str | None:
-    """:func:`box_failure` with first-order enclosures: on the box, for every basis pair,
+    """Why the box ``[a, b] × [m1, m2]`` does not prove the polytope (None: it does): the branch
+    enclosure, then for every basis pair, on the box,
     ``c = V_S⁻¹ y`` (``y = T_i v_j / μ``) lies in ``c(centre) + c_w(B)(W − c_w) + c_μ(B)(M − c_μ)``
     with ``c_w = V_S⁻¹(y_w − V_{S,w} c)`` (and ``μ``) evaluated on the whole box (mean value theorem;
     ``V_S`` invertible on the box by the ball solve).  None when it proves the box."""
@@ -210,11 +164,8 @@ def image_pairs_hold(cand) -> bool:
     for (i, j), (how, what) in cand.pairs.items():
         if how != "image":
             continue
-        s, word, _ = cand.vertices[j]
-        if s is None:
-            return False
-        ks, kw, _ = cand.vertices[what]
-        if ks != s or kw != reduce_word(str(i) + word, cand.starts[s][0]):
+        s, word = cand.vertices[j]
+        if cand.vertices[what] != (s, cand.reduce(s, str(i) + word)):
             return False
     return True
 
@@ -250,13 +201,9 @@ def exact_vertices(mats: tuple[PolyMatrix, ...], cand) -> list[tuple]:
                                    for r in range(n)]
         return memo[(s, word)]
 
-    out = []
-    for s, word, scale in cand.vertices:
-        if s is None:
-            out.append(([ctx.from_dict({(0, 0): scale}) if r == word else zero for r in range(n)], 0))
-        else:
-            out.append((value(s, word), len(word)))
-    return out
+    for k, scale in cand.units:
+        cols.append([ctx.from_dict({(0, 0): scale}) if r == k else zero for r in range(n)])
+    return [(value(s, word), len(word)) for s, word in cand.vertices]
 
 
 def equalities_hold(mats, cand) -> list[tuple[int, int]]:
@@ -304,11 +251,11 @@ class BranchValues:
 
 def _enclosure(values: BranchValues, a: fmpq, b: fmpq) -> tuple[fmpq, fmpq]:
     """The μ range proposed for the box (checked by :func:`centered_failure`): the exact ``μ(a)``,
-    ``μ(b)`` widened by their distance (and ``2^-60``), rounded outward to ``2^-64`` — exact rules,
-    so the same bytes on every machine."""
+    ``μ(b)`` widened by a quarter of their distance (and ``2^-60``), rounded outward to ``2^-64``;
+    exact rules, so the same bytes on every machine."""
     (a1, a2), (b1, b2) = values.at(a), values.at(b)
     lo, hi = min(a1, b1), max(a2, b2)
-    pad = (hi - lo) + fmpq(1, 2**60)
+    pad = (hi - lo) / 4 + fmpq(1, 2**60)
     grid = 2**64
     return fmpq(((lo - pad) * grid).floor(), grid), fmpq(-((-(hi + pad) * grid).floor()), grid)
 
@@ -316,7 +263,7 @@ def _enclosure(values: BranchValues, a: fmpq, b: fmpq) -> tuple[fmpq, fmpq]:
 def grow_run(mats, fam: MatrixFamily, curve: Curve, cand, s: fmpq, lo: fmpq, hi: fmpq,
              should_stop=None) -> tuple[list[tuple], str | None]:
     """Boxes grown from the sample ``s`` to both sides inside ``[lo, hi]``: a box of width ``h`` is
-    kept when :func:`box_failure` proves it (then ``h`` doubles), else ``h`` halves, down to
+    kept when :func:`centered_failure` proves it (then ``h`` doubles), else ``h`` halves, down to
     ``2^-MIN_WIDTH_BITS (hi − lo)`` (a heuristic stopping rule; each kept box is a proof).
     Returns the contiguous boxes (sorted) and why the growth stopped short of ``lo`` or ``hi``."""
     values = BranchValues(fam, curve, cand.starts[0][0])
@@ -325,8 +272,13 @@ def grow_run(mats, fam: MatrixFamily, curve: Curve, cand, s: fmpq, lo: fmpq, hi:
     why = None
     sides = []
     for direction in (1, -1):
-        boxes, x, h = [], s, h0
+        boxes, x, h, checks = [], s, h0, 0
         while (x < hi if direction > 0 else x > lo):
+            checks += 1
+            if checks > MAX_BOX_CHECKS:
+                why = why or (f"at {float(x):.9g}: boxes of width {float(h):.3g} after {MAX_BOX_CHECKS} checks "
+                              "(an image next to the boundary of the polytope?)")
+                break
             if should_stop is not None and should_stop():
                 why = why or "stopped by the time limit"
                 break
@@ -360,13 +312,15 @@ def prove_curve(symbol, l: int, a: fmpq, b: fmpq, *, arity: int = 2, sample: fmp
         return [], f"no spectrum-maximising product with a closed orbit at {float(w0):.9g}"
     if not image_pairs_hold(cand):
         return [], "the proposal's identities are not exact"
+    if sum(1 for how, _ in cand.pairs.values() if how == "equals") > MAX_EQUALS:
+        return [], "too many images on the boundary for the checker's limit"
     for ij in equalities_hold(mats, cand):  # not an identity: then it must be a strict containment
         return [], f"T_{ij[0]} v_{ij[1]} / mu lies on the boundary but is no vertex identically"
     curve = Curve(cand.F)
     run, why = grow_run(mats, fam, curve, cand, w0, a, b, should_stop)
     if not run:
         return [], why
-    cp = CurvePolytope(cand.F, cand.starts, cand.vertices, cand.pairs, run,
+    cp = CurvePolytope(cand.F, cand.starts, cand.units, cand.vertices, cand.pairs, run,
                        info={"sample": w0, "mu": cand.mu0, "boxes": len(run)})
     cp.intervals = below_one(curve, run)
     return ([cp] if cp.intervals else []), why
@@ -412,8 +366,8 @@ class CurvePolytopeEvidence:
         terms = sorted(((int(i), int(j), q_str(fmpq(c))) for (i, j), c in cp.F.to_dict().items()),
                        key=lambda t: (t[1], t[0]))
         verts = []
-        for s, word, scale in cp.vertices:
-            verts.append({"start": s, "word": word} if s is not None else {"unit": int(word), "scale": q_str(scale)})
+        for s, word in cp.vertices:
+            verts.append({"start": s, "word": word})
         pairs = []
         for (i, j), (how, what) in sorted(cp.pairs.items()):
             if how == "image":
@@ -425,6 +379,7 @@ class CurvePolytopeEvidence:
         return {"kind": self.kind,
                 "curve": {"variables": ["w", "mu"], "terms": [list(t) for t in terms]},
                 "starts": [{"word": w, "column": c} for w, c in cp.starts],
+                "units": [{"unit": int(k), "scale": q_str(q)} for k, q in cp.units],
                 "vertices": verts,
                 "pairs": pairs,
                 "boxes": [[q_str(a), q_str(b), q_str(m1), q_str(m2)] for a, b, m1, m2 in cp.boxes],
@@ -453,8 +408,10 @@ def curve_evidence(problem, facts) -> list[CurvePolytopeEvidence]:
     next to it); the float search proposes, the boxes prove (module docstring)."""
     if problem.gap is None or problem.gap != 0 or facts.conditions.status != "identically":
         return []
+    if len(mats_size(problem)) > MAX_SIZE:  # the checker's limit on the size of the matrices
+        return []
     universe = problem.universe().minus(facts.failing).minus(facts.proved)
-    out = []
+    out, work = [], 0
     for piece in universe.pieces():
         if problem.should_stop is not None and problem.should_stop():
             break
@@ -482,5 +439,15 @@ def curve_evidence(problem, facts) -> list[CurvePolytopeEvidence]:
                         + (", ".join(f"({float(iv.lower):.9g}, {float(iv.upper):.9g})" for cp in cps
                                      for iv in cp.intervals) or "nothing")
                         + f" in {entry['seconds']:.2f} s" + (f" ({why})" if why else ""))
-        out += [CurvePolytopeEvidence(cp) for cp in cps]
+        for cp in cps:  # the checker's work limit (prover/check/curve_polytope.py), summed over the items
+            cost = curve_work(len(mats_size(problem)), len(cp.vertices), len(cp.pairs), len(cp.boxes))
+            if work + cost > WORK_SCALE * MAX_POLYTOPE_WORK:
+                entry["error"] = "curve polytope: the checker's work would exceed its limit"
+                continue
+            work += cost
+            out.append(CurvePolytopeEvidence(cp))
     return out
+
+
+def mats_size(problem):
+    return scheme_matrices(problem.scheme.symbol, problem.smoothness, problem.scheme.arity)[0]

@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 from flint import fmpq, fmpq_mpoly
 
+from prover.check.curve_polytope import MAX_START_WORK
 from prover.exact.branch import curve_context
 from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, word_product, word_product_float
 from prover.methods.jsr.polytope_search import Gauge, estimate_jsr, lp_support, spectral_radius
@@ -74,14 +75,14 @@ def bareiss_det(A, ctx):
 
 def leading_factor(chi: fmpq_mpoly, w0: float, mu0: float) -> fmpq_mpoly | None:
     """The irreducible factor of ``chi`` nearest to zero at ``(w0, μ0)`` (relative to its size),
-    normalised to a primitive form with positive leading coefficient in μ; None if none is close."""
+    normalised by :func:`normalise`; None if none is close."""
     best, score = None, None
     for f, _ in chi.factor()[1]:
         if f.degrees()[1] == 0:
             continue
-        d = f.to_dict()
-        val = sum(float(c) * w0**i * mu0**j for (i, j), c in ((tuple(map(int, k)), v) for k, v in d.items()))
-        size = sum(abs(float(c)) * abs(w0)**i * abs(mu0)**j for (i, j), c in ((tuple(map(int, k)), v) for k, v in d.items()))
+        d = [(int(k[0]), int(k[1]), float(v)) for k, v in f.to_dict().items()]
+        val = sum(c * w0**i * mu0**j for i, j, c in d)
+        size = sum(abs(c) * abs(w0)**i * abs(mu0)**j for i, j, c in d)
         s = abs(val) / max(size, 1e-300)
         if score is None or s < score:
             best, score = f, s
@@ -108,17 +109,47 @@ def adjugate_column_float(A: np.ndarray, c: int) -> np.ndarray:
 
 
 class Proposal:
-    """Floats at ``w0``: ``starts`` = [(word, column)], ``F``, ``vertices`` = [(start or None,
-    word or unit index, scale)], and per pair ``("image", k)`` or ``("basis", S)``."""
+    """Floats at ``w0``: ``starts`` = [(word, column)] (eigenvector starts), ``units`` = [(k, scale)]
+    (constant starts ``scale · e_k``, numbered after the eigenvector starts), ``F``, ``vertices`` =
+    [(start, word)] (``v = T_word x_start / μ^{|word|}``), and per pair ``("image", k)``,
+    ``("equals", (k, ±1))`` or ``("basis", S)``."""
 
-    def __init__(self, w0, mu0, F, starts, vertices, pairs, closed):
-        self.w0, self.mu0, self.F, self.starts = w0, mu0, F, starts
+    def __init__(self, w0, mu0, F, starts, units, vertices, pairs, closed):
+        self.w0, self.mu0, self.F, self.starts, self.units = w0, mu0, F, starts, units
         self.vertices, self.pairs, self.closed = vertices, pairs, closed
+
+    def reduce(self, s: int, word: str) -> str:
+        """The word of the vertex ``T_word x_s`` after the cycle identity (eigenvector starts only)."""
+        return reduce_word(word, self.starts[s][0]) if s < len(self.starts) else word
+
+
+def _orbit(Tf, mu0, V, names, new, reduce, max_vertices, gauge):
+    """Extend ``V`` (and ``names``) by the Guglielmi–Protasov orbit of the vertices ``new``; True if
+    it closed below ``max_vertices``."""
+    while len(V) <= max_vertices:
+        if not new:
+            return True
+        nxt = []
+        for j in new:
+            s, word = names[j]
+            for i in range(len(Tf)):
+                red = reduce(s, str(i) + word)
+                if (s, red) in names:
+                    continue
+                y = Tf[i] @ V[j] / mu0
+                if not gauge.at_most(y, INSIDE):
+                    V.append(y)
+                    names.append((s, red))
+                    nxt.append(len(V) - 1)
+        new = nxt
+    return False
 
 
 def propose(fam: MatrixFamily, mats: tuple[PolyMatrix, ...], w0: fmpq, *, max_length: int = 8,
             max_vertices: int = 120) -> Proposal | None:
-    """The proposal at ``w0`` (module docstring); None when no factor or no closed orbit is found."""
+    """The proposal at ``w0`` (module docstring); None when no factor or no closed orbit is found.
+    When the orbit does not span, unit vectors (the largest scale ``2^-k`` of the largest vertex
+    coordinate for which the orbit closes again) start orbits of their own."""
     Tf = fam.floats(float(w0))
     est = estimate_jsr(Tf, max_length)
     mu0 = est.rho
@@ -126,6 +157,8 @@ def propose(fam: MatrixFamily, mats: tuple[PolyMatrix, ...], w0: fmpq, *, max_le
     F = None
     starts = []
     for s in words:
+        if len(s) * fam.size > MAX_START_WORK:  # the checker's limit (prover/check/curve_polytope.py)
+            continue
         chi = char_poly_mu(word_product(mats, s), len(s))
         if F is None:
             F = leading_factor(chi, float(w0), mu0)
@@ -143,66 +176,65 @@ def propose(fam: MatrixFamily, mats: tuple[PolyMatrix, ...], w0: fmpq, *, max_le
         starts.append((s, c, cols[c]))
     if not starts:
         return None
+    eig = [(s, c) for s, c, _ in starts]
+    probe = Proposal(w0, mu0, F, eig, [], [], {}, False)
     V = [x for _, _, x in starts]
     names: list[tuple] = [(k, "") for k in range(len(starts))]
-    gauge = Gauge(V)
-    new = list(range(len(V)))
-    closed = False
-    while len(V) <= max_vertices:
-        if not new:
-            closed = True
-            break
-        nxt = []
-        for j in new:
-            s, word = names[j]
-            for i in range(fam.count):
-                red = reduce_word(str(i) + word, starts[s][0])
-                if (s, red) in names:
-                    continue
-                y = Tf[i] @ V[j] / mu0
-                if not gauge.at_most(y, INSIDE):
-                    V.append(y)
-                    names.append((s, red))
-                    nxt.append(len(V) - 1)
-        new = nxt
-    if not closed:
+    if not _orbit(Tf, mu0, V, names, list(range(len(V))), probe.reduce, max_vertices, Gauge(V)):
         return None
+    n = fam.size
+    units = []
+    if np.linalg.matrix_rank(np.array(V).T, tol=1e-10) < n:
+        ks = []
+        for k in range(n):
+            M = np.column_stack(V + [np.eye(n)[:, u] for u in ks])
+            rank = np.linalg.matrix_rank(M, tol=1e-10)
+            if np.linalg.matrix_rank(np.column_stack([M, np.eye(n)[:, k]]), tol=1e-10) > rank:
+                ks.append(k)
+        top = max(float(np.max(np.abs(v))) for v in V)
+        done = None
+        for f in (1 / 2, 1 / 4, 1 / 16, 1 / 64, 1 / 256, 1 / 1024):
+            sc = _dyadic(f * top)
+            V2, names2 = list(V), list(names)
+            units = [(k, sc) for k in ks]
+            for u, (k, _) in enumerate(units):
+                V2.append(np.eye(n)[:, k] * float(sc))
+                names2.append((len(starts) + u, ""))
+            probe.units = units
+            first = len(V)
+            if _orbit(Tf, mu0, V2, names2, list(range(first, len(V2))), probe.reduce, max_vertices, Gauge(V2)):
+                done = (V2, names2)
+                break
+        if done is None:
+            return None
+        V, names = done
+    prop = Proposal(w0, mu0, F, eig, units, list(names), {}, True)
     A = np.array(V).T
-    scales = {}
-    if np.linalg.matrix_rank(A, tol=1e-10) < fam.size:  # unit vectors, scaled small, up to full rank
-        sc = _dyadic(1e-3 * max(float(np.max(np.abs(v))) for v in V))
-        for k in range(fam.size):
-            e = np.zeros(fam.size)
-            e[k] = float(sc)
-            if np.linalg.matrix_rank(np.column_stack([A, e]), tol=1e-10) > np.linalg.matrix_rank(A, tol=1e-10):
-                A = np.column_stack([A, e])
-                V.append(e)
-                names.append((None, k))
-                scales[k] = sc
-    vertices = [(s, word, None) if s is not None else (None, word, scales[word]) for (s, word) in names]
     pairs = {}
-    n = len(V)
     for i in range(fam.count):
-        for j in range(n):
+        for j in range(len(V)):
             s, word = names[j]
-            if s is not None:
-                red = reduce_word(str(i) + word, starts[s][0])
-                if (s, red) in names:
-                    pairs[(i, j)] = ("image", names.index((s, red)))
-                    continue
+            red = prop.reduce(s, str(i) + word)
+            if s < len(starts) and (s, red) in names:
+                pairs[(i, j)] = ("image", names.index((s, red)))
+                continue
+            if s >= len(starts) and (s, red) in names:  # a unit's orbit: the image is that vertex
+                pairs[(i, j)] = ("image", names.index((s, red)))
+                continue
             y = Tf[i] @ V[j] / mu0
             same = _equal_vertex(V, y)
             if same is not None:  # on the boundary: T_i v_j / mu = ±v_k, an identity to be proved exactly
                 pairs[(i, j)] = ("equals", same)
                 continue
             S = list(lp_support(A, y))
-            for k in range(n):
-                if len(S) >= fam.size:
+            for k in range(len(V)):
+                if len(S) >= n:
                     break
                 if k not in S and np.linalg.matrix_rank(A[:, S + [k]], tol=1e-10) == len(S) + 1:
                     S.append(k)
-            pairs[(i, j)] = ("basis", tuple(sorted(S[:fam.size])))
-    return Proposal(w0, mu0, F, [(s, c) for s, c, _ in starts], vertices, pairs, closed)
+            pairs[(i, j)] = ("basis", tuple(sorted(S[:n])))
+    prop.pairs = pairs
+    return prop
 
 
 def _equal_vertex(V: list[np.ndarray], y: np.ndarray) -> tuple[int, int] | None:
