@@ -84,6 +84,8 @@ def _regularity_text(check) -> str:
     if "bracket_contains" in want:
         ok = got.get("bracket_contains") == want["bracket_contains"]
         parts.append(f"contains {want['bracket_contains']}: {'yes' if ok else 'no'}")
+    if "exact" in want:
+        parts.append(f"exact: {got.get('exact')}")
     if "width_at_most" in want:
         ok = got.get("width_at_most") == want["width_at_most"]
         parts.append(f"width at most ${want['width_at_most']}$: {'yes' if ok else 'no (' + str(got.get('width_at_most')) + ')'}")

@@ -42,6 +42,7 @@ from prover.workflows.figure_data import four_point_norms_data
 from prover.render.k98 import render_k98_report
 from prover.render.kobbelt_figures import bandlimited_figure, fig3_figure
 from prover.render.kobbelt_text import corridor_json, corridor_text
+from prover.render.regularity import exact_form
 from prover.render.report import render_report
 from prover.render.text import piece_text, pieces_text, refuted_pieces, region_text
 from prover.workflows.common import deadline, time_limit_text
@@ -153,8 +154,12 @@ def decide_expectations(analysis, expect: dict) -> dict:
 
 
 def regularity_expectations(res, expect: dict) -> dict:
-    """``bracket_contains`` (a decimal inside the certified bracket) and ``width_at_most``."""
+    """``bracket_contains`` (a decimal inside the certified bracket), ``width_at_most`` and ``exact``
+    (the exact value's text form, ``log_2(64/9)``, or ``none``)."""
     got = {"lower": str(res.lower), "upper": None if res.upper is None else str(res.upper)}
+    if "exact" in expect:  # the closed form of the checked certificate's exact value, or "none"
+        form = exact_form(res.cert) if res.band is None else None
+        got["exact"] = "none" if form is None else form[1]
     if "bracket_contains" in expect:
         x = Fraction(expect["bracket_contains"])
         ok = res.lower <= x and (res.upper is None or x <= res.upper)
