@@ -227,7 +227,6 @@ def check_jsr(cert, version=VERSION, kinds=None):
     if not lam > 0:
         fail("evidence[0].lambda", "must be positive")
     F = NF.Field(Alg.of(lam), "evidence[0]")
-    F.degree = 1
     V = closure(poly_item, "evidence[0] (jsr-polytope)", A, F, fmpq_poly([lam]))
     only_fields(second, "evidence[1]", ("kind", "word", "mu"))
     word = _word(field(second, "word", "evidence[1]", str), "evidence[1].word", m)

@@ -32,7 +32,7 @@ from flint import arb, ctx, fmpq, fmpq_poly
 from prover.check import derive as D
 from prover.check import jsr_matrices as J
 from prover.check.algebraic import schur_cohn
-from prover.check.exact import NONE, decimal, fail, field, integer, only_fields, rational, top_level, within
+from prover.check.exact import NONE, decimal, fail, field, integer, only_fields, poly_text, rational, top_level, within
 from prover.check.limits import MAX_PRODUCT_LENGTH
 from prover.check.polytope import item_work, representation, vertices_of
 from prover.check.scheme import check_scheme
@@ -324,7 +324,8 @@ def check_regularity(cert, version=VERSION, kinds=None):
             fail(f"{w}.lower", f"{pc['lower']} is not certainly below min({l} - log_{m}({lam}), {l + 1})"
                  + ("" if exact_ball is None else " nor below the exact value"))
         where = "the scheme" if param is None else f"{param} in [{a}, {b}]"
-        line = f"regularity on {where}: rho_{l} <= {lam} ({nv} vertices) so >= {pc['lower']}"
+        line = f"regularity on {where}: rho_{l} <= {lam} ({nv} vertices)" + (f" so >= {pc['lower']}" if exact_ball is None
+                                                                             else "")
         upper = uppers[k]
         if upper is not None:
             n, prod_item = at[(k, "holder-product")]
@@ -336,15 +337,20 @@ def check_regularity(cert, version=VERSION, kinds=None):
                 fail(f"{w}.upper", f"{upper} is not certainly above {top} - log_{m}({mu})")
             if up < lower:
                 fail(f"{w}.upper", f"{upper} is below the lower end {pc['lower']}: a contradictory bracket")
-            line += (f"; rho(P({word})) >= {mu}^{len(word)} for ΔD^{top} S so <= {upper}"
+            line += (f"; rho(P({word})) >= {mu}^{len(word)} for ΔD^{top} S" + (f" so <= {upper}" if exact_ball is None
+                                                                                 else "")
                      + ("" if param is None else f" at {v}"))
         if "exact" in pc:  # optional; when present an object
             exact = field(pc, "exact", w, dict)
             if upper is None:
                 fail(f"{w}.exact", "needs an upper end: without one the regularity is only bounded below")
             if algebraic[k]:  # verified above, before the decimals
-                line += (f"; rho_{l} = mu = {exact['rho']['latex']} exactly (a polytope over Q(mu), chi of P({tw}) "
-                         f"vanishes): exactly {l} - log_{m}(mu)" + ("" if param is None else f" at {v}"))
+                r = exact["rho"]
+                line += (f"; rho_{l} = mu exactly, the root of {poly_text(fmpq_poly(r['minpoly']))} in "
+                         f"[{r['isolating'][0]}, {r['isolating'][1]}] (≈ {r['decimal']}) (a polytope over Q(mu); chi of "
+                         f"P({tw}) vanishes at the upper end's mu): exactly {l} - log_{m}(mu), in "
+                         f"[{pc['lower']}, {upper}]"
+                         + ("" if param is None else f" at {v}"))
             else:
                 _exact(exact, f"{w}.exact", l, lam, m, top, mu)
                 line += f"; the ends meet: exactly {l} - log_{m}({lam})" + ("" if param is None else f" at {v}")

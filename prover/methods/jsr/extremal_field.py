@@ -35,7 +35,7 @@ from flint import fmpq, fmpq_mat, fmpq_poly, fmpz_poly
 from prover.check.limits import MAX_JSR_WORK
 from prover.exact.algebraic import RealAlgebraic, real_roots
 from prover.exact.numberfield import Element, NumberField, pth_root
-from prover.methods.jsr.matrices import word_product_at, word_product_float
+from prover.methods.jsr.matrices import word_product_at
 from prover.methods.jsr.polytope_search import estimate_jsr, lp_support
 
 __all__ = ["FieldPolytope", "NoExact", "Leading", "leading_of", "field_polytope", "field_work", "solve_in_field",
