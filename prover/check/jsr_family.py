@@ -15,7 +15,8 @@ Evidence:
   Math. 13 (2013); JSR.md §3, §6);
 * ``jsr-cycle`` (exact claim): a word ``w`` that is a power of ``claim.product`` and a vertex ``j``
   with ``P(w) v_j = μ^{|w|} v_j``, ``v_j ≠ 0`` (exact in ``K``): ``P(w)`` has the eigenvalue
-  ``μ^{|w|}``, so ``JSR ≥ ρ(P(w))^{1/|w|} ≥ μ`` (Rota–Strang); with the polytope, ``JSR = μ``;
+  ``μ^{|w|}``, so ``JSR ≥ ρ(P(w))^{1/|w|} ≥ μ`` (Rota–Strang); with the polytope, ``JSR = μ``.  Also
+  re-derived: ``χ_{P(w)}(μ^{|w|}) = 0`` in ``K`` (μ's minimal polynomial divides ``χ_{P(w)}(x^{|w|})``);
 * ``jsr-product`` (bracket): ``ρ(P(w)) ≥ μ^{|w|}`` for a rational ``μ`` (Schur–Cohn on
   ``χ(μ^{|w|} x)``), so ``JSR ≥ μ``;
 * ``claim.lower ≤ μ_lower`` and ``claim.upper ≥ λ`` as decimals, exactly; ``claim.charpoly``
@@ -208,6 +209,11 @@ def check_jsr(cert, version=VERSION, kinds=None):
             power = F.reduce(power * theta)
         if any(not F.reduce(y - power * x).is_zero() for y, x in zip(image, V[j])):
             fail("evidence[1]", f"P({word}) v_{j} is not mu^{len(word)} v_{j}: mu is not reached by the product")
+        at_power = fmpq_poly([])  # implied by the identity, re-derived: mu's minimal polynomial divides
+        for c in reversed(_product(A, word).charpoly().coeffs()):  # chi_{P(word)}(x^|word|)
+            at_power = F.reduce(at_power * power + fmpq_poly([c]))
+        if not at_power.is_zero():
+            fail("claim.exact.minpoly", f"mu^{len(word)} is not a root of the characteristic polynomial of P({word})")
         lo_ok = cmp_q(Alg(mu.poly, mu.lo, mu.hi), lower) >= 0
         hi_ok = cmp_q(Alg(mu.poly, mu.lo, mu.hi), upper) <= 0
         if not lo_ok:
