@@ -170,7 +170,7 @@ def test_work_limit_before_work(rotation):
 @pytest.mark.parametrize("text, fragment", [
     ('matrices = [[["1", "0"]]]', "not 1 x 1"),
     ('matrices = [[["1"]], [["1", "0"], ["0", "1"]]]', "not 1 x 1"),
-    ('matrices = [[["w"]]]', "a parameter is not supported"),
+    ('matrices = [[["w"]]]', "unknown name 'w'"),
     ('matrices = [[[0.5]]]', "an entry is a string"),
     ('matrices = []', "non-empty list"),
     ('matrices = [[["1/0"]]]', "division by zero"),
@@ -230,3 +230,15 @@ def test_python_api():
     assert r.certificate["format"] == "prover-jsr-certificate" and r.path is None
     with pytest.raises(prover.InputError):
         prover.jsr([[[1.5]]])
+
+
+def test_one_parameter_fixed_with_set(tmp_path):
+    # params = ["t"], [t -t; t t] at t = 3 is the rotation case: 3√2; without --set: a one-line error
+    text = 'name = "p"\nparams = ["t"]\nmatrices = [[[1, 0], [0, 1]], [["t", "-t"], ["t", "t"]]]\n'
+    j, cert = jsr(tmp_path, text, "--set", "t=3")
+    assert j["exact"] == "3*sqrt(2)" and Path(j["certificate"]).name == "p-t=3-jsr.json"
+    f = tmp_path / "family.toml"
+    for extra, fragment in (([], "must be fixed with --set t=VALUE"), (["--set", "u=1"], "declared: t"),
+                            (["--set", "t=x"], "--set 't=x'")):
+        code, out, err = run_cli(["jsr", f, "--out", tmp_path / "o2", *extra])
+        assert code == 2 and fragment in err and len(err.strip().splitlines()) == 1, err

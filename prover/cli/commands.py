@@ -317,7 +317,7 @@ def cmd_jsr(args, interactive: bool) -> CommandRun:
     from prover.workflows.jsr import JsrOptions, run_jsr
     from prover.workflows.reproduce import CommandRun
 
-    res = run_jsr(JsrOptions(args.file, args.max_length, args.out, args.time_limit))
+    res = run_jsr(JsrOptions(args.file, args.max_length, args.out, args.time_limit, _sets(args)))
     if args.json:
         return CommandRun("jsr", 0, json_text(jsr_json(res)), res)
     return CommandRun("jsr", 0, jsr_text(res), res)

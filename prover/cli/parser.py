@@ -355,7 +355,8 @@ def build_parser() -> argparse.ArgumentParser:
                                      "2013), else a certified bracket.  FILE.toml: matrices = [[[\"3/5\", \"0\"], "
                                      "[\"1/5\", \"3/5\"]], ...] (entries as in scheme files).  Example: "
                                      "prover jsr family.toml")
-    jsr.add_argument("file", metavar="FILE.toml", help="the matrices (key 'matrices'; optional 'name')")
+    jsr.add_argument("file", metavar="FILE.toml", help="the matrices (key 'matrices'; optional 'name', 'params')")
+    _add_set(jsr)
     jsr.add_argument("--max-length", type=_int_in("--max-length", 1, 16, "MAX_SEARCH_LENGTH"), default=13, metavar="K",
                      help="products searched up to length K (binary budget m^k <= 2^K; default 13)")
     jsr.add_argument("--out", default="certificates", metavar="DIR",

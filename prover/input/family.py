@@ -5,8 +5,9 @@
                 [["3/5", "-3/5"], ["0", "-1/5"]]]
 
 Entries are strings in the scheme files' coefficient grammar (:func:`prover.input.grammar.parse_expression`,
-never evaluated) or TOML integers; they must be constants (a parameter is not supported yet: rejected
-by name).  Every matrix is square and of the same order.  Bad input is an :class:`InputError`
+never evaluated) or TOML integers.  One parameter may be declared (``params = ["t"]``) and must then be
+fixed by ``--set t=VALUE`` (a rational constant): the JSR is computed at that value (over an interval:
+not supported).  Every matrix is square and of the same order.  Bad input is an :class:`InputError`
 with one line naming the entry.
 """
 
@@ -17,7 +18,7 @@ from fractions import Fraction
 from pathlib import Path
 
 from prover.errors import InputError
-from prover.input.grammar import parse_expression
+from prover.input.grammar import Poly, parse_expression
 from prover.input.spec import read_toml
 
 __all__ = ["Family", "load_family", "MAX_FAMILY_SIZE", "MAX_FAMILY_COUNT"]
@@ -31,29 +32,59 @@ class Family:
     name: str
     matrices: tuple[tuple[tuple[Fraction, ...], ...], ...]
     source: str
+    substitution: tuple[str, Fraction] | None = None   # (parameter, value) of --set
 
 
-def _entry(x, where: str) -> Fraction:
+def _entry(x, where: str, params: tuple[str, ...] = (), values: dict | None = None) -> Fraction:
     if isinstance(x, bool) or not isinstance(x, (str, int)):
         raise InputError(f"{where}: an entry is a string such as \"3/5\" or an integer, got {x!r}")
     if isinstance(x, int):
         return Fraction(x)
     try:
-        value = parse_expression(x, []).constant_value() if x.strip() else None
+        poly = parse_expression(x, list(params)) if x.strip() else None
     except InputError as e:
-        raise InputError(f"{where}: {e} (prover jsr takes rational constants; a parameter is not supported)") from None
+        raise InputError(f"{where}: {e} (prover jsr takes rational constants or the declared parameter)") from None
+    if poly is not None and values:
+        poly = poly.substitute({p: Poly.constant(params, v) for p, v in values.items()})
+    value = None if poly is None else poly.constant_value()
     if value is None:
-        raise InputError(f"{where}: {x!r} is not a rational constant (a parameter is not supported by prover jsr)")
+        raise InputError(f"{where}: {x!r} is not a rational constant")
     return value
 
 
-def load_family(ref: str) -> Family:
+def _parameter(table: dict, ref: str, sets) -> tuple[tuple[str, ...], dict]:
+    params = table.get("params", [])
+    if not isinstance(params, list) or len(params) > 1 or any(not isinstance(p, str) or not p.isidentifier()
+                                                                 for p in params):
+        raise InputError(f"{ref}: params must be a list of at most one name (prover jsr takes one parameter)")
+    values = {}
+    for text in sets:
+        target, eq, expr = text.partition("=")
+        target = target.strip()
+        if not eq or target not in params:
+            declared = ", ".join(params) or "none"
+            raise InputError(f"--set {text!r}: expected NAME=VALUE for a declared parameter (declared: {declared})")
+        if target in values:
+            raise InputError(f"--set {text!r}: {target!r} is set twice")
+        try:
+            v = parse_expression(expr, []).constant_value()
+        except InputError as e:
+            raise InputError(f"--set {text!r}: {e}") from None
+        if v is None:
+            raise InputError(f"--set {text!r}: the value must be a rational constant")
+        values[target] = v
+    if params and params[0] not in values:
+        raise InputError(f"{ref}: the parameter {params[0]!r} must be fixed with --set {params[0]}=VALUE "
+                         "(the JSR over an interval is not supported by prover jsr)")
+    return tuple(params), values
+
+
+def load_family(ref: str, sets=()) -> Family:
     table = read_toml(ref)
-    unknown = sorted(set(table) - {"name", "matrices"})
+    unknown = sorted(set(table) - {"name", "matrices", "params"})
     if unknown:
-        raise InputError(f"{ref}: unknown key {unknown[0]!r} (known: name, matrices)")
-    if "params" in table or "parameter" in table:  # pragma: no cover - caught above
-        raise InputError(f"{ref}: a parameter is not supported by prover jsr")
+        raise InputError(f"{ref}: unknown key {unknown[0]!r} (known: name, matrices, params)")
+    params, values = _parameter(table, ref, sets)
     name = table.get("name", Path(ref).stem)
     if not isinstance(name, str) or not name:
         raise InputError(f"{ref}: name must be a non-empty string")
@@ -73,7 +104,9 @@ def load_family(ref: str) -> Family:
                 raise InputError(f"{where} has order {N}, above the limit of {MAX_FAMILY_SIZE}")
         if len(m) != N or any(len(r) != N for r in m):
             raise InputError(f"{where} is not {N} x {N} (every matrix must be square, of the order of the first)")
-        out.append(tuple(tuple(_entry(x, f"{where}[{i}][{j}]") for j, x in enumerate(r)) for i, r in enumerate(m)))
+        out.append(tuple(tuple(_entry(x, f"{where}[{i}][{j}]", params, values) for j, x in enumerate(r))
+                         for i, r in enumerate(m)))
     if all(x == 0 for m in out for r in m for x in r):
         raise InputError(f"{ref}: every matrix is zero (the joint spectral radius is 0)")
-    return Family(name, tuple(out), str(ref))
+    sub = (params[0], values[params[0]]) if params else None
+    return Family(name, tuple(out), str(ref), sub)

@@ -34,6 +34,7 @@ class JsrOptions:
     max_length: int = 13            # products searched (binary budget: m^k <= 2^max_length)
     out: str = "certificates"
     time_limit: float | None = None
+    sets: tuple[str, ...] = ()      # --set t=VALUE for a family with one parameter
 
 
 @dataclass
@@ -48,7 +49,7 @@ class JsrResult:
 def run_jsr(options: JsrOptions) -> JsrResult:
     if not 1 <= options.max_length <= MAX_SEARCH_LENGTH:
         raise InputError(f"--max-length must be in 1..{MAX_SEARCH_LENGTH}, got {options.max_length}")
-    fam = load_family(options.file)
+    fam = load_family(options.file, options.sets)
     N = len(fam.matrices[0])
     mats = tuple(fmpq_mat(N, N, [fmpq(x.numerator, x.denominator) for row in m for x in row]) for m in fam.matrices)
     stop = deadline(options.time_limit)
@@ -65,6 +66,7 @@ def run_jsr(options: JsrOptions) -> JsrResult:
         product = result.word
     cert = jsr_certificate(fam, mats, product, result)
     lines = check_certificate(cert)  # what is written and shown has been verified
-    stem = file_stem(fam.name, "jsr")
+    sub = () if fam.substitution is None else (f"{fam.substitution[0]}={fam.substitution[1]}",)
+    stem = file_stem(fam.name, *sub, "jsr")
     path = write_certificate_files(options.out, stem, {".json": dumps(cert), ".md": lambda: jsr_markdown(cert, lines)})
     return JsrResult(fam, cert, lines, path, reason)
