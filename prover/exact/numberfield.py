@@ -205,12 +205,14 @@ class Element:
     def __float__(self) -> float:
         if self.is_rational():
             return float(self.rational())
-        while True:
-            b = self.ball(128)
-            if b.rad() < abs(b.mid()) * 1e-17 + 1e-300 or self.field.theta.lo == self.field.theta.hi:
+        prec = 128
+        while True:  # a float only (search proposals): relative 1e-17, or the best a 2^16-bit ball gives
+            b = self.ball(prec)
+            if b.rad() < abs(b.mid()) * 1e-17 + 1e-300 or self.field.theta.lo == self.field.theta.hi or prec > 1 << 16:
                 return float(b.mid())
             for _ in range(16):
                 self.field.theta.bisect()
+            prec *= 2
 
     def coefficients(self) -> list[fmpq]:
         """``[c_0, …, c_{d−1}]`` with the element ``Σ c_k θ^k`` (``d = deg f``, zeros padded)."""

@@ -151,32 +151,45 @@ def _negate(x: RealAlgebraic) -> RealAlgebraic:
 
 # -- exact linear algebra over K ------------------------------------------------------------
 
+def _multiplication(x: Element) -> list[list[fmpq]]:
+    """The ``d × d`` rational matrix of ``y ↦ x y`` on the power basis ``1, θ, …, θ^{d−1}`` (columns: ``x θ^j``)."""
+    K = x.field
+    cols, y = [], x
+    for j in range(K.degree):
+        cols.append(y.coefficients())
+        if j + 1 < K.degree:
+            y = y * K.gen
+    return [[cols[j][i] for j in range(K.degree)] for i in range(K.degree)]
+
+
+def _rational_system(columns: list[list[Element]]) -> fmpq_mat:
+    """``V_S`` (``N × k`` over ``K``) as the ``Nd × kd`` rational matrix of the map ``c ↦ Σ c_k columns[k]``."""
+    K = columns[0][0].field
+    d, N, k = K.degree, len(columns[0]), len(columns)
+    blocks = [[_multiplication(columns[c][r]) for c in range(k)] for r in range(N)]
+    return fmpq_mat(N * d, k * d, [blocks[r][c][i][j] for r in range(N) for i in range(d)
+                                   for c in range(k) for j in range(d)])
+
+
 def solve_in_field(columns: list[list[Element]], x: list[Element]) -> list[Element] | None:
-    """The unique ``c`` with ``Σ_k c_k columns[k] = x`` (exact Gaussian elimination over the field;
-    None when the columns are dependent or ``x`` is not in their span)."""
-    N, k = len(x), len(columns)
-    rows = [[columns[c][r] for c in range(k)] + [x[r]] for r in range(N)]
-    pivots, row = [], 0
-    for c in range(k):
-        piv = next((r for r in range(row, N) if not rows[r][c].is_zero()), None)
-        if piv is None:
-            return None  # dependent columns
-        rows[row], rows[piv] = rows[piv], rows[row]
-        inv = rows[row][c].inverse()
-        rows[row] = [v * inv for v in rows[row]]
-        for r in range(N):
-            if r != row and not rows[r][c].is_zero():
-                f = rows[r][c]
-                rows[r] = [a - f * b for a, b in zip(rows[r], rows[row])]
-        pivots.append(c)
-        row += 1
-    if any(not rows[r][k].is_zero() for r in range(row, N)):
+    """The unique ``c`` with ``Σ_k c_k columns[k] = x`` over the field, or None when the columns are
+    dependent or ``x`` is not in their span.  Exact: the system is the rational ``Nd × kd`` system of
+    the power-basis coordinates (a ``K``-linear map is ``Q``-linear), solved with flint's ``fmpq_mat``."""
+    K = x[0].field
+    d = K.degree
+    A = _rational_system(columns)
+    b = fmpq_mat(len(x) * d, 1, [c for e in x for c in e.coefficients()])
+    if A.rank() != A.ncols():
         return None
-    return [rows[i][k] for i in range(k)]
+    At = A.transpose()
+    sol = (At * A).solve(At * b)
+    if A * sol != b:
+        return None
+    return [K(fmpq_poly([sol[k * d + j, 0] for j in range(d)])) for k in range(len(columns))]
 
 
 def field_rank(vectors: list[list[Element]]) -> int:
-    """The rank of the vectors over the field (exact)."""
+    """The rank of the vectors over the field (exact elimination over ``K``)."""
     if not vectors:
         return 0
     N = len(vectors[0])
@@ -195,6 +208,22 @@ def field_rank(vectors: list[list[Element]]) -> int:
                 rows[r] = [a - f * b for a, b in zip(rows[r], rows[rank])]
         rank += 1
     return rank
+
+
+def spans(vectors: list[list[Element]]) -> bool:
+    """Whether the vectors span ``K^N`` (exact): ``N`` of them chosen by a float pivoted QR are checked as a
+    square rational system first, the elimination over ``K`` decides otherwise."""
+    if not vectors:
+        return False
+    N = len(vectors[0])
+    if len(vectors) < N:
+        return False
+    from scipy.linalg import qr  # scipy is loaded by the search anyway (the LPs)
+    F = np.array([[float(x) for x in v] for v in vectors]).T
+    _, _, piv = qr(F, pivoting=True, mode="economic")
+    if _rational_system([vectors[k] for k in sorted(piv[:N])]).rank() == N * vectors[0][0].field.degree:
+        return True
+    return field_rank(vectors) == N
 
 
 def _apply(K: NumberField, A: fmpq_mat, v: list[Element]) -> list[Element]:
@@ -379,9 +408,9 @@ def field_polytope(mats: tuple[fmpq_mat, ...], *, max_length: int = 13, max_vert
                 support[(i, j)] = s
         queue = new
         if not queue:
-            rank = field_rank(hull.vertices)
-            if rank == N:
+            if spans(hull.vertices):
                 break
+            rank = field_rank(hull.vertices)
             for r in range(N):  # the missing directions, small
                 e = [K(SMALL) if k == r else K(0) for k in range(N)]
                 if field_rank(hull.vertices + [e]) > rank:
