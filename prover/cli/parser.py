@@ -24,20 +24,24 @@ __all__ = ["build_parser", "join_negative_values", "MAX_JOBS"]
 
 DESCRIPTION = """\
 Exact proofs of convergence (C^0) and C^l smoothness ranges of subdivision
-schemes (binary and m-ary, with one free parameter; decide: two, where the
-sum rules hold on a curve), after Dyn, Gregory & Levin (1988): the L-step
-infinity-norm criterion (Theorem 3.4) on the difference schemes Δ^t D^l S,
-with the spectral condition of Corollary 3.3 for t >= 2 (`prover certify`);
-the two-sided answer with products that refute and invariant polytopes that
-prove (`prover decide`); certified Hölder regularity brackets (`prover
-regularity`); a paper-ready report on a scheme (`prover report`).
-Kobbelt's Fourier criteria (1998, Theorem 7 and (18)) are certified with
-rigorous interval enclosures (`prover fourier`, `prover corridor`).  Every
-claim is decided exactly (or rigorously, never by a bare float) and written
-as a certificate that `prover check` re-verifies independently; `prover
-render` lays a checked certificate out as Markdown and LaTeX.
+schemes (binary and m-ary, with one free parameter; decide: two, as a region
+of boxes in the plane, or on the curve or point where the sum rules hold),
+after Dyn, Gregory & Levin (1988): the L-step infinity-norm criterion
+(Theorem 3.4) on the difference schemes Δ^t D^l S, with the spectral condition
+of Corollary 3.3 for t >= 2 (`prover certify`); the two-sided answer with
+products that refute and invariant polytopes that prove, exact to the end
+with --gap 0 (`prover decide`); certified Hölder regularity, exact where an
+extremal polytope exists (`prover regularity`); the exact joint spectral
+radius of rational matrices (`prover jsr`); a paper-ready report on a scheme
+(`prover report`).  Kobbelt's Fourier criteria (1998, Theorem 7 and (18)) are
+certified with rigorous interval enclosures (`prover fourier`, `prover
+corridor`).  Every claim is decided exactly (or rigorously, never by a bare
+float) and written as a certificate that `prover check` re-verifies
+independently; `prover render` lays a checked certificate out as Markdown and
+LaTeX, `prover query` reads a point's verdict from a checked region.
 Examples: `prover certify four-point --smoothness 0 --steps 2`,
-`prover decide four-point --smoothness 1`, `prover regularity dd-4`,
+`prover decide four-point --smoothness 1 --gap 0`, `prover regularity dd-6`,
+`prover decide corner-cutting --smoothness 0`, `prover jsr family.toml`,
 `prover report four-point --param-range=-1/10,1/5`, `prover reproduce dgl88`."""
 
 SCHEME_HELP = ("a catalog name (" + ", ".join(catalog_names()) + "; N a number) or a TOML scheme file")
