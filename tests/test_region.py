@@ -229,3 +229,39 @@ def test_window_forms_and_errors(tmp_path):
     assert not (tmp_path / "bad").exists()
     code, text, err = run_cli(["decide", "four-point", "--smoothness", "1", "--window", "w=0,1", "--out", tmp_path])
     assert code == 2 and "--window" in err
+
+
+@pytest.fixture(scope="module")
+def near_edge(tmp_path_factory):
+    """A window near the edge a = 0 of the C^0 region, where rho(T_0) = 1 - a tends to 1 and the L-step
+    norms converge slowly: invariant polytopes prove boxes there (JSR.md §3)."""
+    out = tmp_path_factory.mktemp("edge")
+    code, text, err = run_cli(["decide", "corner-cutting", "--smoothness", "0", "--window", "a=1/64,1/8,b=1/4,1/2",
+                               "--area-gap", "1/10", "--out", out, "--json"])
+    assert code == 0, err
+    return json.loads(Path(json.loads(text)["certificate"]).read_text())
+
+
+def test_polytope_boxes(near_edge):
+    cert = near_edge
+    polys = [k for k, (_, e) in enumerate(cert["boxes"]["proved"]) if isinstance(e, dict)]
+    assert polys and Fraction(cert["claim"]["areas"]["undecided_fraction"]) <= Fraction(1, 10)
+    k = polys[0]
+
+    def moved_vertex(bad):
+        v = bad["boxes"]["proved"][k][1]["vertices"][0]
+        v[0] = str(Fraction(v[0]) * 3)
+    _rejects(cert, moved_vertex, "maps it outside the open polytope|is singular")
+
+    def dropped_basis(bad):
+        bad["boxes"]["proved"][k][1]["bases"].pop()
+    _rejects(cert, dropped_basis, "one basis per")
+
+    def enlarged(bad):  # the polytope box grown to the whole window (it reaches a = 1/64 ... and beyond its box)
+        path = bad["boxes"]["proved"][k][0]
+        bad["boxes"] = {"proved": [["", bad["boxes"]["proved"][k][1]]], "refuted": [], "undecided": []}
+    bad = copy.deepcopy(cert)
+    enlarged(bad)
+    bad["claim"]["window"] = [["a", "0", "1/8"], ["b", "1/4", "1/2"]]  # a = 0: rho(T_0) = 1, no norm is < 1
+    with pytest.raises(CheckFailure, match="outside the open polytope"):
+        check_certificate(bad)

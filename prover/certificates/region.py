@@ -39,7 +39,10 @@ def build_region_certificate(spec: PlaneSpec, l: int, window, search, area_gap: 
     proved, refuted, undecided = [], [], []
     for leaf in search.leaves:
         areas[leaf.status] += Fraction(1, 4 ** len(leaf.path))
-        if leaf.status == "proved":
+        if leaf.status == "proved" and leaf.polytope is not None:
+            proved.append([leaf.path, {"vertices": [[str(x) for x in v] for v in leaf.polytope.vertices],
+                                       "bases": [list(b) for b in leaf.polytope.bases]}])
+        elif leaf.status == "proved":
             proved.append([leaf.path, leaf.steps])
         elif leaf.status == "refuted":
             refuted.append([leaf.path, leaf.condition])

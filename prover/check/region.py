@@ -19,6 +19,11 @@ entry or a file's digest), nothing taken on trust:
   f = det(I + P); ``det >= 1``: f = 1 - det P; ``det <= -1``: f = 1 + det P.  Where f <= 0,
   rho(P) >= 1 (chi_P is monic; rho^n >= |det|), so the JSR is >= 1 and DGL's route to C^l is
   refuted (JSR.md §2, §8);
+* a **proved** leaf with a polytope (rational vertices V, one basis S per Bernstein coefficient k,
+  matrix e and vertex j): ``T_e(p)`` is a convex combination of the Bernstein coefficient matrices
+  ``B_{e,k}`` of its entries on the box; every ``V_S^-1 B_{e,k} v_j`` has absolute sum < 1, so
+  ``||T_e(p)||_K < 1`` for the norm of ``K = absco(V)`` (the bases span R^N) and the JSR is < 1 on
+  the box (Guglielmi-Protasov 2013; JSR.md §3);
 * a **refuted** leaf: every tensor Bernstein coefficient of its set's f on the box is <= 0;
 * the areas (window, proved, refuted, undecided and their fractions) are the exact sums.
 """
@@ -182,9 +187,9 @@ def _paths(boxes, key, count):
     for k, e in enumerate(lst):
         where = f"boxes.{key}[{k}]"
         if count:
-            if not (isinstance(e, list) and len(e) == 2 and isinstance(e[0], str) and isinstance(e[1], int)
-                    and not isinstance(e[1], bool)):
-                fail(where, f"must be [path, integer], got {short(e)}")
+            if not (isinstance(e, list) and len(e) == 2 and isinstance(e[0], str) and
+                    ((isinstance(e[1], int) and not isinstance(e[1], bool)) or (key == "proved" and isinstance(e[1], dict)))):
+                fail(where, f"must be [path, integer]{' or [path, polytope]' if key == 'proved' else ''}, got {short(e)}")
             path, extra = e
         else:
             if not isinstance(e, str):
@@ -218,6 +223,48 @@ def _row_bound_below_one(num, q, rows):
         if best + loose >= q:
             return False
     return True
+
+
+def _polytope(ev, n, controls, where):
+    """``(vertices, bases)`` of a polytope box, shapes checked (no evaluation)."""
+    only_fields(ev, where, {"vertices", "bases"})
+    vs = field(ev, "vertices", where, list)
+    within(where, "a polytope with vertices", len(vs), "MAX_COEFFICIENTS")
+    verts = []
+    for j, v in enumerate(vs):
+        if not isinstance(v, list) or len(v) != n:
+            fail(f"{where}.vertices[{j}]", f"must be a list of {n} rationals")
+        verts.append([rational(x, f"{where}.vertices[{j}]") for x in v])
+    bases = field(ev, "bases", where, list)
+    if len(bases) != controls * len(verts):
+        fail(f"{where}.bases", f"must hold one basis per (Bernstein coefficient, matrix, vertex): {controls * len(verts)}")
+    for i, b in enumerate(bases):
+        if not (isinstance(b, list) and len(b) == n and all(isinstance(x, int) and not isinstance(x, bool)
+                                                            and 0 <= x < len(verts) for x in b) and len(set(b)) == n):
+            fail(f"{where}.bases[{i}]", f"must be {n} distinct vertex indices")
+    return verts, [tuple(b) for b in bases]
+
+
+def _check_polytope(poly, entries, m, n, degrees, box, where):
+    """Every ``V_S^-1 B_{e,k} v_j`` has absolute sum < 1 (B: Bernstein coefficient matrices of T_e on the box)."""
+    verts, bases = poly
+    num, q = bernstein(_dense(entries, degrees), degrees, box)
+    count = (degrees[0] + 1) * (degrees[1] + 1)
+    inverses = {}
+    it = iter(bases)
+    for k in range(count):
+        for e in range(m):
+            b = fmpq_mat(n, n, [fmpq(num[(e * n + i) * n + j][k], q) for i in range(n) for j in range(n)])
+            for j, v in enumerate(verts):
+                basis = next(it)
+                if basis not in inverses:
+                    vs = fmpq_mat(n, n, [verts[c][r] for r in range(n) for c in basis])
+                    if vs.rank() != n:
+                        fail(where, f"basis {list(basis)} of the polytope is singular")
+                    inverses[basis] = vs.inv()
+                c = inverses[basis] * (b * fmpq_mat(n, 1, v))
+                if sum((abs(c[r, 0]) for r in range(n)), fmpq(0)) >= 1:
+                    fail(where, f"vertex {j}: T_{e} (Bernstein coefficient {k}) maps it outside the open polytope")
 
 
 def check_region(cert, version, kinds=None):
@@ -284,7 +331,12 @@ def check_region(cert, version, kinds=None):
     if n > limits.MAX_REGION_MATRIX and parsed:
         fail("refuted_sets", f"matrices of order {n} above the limit MAX_REGION_MATRIX = {limits.MAX_REGION_MATRIX}")
     work = 0
+    polys = {}
     for k, (path, L) in enumerate(proved):
+        if isinstance(L, dict):
+            polys[k] = _polytope(L, n, m * (dx + 1) * (dy + 1), f"boxes.proved[{k}]")
+            work += len(polys[k][1]) * (n ** 3 + 16)
+            continue
         if not 1 <= L <= limits.MAX_REGION_STEPS:
             fail(f"boxes.proved[{k}]", f"L = {L} outside 1..MAX_REGION_STEPS = {limits.MAX_REGION_STEPS}")
         work += (1 + n * (m ** L - 1) // (m - 1)) * (L * dx + 1) * (L * dy + 1)
@@ -303,7 +355,11 @@ def check_region(cert, version, kinds=None):
             fail(f"refuted_sets[{k}].polynomial", f"is not the polynomial of {test!r} for the product {word}")
 
     rows_cache = {}
+    entries_t = [c for t in mats for row in t for c in row]
     for k, (path, L) in enumerate(proved):
+        if k in polys:
+            _check_polytope(polys[k], entries_t, m, n, (dx, dy), _box(window, path), f"boxes.proved[{k}]")
+            continue
         if L not in rows_cache:
             rows = step_rows(g, names, m, L)
             index, entries, idx = {}, [], []
@@ -346,7 +402,8 @@ def check_region(cert, version, kinds=None):
             f"scheme {name!r}: {'binary' if m == 2 else str(m) + '-ary'}, parameters {p}, {q}; source and coefficients verified",
             f"the sum rules of C^{l} hold identically; gamma = {m}^{l} alpha / sigma_{m}^{l + 1}, matrices {n} x {n}",
             f"window {win[0][1]} <= {p} <= {win[0][2]}, {win[1][1]} <= {q} <= {win[1][2]}: {len(leaves)} leaves tile it",
-            f"{len(proved)} proved boxes: every L-step row has Bernstein bound < 1 (DGL88 Theorems 3.4, 4.1)",
+            f"{len(proved) - len(polys)} proved boxes: every L-step row has Bernstein bound < 1 (DGL88 Theorems 3.4, 4.1); "
+            f"{len(polys)} by an invariant polytope of the Bernstein coefficient matrices (JSR < 1)",
             f"{len(parsed)} refuted sets re-derived from their products; {len(refuted)} refuted boxes inside them",
             f"areas: proved {want['proved_fraction']}, refuted {want['refuted_fraction']}, "
             f"undecided {want['undecided_fraction']} of the window (area {w_area})"]
@@ -371,7 +428,8 @@ def classify_point(cert, point):
     for path, L in cert["boxes"]["proved"]:
         x0, x1, y0, y1 = _box(window, path)
         if x0 <= x <= x1 and y0 <= y <= y1:
-            proved = {"box": [str(x0), str(x1), str(y0), str(y1)], "L": L}
+            proved = {"box": [str(x0), str(x1), str(y0), str(y1)],
+                      "L": L if isinstance(L, int) else None, "polytope": not isinstance(L, int)}
             break
     if refuted and proved:
         fail("boxes.proved", f"the point is in proved box {proved['box']} and in refuted set {refuted['set']}")

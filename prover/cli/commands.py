@@ -267,10 +267,11 @@ def cmd_query(args, interactive: bool) -> CommandRun:
                "condition": ({"product": d["word"], "test": d["test"], "value": d["value"]}
                              if res.verdict == "refuted" else None)}
         if res.verdict == "proved":
-            out["box"], out["L"] = d["box"], d["L"]
+            out["box"], out["L"], out["polytope"] = d["box"], d["L"], d["polytope"]
         return CommandRun("query", 0, json_text(out), res)
     if res.verdict == "proved":
-        text = f"{where}: proved (in the box {d['box'][0]} <= {p} <= {d['box'][1]}, {d['box'][2]} <= {q} <= {d['box'][3]}, L = {d['L']})"
+        how = f"L = {d['L']}" if d["L"] else "an invariant polytope"
+        text = f"{where}: proved (in the box {d['box'][0]} <= {p} <= {d['box'][1]}, {d['box'][2]} <= {q} <= {d['box'][3]}, {how})"
     elif res.verdict == "refuted":
         text = f"{where}: refuted (product {d['word']}: {d['test']}; its polynomial is {d['value']} <= 0 there)"
     else:

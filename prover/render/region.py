@@ -49,7 +49,7 @@ def region_markdown(cert: dict) -> str:
              "Checked by `prover check` (prover-region-certificate v1).", "",
              "| | |", "|---|---|",
              f"| window | {a0} ≤ {p} ≤ {a1}, {b0} ≤ {q} ≤ {b1} (area {ar['window']}) |",
-             f"| proved (C^{l}, L-step norms < 1 on boxes) | {len(boxes['proved'])} boxes, area {ar['proved']} "
+             f"| proved (C^{l}: L-step norms or an invariant polytope, < 1 on boxes) | {len(boxes['proved'])} boxes, area {ar['proved']} "
              f"({float(Fraction(ar['proved_fraction'])):.2%}) |",
              f"| refuted (ρ(P) ≥ 1 for a product) | {len(boxes['refuted'])} boxes, area {ar['refuted']} "
              f"({float(Fraction(ar['refuted_fraction'])):.2%}) |",
@@ -69,7 +69,8 @@ def region_text(res) -> str:
     pct = {k: float(Fraction(ar[k + "_fraction"])) for k in ("proved", "refuted", "undecided")}
     out = [f"{cert['scheme']['name']}: C^{cl['smoothness']} on the window {a0} <= {p} <= {a1}, {b0} <= {q} <= {b1} "
            f"(the sum rules hold on the whole plane)",
-           f"  proved:    {pct['proved']:.2%} of the window ({len(boxes['proved'])} boxes, L-step norms < 1)",
+           f"  proved:    {pct['proved']:.2%} of the window ({len(boxes['proved'])} boxes: L-step norms < 1, "
+           f"{sum(1 for _, e in boxes['proved'] if isinstance(e, dict))} of them by an invariant polytope)",
            f"  refuted:   {pct['refuted']:.2%} ({len(boxes['refuted'])} boxes inside {len(sets)} exact sets rho(P) >= 1)",
            f"  undecided: {pct['undecided']:.2%} ({len(boxes['undecided'])} boxes)"
            + (f"; stopped by the {res.stopped}" if res.stopped else "")]

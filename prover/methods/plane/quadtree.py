@@ -10,6 +10,8 @@ Each leaf is
   with sign +1 (−1) in a signed sum whose largest coefficient bounds it; an entry of unfixed sign
   counts with the largest absolute coefficient.  The bound < 1 gives the L-step operator ∞-norm
   < 1 at every point of the box: ``ΔD^l S`` is contractive, ``C^l`` (DGL88 Theorems 3.4, 4.1);
+* **proved** with an invariant polytope (:mod:`prover.methods.plane.polytope`) where no L-step
+  norm at the centre is < 1 but the float JSR estimate is;
 * **refuted** by a condition ``f ≤ 0`` of :mod:`prover.methods.plane.refute` (all Bernstein
   coefficients of f on the box ≤ 0);
 * **undecided** otherwise (left when the undecided area is at most ``gap`` times the window's,
@@ -33,7 +35,9 @@ from flint import fmpq
 from prover.algebra.bernstein2 import bernstein_float, bernstein_integers, bernstein_rows, dense_rows
 from prover.methods.plane.family import FloatGuide, PlaneFamily
 from prover.methods.plane.refute import TESTS, Condition, condition_polynomial
+from prover.methods.jsr.polytope_search import estimate_jsr
 from prover.methods.jsr.products import lyndon_words
+from prover.methods.plane.polytope import box_polytope
 
 __all__ = ["Leaf", "RegionSearch", "box_of", "search_region"]
 
@@ -73,6 +77,7 @@ class Leaf:
     path: str
     status: str            # "proved", "refuted", "undecided"
     steps: int | None = None       # L of a proved box
+    polytope: object = None        # or its BoxPolytope
     condition: int | None = None   # index of the refuting condition
 
 
@@ -95,6 +100,8 @@ class RegionSearch:
     max_length: int = 6
     max_depth: int = 12
     time_limit: float | None = None
+    polytopes: bool = True
+    max_vertices: int = 24
     conditions: list[Condition] = field(default_factory=list)
     leaves: list[Leaf] = field(default_factory=list)
     stopped: str | None = None
@@ -201,6 +208,12 @@ class RegionSearch:
                 tried += 1
                 if self.proves(box, L):
                     return Leaf(path, "proved", steps=L)
+        if self.polytopes and len(path) >= 3 and not tried:
+            est = estimate_jsr(tuple(mats), 6).rho
+            if est < 1 - 1e-6:
+                poly = box_polytope(self.fam, box, mats, max_vertices=self.max_vertices)
+                if poly is not None:
+                    return Leaf(path, "proved", polytope=poly)
         return None
 
     def run(self) -> list[Leaf]:
