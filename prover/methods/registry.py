@@ -33,6 +33,9 @@ from typing import Callable
 
 from prover.methods.dgl import contract, isolated, necessary
 from prover.methods.jsr import decide, holder, products
+from prover.methods.plane import polytope as plane_polytope
+from prover.methods.plane import quadtree
+from prover.methods.plane import refute as plane_refute
 
 
 @dataclass(frozen=True)
@@ -162,13 +165,37 @@ HOLDER: tuple[Entry, ...] = (
 )
 
 
+# The box domain of two free parameters (``prover-region-certificate``, issue 19): the evidence of a proved or
+# refuted box of a window, found by :mod:`prover.methods.plane.quadtree` and verified by :mod:`prover.check.region`.
+BOX: tuple[Entry, ...] = (
+    Entry("box-step-norm", "box-method", "L-step norms on a box",
+          "every row of the L-step operator of ΔD^{l} S has, from its tensor Bernstein coefficients on the closed box, "
+          "signed sum < 1: the operator has infinity norm < 1 at every point of the box",
+          "\\|(\\Delta D^{{l}} S)^L\\|_\\infty < 1 \\text{ on the box}",
+          "DGL88 Theorem 3.4, Theorem 4.1; Bernstein bounds: Garloff (1986)",
+          quadtree.RegionSearch.proves, "prover.check.region:check_region", "region"),
+    Entry("box-polytope", "box-method", "invariant polytope on a box",
+          "an invariant polytope norm with ||B|| < 1 for every Bernstein coefficient matrix B of {mats_T} on the box, "
+          "so the JSR of the matrices of ΔD^{l} S is < 1 at every point of it",
+          "\\|B_{e,k}\\|_K < 1 \\text{ for the Bernstein coefficient matrices on the box}",
+          "Guglielmi-Protasov, Found. Comput. Math. 13 (2013); DGL88 Theorems 3.4, 4.1",
+          plane_polytope.box_polytope, "prover.check.region:check_region", "region"),
+    Entry("box-product", "box-condition", "spectral radius of a product on a box",
+          "rho(P) >= 1 where f <= 0 (f = det(I - P), det(I + P), 1 - det P or 1 + det P) for a product P of "
+          "{mats_T}; a box is refuted when every Bernstein coefficient of f on it is <= 0",
+          "\\rho(P) \\ge 1 \\text{ where } f \\le 0",
+          "the joint spectral radius is at least rho(P)^(1/k) (Rota-Strang 1960); DGL88 Theorem 3.4",
+          plane_refute.condition_polynomial, "prover.check.region:check_region", "region"),
+)
+
+
 def entries(role: str | None = None) -> tuple[Entry, ...]:
     return tuple(e for e in REGISTRY if role is None or e.role == role)
 
 
 def entry(name: str) -> Entry:
     """The entry named ``name`` (a condition name, a method's evidence kind or a Hölder bound)."""
-    for e in REGISTRY + HOLDER:
+    for e in REGISTRY + HOLDER + BOX:
         if e.name == name:
             return e
     raise KeyError(f"no proof method or necessary condition named {name!r}")
