@@ -265,3 +265,31 @@ def test_polytope_boxes(near_edge):
     bad["claim"]["window"] = [["a", "0", "1/8"], ["b", "1/4", "1/2"]]  # a = 0: rho(T_0) = 1, no norm is < 1
     with pytest.raises(CheckFailure, match="outside the open polytope"):
         check_certificate(bad)
+
+
+@pytest.mark.slow
+def test_six_point_family_c1_slice_c0(tmp_path):
+    """six-point-family (b, c) C^1 (the sum rules (1+z)^2 | alpha hold identically): on the line c = 0 it is
+    the 4-point scheme with w = -b, C^1 exactly for 0 < w < w*, w* the real root of 32w^3 + 4w - 1
+    (Hechler, Mößner, Reif, Linear Algebra Appl. 430 (2009); JSR.md §2).  The boxes must agree on the slice:
+    no proved box meets c = 0 outside -w* < b < 0, no refuted box meets it inside."""
+    code, text, err = run_cli(["decide", "six-point-family", "--smoothness", "1", "--window", "b=-1/4,0",
+                               "--window", "c=-1/32,1/32", "--area-gap", "1/4", "--out", tmp_path, "--json"])
+    assert code == 0, err
+    cert = json.loads(Path(json.loads(text)["certificate"]).read_text())
+    roots = [r.real for r in np.roots([32, 0, 4, -1]) if abs(r.imag) < 1e-12]
+    w_star = roots[0]  # 0.19272...
+    assert abs(w_star - 0.1927292) < 1e-6
+    window = (Fraction(-1, 4), Fraction(0), Fraction(-1, 32), Fraction(1, 32))
+    seen = {"proved": 0, "refuted": 0}
+    for key in ("proved", "refuted"):
+        for path, _ in cert["boxes"][key]:
+            x0, x1, y0, y1 = box_corners(window, path)
+            if not y0 <= 0 <= y1:
+                continue
+            seen[key] += 1
+            if key == "proved":
+                assert -w_star < x0 and x1 <= 0, (x0, x1)
+            else:
+                assert x1 <= -w_star or x0 >= 0, (x0, x1)
+    assert seen["proved"] > 0

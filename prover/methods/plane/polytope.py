@@ -25,7 +25,7 @@ from prover.methods.jsr.polytope_search import (INSIDE_TOL, canonical_start, can
                                                 leading_vectors, round_vertices)
 from prover.methods.plane.family import PlaneFamily
 
-__all__ = ["BoxPolytope", "control_matrices", "box_polytope"]
+__all__ = ["BoxPolytope", "control_matrices", "box_polytope", "fit_polytope"]
 
 
 @dataclass(frozen=True)
@@ -65,7 +65,12 @@ def box_polytope(fam: PlaneFamily, box, centre_mats, *, max_vertices: int = 60, 
     verts = canonical_vertices(round_vertices(fp.vertices, bits))
     if not verts:
         return None
-    reps = choose_bases(verts, controls, dyadic_above(lam * (1 + INSIDE_TOL)), (fmpq(0), fmpq(1)))
+    return fit_polytope(verts, controls, dyadic_above(lam * (1 + INSIDE_TOL)))
+
+
+def fit_polytope(verts, controls, bound) -> BoxPolytope | None:
+    """``verts`` with bases for these control matrices, every sum verified < 1 exactly, or None."""
+    reps = choose_bases(verts, controls, bound, (fmpq(0), fmpq(1)))
     cache = BasisCache(verts)
     bases = []
     for k, tup in enumerate(controls):

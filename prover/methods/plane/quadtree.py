@@ -37,7 +37,7 @@ from prover.methods.plane.family import FloatGuide, PlaneFamily
 from prover.methods.plane.refute import TESTS, Condition, condition_polynomial
 from prover.methods.jsr.polytope_search import estimate_jsr
 from prover.methods.jsr.products import lyndon_words
-from prover.methods.plane.polytope import box_polytope
+from prover.methods.plane.polytope import box_polytope, control_matrices, fit_polytope
 
 __all__ = ["Leaf", "RegionSearch", "box_of", "search_region"]
 
@@ -112,6 +112,7 @@ class RegionSearch:
         self._cond_index: dict[tuple[str, str], int] = {}
         self._cond_cache: dict[tuple[str, str], object] = {}
         self._cond_dense: dict[tuple[str, str], tuple] = {}
+        self._recent: list = []
         self.words = lyndon_words(self.max_length, "0123456789"[:self.fam.arity])
 
     # -- proofs ---------------------------------------------------------------
@@ -211,8 +212,16 @@ class RegionSearch:
         if self.polytopes and len(path) >= 3 and not tried:
             est = estimate_jsr(tuple(mats), 6).rho
             if est < 1 - 1e-6:
+                controls = None
+                for k, verts in enumerate(self._recent):  # a polytope that proved a box before, often a neighbour
+                    controls = controls or control_matrices(self.fam, box)
+                    poly = fit_polytope(verts, controls, fmpq(1))
+                    if poly is not None:
+                        self._recent.insert(0, self._recent.pop(k))
+                        return Leaf(path, "proved", polytope=poly)
                 poly = box_polytope(self.fam, box, mats, max_vertices=self.max_vertices)
                 if poly is not None:
+                    self._recent = [poly.vertices] + self._recent[:3]
                     return Leaf(path, "proved", polytope=poly)
         return None
 
