@@ -229,6 +229,10 @@ def test_window_forms_and_errors(tmp_path):
     assert not (tmp_path / "bad").exists()
     code, text, err = run_cli(["decide", "four-point", "--smoothness", "1", "--window", "w=0,1", "--out", tmp_path])
     assert code == 2 and "--window" in err
+    # six-point-family C^1: the matrices are not triangular, no bounded default: ask for the window
+    code, text, err = run_cli(["decide", "six-point-family", "--smoothness", "1", "--out", tmp_path / "six"])
+    assert code == 2 and "--window b=LO,HI --window c=LO,HI" in err and err.count("\n") == 1
+    assert not (tmp_path / "six").exists()
 
 
 @pytest.fixture(scope="module")
