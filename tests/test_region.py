@@ -297,3 +297,24 @@ def test_six_point_family_c1_slice_c0(tmp_path):
             else:
                 assert x1 <= -w_star or x0 >= 0, (x0, x1)
     assert seen["proved"] > 0
+
+
+def test_work_limits_before_evaluation(region):
+    """A hostile file gets a verdict at once: sizes and the Bernstein work are bounded before any evaluation
+    (prover/check/limits.py MAX_REGION_*)."""
+    cert = region[2]
+
+    def big_l(bad):
+        bad["boxes"]["proved"][0][1] = 11
+    _rejects(cert, big_l, "MAX_REGION_STEPS")
+
+    def deep(bad):
+        bad["boxes"]["undecided"][0] = "0" * 25
+    _rejects(cert, deep, "MAX_REGION_DEPTH")
+
+    def many(bad):  # 4^8 leaves at L = 10: far above MAX_REGION_WORK
+        paths = [""]
+        for _ in range(8):
+            paths = [p + d for p in paths for d in "0123"]
+        bad["boxes"] = {"proved": [[p, 10] for p in paths], "refuted": [], "undecided": []}
+    _rejects(cert, many, "MAX_REGION_WORK")
