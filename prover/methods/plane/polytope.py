@@ -25,7 +25,7 @@ from prover.methods.jsr.polytope_search import (INSIDE_TOL, canonical_start, can
                                                 leading_vectors, round_vertices)
 from prover.methods.plane.family import PlaneFamily
 
-__all__ = ["BoxPolytope", "control_matrices", "box_polytope", "fit_polytope"]
+__all__ = ["BoxPolytope", "control_matrices", "box_polytope", "fit_polytope", "reuse_polytope"]
 
 
 @dataclass(frozen=True)
@@ -85,4 +85,29 @@ def fit_polytope(verts, controls, bound) -> BoxPolytope | None:
                 if exact_sum(inv * (mat * column(v))) >= 1:
                     return None
                 bases.append(tuple(basis))
+    return BoxPolytope(verts, bases)
+
+
+def reuse_polytope(poly: BoxPolytope, controls) -> BoxPolytope | None:
+    """``poly``'s vertices on other control matrices, with only the bases it already uses (no LP):
+    per (k, e, j) the first of them, its own basis for (e, j) first, with exact sum < 1; else None."""
+    verts = poly.vertices
+    cache = BasisCache(verts)
+    n_v, m = len(verts), len(controls[0])
+    own = {}
+    for idx, b in enumerate(poly.bases):
+        own.setdefault((idx // n_v) % m * n_v + idx % n_v, b)
+    pool = list(dict.fromkeys(poly.bases))
+    bases = []
+    for k, tup in enumerate(controls):
+        for e, mat in enumerate(tup):
+            for j, v in enumerate(verts):
+                x = mat * column(v)
+                first = own.get(e * n_v + j)
+                for b in ([first] if first else []) + pool:
+                    if exact_sum(cache.inverse(b) * x) < 1:
+                        bases.append(b)
+                        break
+                else:
+                    return None
     return BoxPolytope(verts, bases)

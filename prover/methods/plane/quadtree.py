@@ -37,7 +37,7 @@ from prover.methods.plane.family import FloatGuide, PlaneFamily
 from prover.methods.plane.refute import TESTS, Condition, condition_polynomial
 from prover.methods.jsr.polytope_search import estimate_jsr
 from prover.methods.jsr.products import lyndon_words
-from prover.methods.plane.polytope import box_polytope, control_matrices, fit_polytope
+from prover.methods.plane.polytope import box_polytope, control_matrices, reuse_polytope
 
 __all__ = ["Leaf", "RegionSearch", "box_of", "search_region"]
 
@@ -213,15 +213,15 @@ class RegionSearch:
             est = estimate_jsr(tuple(mats), 6).rho
             if est < 1 - 1e-6:
                 controls = None
-                for k, verts in enumerate(self._recent):  # a polytope that proved a box before, often a neighbour
+                for k, prev in enumerate(self._recent):  # a polytope that proved a box before, often a neighbour
                     controls = controls or control_matrices(self.fam, box)
-                    poly = fit_polytope(verts, controls, fmpq(1))
+                    poly = reuse_polytope(prev, controls)
                     if poly is not None:
                         self._recent.insert(0, self._recent.pop(k))
                         return Leaf(path, "proved", polytope=poly)
                 poly = box_polytope(self.fam, box, mats, max_vertices=self.max_vertices)
                 if poly is not None:
-                    self._recent = [poly.vertices] + self._recent[:3]
+                    self._recent = [poly] + self._recent[:3]
                     return Leaf(path, "proved", polytope=poly)
         return None
 
