@@ -27,11 +27,11 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 from fractions import Fraction
-from itertools import product as cartesian
 
 import numpy as np
 from flint import fmpq
 
+from prover.check.limits import MAX_REGION_WORK
 from prover.algebra.bernstein2 import bernstein_float, bernstein_integers, bernstein_rows, dense_rows
 from prover.methods.plane.family import FloatGuide, PlaneFamily
 from prover.methods.plane.refute import TESTS, Condition, condition_polynomial
@@ -105,6 +105,7 @@ class RegionSearch:
     conditions: list[Condition] = field(default_factory=list)
     leaves: list[Leaf] = field(default_factory=list)
     stopped: str | None = None
+    work: int = 0
 
     def __post_init__(self):
         self.guide = FloatGuide(self.fam)
@@ -225,6 +226,20 @@ class RegionSearch:
                     return Leaf(path, "proved", polytope=poly)
         return None
 
+    def leaf_work(self, leaf: Leaf) -> int:
+        """The checker's work count of a leaf (prover/check/limits.py MAX_REGION_WORK)."""
+        n, m = self.fam.size, self.fam.arity
+        dx, dy = self.fam.degrees()
+        if leaf.status == "proved" and leaf.polytope is not None:
+            return len(leaf.polytope.bases) * (n ** 3 + 16)
+        if leaf.status == "proved":
+            L = leaf.steps
+            return (1 + n * (m ** L - 1) // (m - 1)) * (L * dx + 1) * (L * dy + 1)
+        if leaf.status == "refuted":
+            fx, fy = self.conditions[leaf.condition].f.degrees()
+            return (fx + 1) * (fy + 1)
+        return 0
+
     def run(self) -> list[Leaf]:
         t0 = time.monotonic()
         total = Fraction(1)
@@ -247,6 +262,12 @@ class RegionSearch:
                     break
                 leaf = self.classify(path)
                 if leaf is not None:
+                    self.work += self.leaf_work(leaf)
+                    if self.work > MAX_REGION_WORK // 2:  # the checker's limit, with room for the products
+                        leaves += [Leaf(p, "undecided") for p in [path] + level[k + 1:] + nxt]
+                        self.stopped = "work limit"
+                        level, nxt = [], []
+                        break
                     leaves.append(leaf)
                     undecided -= total / 4 ** depth
                 elif depth < self.max_depth:
