@@ -75,6 +75,11 @@ def test_default_window_and_accepted(region):
     assert check_certificate(cert)[-1].startswith("areas: proved")
     code, text, err = run_cli(["check", data["certificate"]])
     assert code == 0 and "ACCEPTED" in text, err
+    code, text, err = run_cli(["render", data["certificate"], "--out", out / "md"])
+    assert code == 0, err
+    md = (out / "md" / Path(data["certificate"]).with_suffix(".md").name).read_text()
+    assert "| window | 0 ≤ a ≤ 2, -1 ≤ b ≤ 1 (area 4) |" in md
+    assert "| 0 | eigenvalue >= 1 | `-a^2 + a*b + a` |" in md  # det(I - T_0) = a (1 - a + b)
 
 
 def test_areas_add_up(region):

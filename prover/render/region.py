@@ -55,7 +55,7 @@ def region_markdown(cert: dict) -> str:
              f"({float(Fraction(ar['refuted_fraction'])):.2%}) |",
              f"| undecided | {len(boxes['undecided'])} boxes, area {ar['undecided']} "
              f"({float(Fraction(ar['undecided_fraction'])):.2%}) |", "",
-             "Refuted sets (ρ(P) ≥ 1 where f ≤ 0, so the JSR of the matrices of ΔD^l S is ≥ 1):", "",
+             f"Refuted sets (ρ(P) ≥ 1 where f ≤ 0, so the JSR of the matrices of ΔD^{l} S is ≥ 1):", "",
              "| product | test | f ≤ 0 with f = | boxes |", "|---|---|---|---|"]
     for k, (w, t, eq) in enumerate(sets):
         lines.append(f"| {w} | {t} | `{eq}` | {used[k]} |")

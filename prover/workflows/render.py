@@ -22,6 +22,7 @@ from prover.render import render_documents
 from prover.render.fourier import render_fourier_markdown
 from prover.render.regularity import regularity_documents
 from prover.render.properties import render_properties
+from prover.render.region import region_markdown
 from prover.render.variety import variety_markdown
 
 __all__ = ["RenderOptions", "render_file", "render_certificate", "FORMATS"]
@@ -42,6 +43,7 @@ _RENDERERS = {
     "prover-regularity-certificate": (("md", "tex"), regularity_documents),
     "prover-properties-certificate": (("md", "tex"), render_properties),
     "prover-variety-certificate": (("md",), lambda cert, formats: {"md": variety_markdown(cert)}),
+    "prover-region-certificate": (("md",), lambda cert, formats: {"md": region_markdown(cert)}),
 }
 
 
