@@ -150,7 +150,7 @@ def test_tampered_boxes_rejected(region):
     # a proved box enlarged past the boundary: a proved leaf grown to its ancestor at depth 1 (the quarter of the
     # window holding it), the leaves inside removed; each quarter has a corner where an eigenvalue 1-a, a-b or b of
     # T_0, T_1 has modulus >= 1, so every L-step norm, at least rho(T_e)^L, is >= 1 there
-    p, L = cert["boxes"]["proved"][0]
+    p, L = next(e for e in cert["boxes"]["proved"] if isinstance(e[1], int))
     top = p[:1]
     x0, x1, y0, y1 = box_corners(window, top)
     assert any(max(abs(1 - a), abs(a - b), abs(b)) >= 1 for a in (x0, x1) for b in (y0, y1))
@@ -167,7 +167,8 @@ def test_tampered_boxes_rejected(region):
         x0, x1, y0, y1 = box_corners(window, p)
         a, b = (x0 + x1) / 2, (y0 + y1) / 2
         return max(abs(a - b), abs(b) + abs(1 - a))
-    k, (p, L) = next((k, e) for k, e in enumerate(cert["boxes"]["proved"]) if e[1] > 1 and one_step(e[0]) >= 1)
+    k, (p, L) = next((k, e) for k, e in enumerate(cert["boxes"]["proved"])
+                     if isinstance(e[1], int) and e[1] > 1 and one_step(e[0]) >= 1)
 
     def changed_l(bad):
         bad["boxes"]["proved"][k][1] = 1
@@ -198,7 +199,7 @@ def test_tampered_sets_and_areas_rejected(region):
 
     def window(bad):
         bad["claim"]["window"][0][2] = "3"
-    _rejects(cert, window, "Bernstein bound >= 1|is not <= 0 on it|claim.areas")
+    _rejects(cert, window, "Bernstein bound >= 1|is not <= 0 on it|claim.areas|outside the open polytope")
 
 
 def test_query_cli(region):

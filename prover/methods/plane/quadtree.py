@@ -204,27 +204,35 @@ class RegionSearch:
                     self.conditions.append(Condition(key[0], key[1], self.condition(*key)))
                 return Leaf(path, "refuted", condition=self._cond_index[key])
         norms = FloatGuide.norms(mats, self.max_steps)
-        tried = 0
-        for L, nv in enumerate(norms, start=1):
-            if nv < 1 and tried < 2:
-                tried += 1
-                if self.proves(box, L):
-                    return Leaf(path, "proved", steps=L)
-        if self.polytopes and len(path) >= 3 and not tried:
-            est = estimate_jsr(tuple(mats), 6).rho
-            if est < 1 - 1e-6:
-                controls = None
-                for k, prev in enumerate(self._recent):  # a polytope that proved a box before, often a neighbour
-                    controls = controls or control_matrices(self.fam, box)
-                    poly = reuse_polytope(prev, controls)
-                    if poly is not None:
-                        self._recent.insert(0, self._recent.pop(k))
-                        return Leaf(path, "proved", polytope=poly)
-                poly = box_polytope(self.fam, box, mats, max_vertices=self.max_vertices)
-                if poly is not None:
-                    self._recent = [poly] + self._recent[:3]
-                    return Leaf(path, "proved", polytope=poly)
+        small = [L for L, nv in enumerate(norms, start=1) if nv < 1]
+        for L in [L for L in small if L <= 4][:2]:  # short L-step rows first (cheap to check)
+            if self.proves(box, L):
+                return Leaf(path, "proved", steps=L)
+        poly = self.polytope(path, box, mats)  # then a polytope (a few hundred bases) before long rows
+        if poly is not None:
+            return Leaf(path, "proved", polytope=poly)
+        for L in [L for L in small if L > 4][:2]:
+            if self.proves(box, L):
+                return Leaf(path, "proved", steps=L)
         return None
+
+    def polytope(self, path, box, mats):
+        """A polytope of an earlier box (its own bases) or a new one, if the float JSR estimate is < 1."""
+        if not self.polytopes or len(path) < 3:
+            return None
+        if estimate_jsr(tuple(mats), 6).rho >= 1 - 1e-6:
+            return None
+        controls = None
+        for k, prev in enumerate(self._recent):  # a polytope that proved a box before, often a neighbour
+            controls = controls or control_matrices(self.fam, box)
+            poly = reuse_polytope(prev, controls)
+            if poly is not None:
+                self._recent.insert(0, self._recent.pop(k))
+                return poly
+        poly = box_polytope(self.fam, box, mats, max_vertices=self.max_vertices)
+        if poly is not None:
+            self._recent = [poly] + self._recent[:3]
+        return poly
 
     def leaf_work(self, leaf: Leaf) -> int:
         """The checker's work count of a leaf (prover/check/limits.py MAX_REGION_WORK)."""
@@ -263,7 +271,7 @@ class RegionSearch:
                 leaf = self.classify(path)
                 if leaf is not None:
                     self.work += self.leaf_work(leaf)
-                    if self.work > MAX_REGION_WORK // 2:  # the checker's limit, with room for the products
+                    if self.work > MAX_REGION_WORK * 9 // 10:  # the checker's limit, with room for the products
                         leaves += [Leaf(p, "undecided") for p in [path] + level[k + 1:] + nxt]
                         self.stopped = "work limit"
                         level, nxt = [], []
