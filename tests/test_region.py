@@ -324,3 +324,18 @@ def test_work_limits_before_evaluation(region):
             paths = [p + d for p in paths for d in "0123"]
         bad["boxes"] = {"proved": [[p, 10] for p in paths], "refuted": [], "undecided": []}
     _rejects(cert, many, "MAX_REGION_WORK")
+
+
+def test_box_domain_in_the_registry():
+    """The box domain's evidence kinds enter through the registry (prover/methods/registry.py BOX) and point to the
+    checker module registered for the format (prover/check/kinds.py)."""
+    import importlib
+
+    from prover.check import kinds
+    from prover.methods import registry
+    names = [e.name for e in registry.BOX]
+    assert names == ["box-step-norm", "box-polytope", "box-product"]
+    for e in registry.BOX:
+        module, func = e.check.split(":")
+        assert getattr(importlib.import_module(module), func) is kinds.FORMATS["prover-region-certificate"].walker
+    assert "L-step operator of ΔD^0 S" in registry.entry("box-step-norm").statement_for(0)
