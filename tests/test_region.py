@@ -75,6 +75,11 @@ def test_default_window_and_accepted(region):
     assert check_certificate(cert)[-1].startswith("areas: proved")
     code, text, err = run_cli(["check", data["certificate"]])
     assert code == 0 and "ACCEPTED" in text, err
+    code, text, err = run_cli(["render", data["certificate"], "--out", out / "md"])
+    assert code == 0, err
+    md = (out / "md" / Path(data["certificate"]).with_suffix(".md").name).read_text()
+    assert "| window | 0 ≤ a ≤ 2, -1 ≤ b ≤ 1 (area 4) |" in md
+    assert "| 0 | eigenvalue >= 1 | `-a^2 + a*b + a` |" in md  # det(I - T_0) = a (1 - a + b)
 
 
 def test_areas_add_up(region):
@@ -145,7 +150,7 @@ def test_tampered_boxes_rejected(region):
     # a proved box enlarged past the boundary: a proved leaf grown to its ancestor at depth 1 (the quarter of the
     # window holding it), the leaves inside removed; each quarter has a corner where an eigenvalue 1-a, a-b or b of
     # T_0, T_1 has modulus >= 1, so every L-step norm, at least rho(T_e)^L, is >= 1 there
-    p, L = cert["boxes"]["proved"][0]
+    p, L = next(e for e in cert["boxes"]["proved"] if isinstance(e[1], int))
     top = p[:1]
     x0, x1, y0, y1 = box_corners(window, top)
     assert any(max(abs(1 - a), abs(a - b), abs(b)) >= 1 for a in (x0, x1) for b in (y0, y1))
@@ -162,7 +167,8 @@ def test_tampered_boxes_rejected(region):
         x0, x1, y0, y1 = box_corners(window, p)
         a, b = (x0 + x1) / 2, (y0 + y1) / 2
         return max(abs(a - b), abs(b) + abs(1 - a))
-    k, (p, L) = next((k, e) for k, e in enumerate(cert["boxes"]["proved"]) if e[1] > 1 and one_step(e[0]) >= 1)
+    k, (p, L) = next((k, e) for k, e in enumerate(cert["boxes"]["proved"])
+                     if isinstance(e[1], int) and e[1] > 1 and one_step(e[0]) >= 1)
 
     def changed_l(bad):
         bad["boxes"]["proved"][k][1] = 1
@@ -193,7 +199,7 @@ def test_tampered_sets_and_areas_rejected(region):
 
     def window(bad):
         bad["claim"]["window"][0][2] = "3"
-    _rejects(cert, window, "Bernstein bound >= 1|is not <= 0 on it|claim.areas")
+    _rejects(cert, window, "Bernstein bound >= 1|is not <= 0 on it|claim.areas|outside the open polytope")
 
 
 def test_query_cli(region):
@@ -229,3 +235,107 @@ def test_window_forms_and_errors(tmp_path):
     assert not (tmp_path / "bad").exists()
     code, text, err = run_cli(["decide", "four-point", "--smoothness", "1", "--window", "w=0,1", "--out", tmp_path])
     assert code == 2 and "--window" in err
+    # six-point-family C^1: the matrices are not triangular, no bounded default: ask for the window
+    code, text, err = run_cli(["decide", "six-point-family", "--smoothness", "1", "--out", tmp_path / "six"])
+    assert code == 2 and "--window b=LO,HI --window c=LO,HI" in err and err.count("\n") == 1
+    assert not (tmp_path / "six").exists()
+
+
+@pytest.fixture(scope="module")
+def near_edge(tmp_path_factory):
+    """A window near the edge a = 0 of the C^0 region, where rho(T_0) = 1 - a tends to 1 and the L-step
+    norms converge slowly: invariant polytopes prove boxes there (JSR.md §3)."""
+    out = tmp_path_factory.mktemp("edge")
+    code, text, err = run_cli(["decide", "corner-cutting", "--smoothness", "0", "--window", "a=1/64,1/8,b=1/4,1/2",
+                               "--area-gap", "1/10", "--out", out, "--json"])
+    assert code == 0, err
+    return json.loads(Path(json.loads(text)["certificate"]).read_text())
+
+
+def test_polytope_boxes(near_edge):
+    cert = near_edge
+    polys = [k for k, (_, e) in enumerate(cert["boxes"]["proved"]) if isinstance(e, dict)]
+    assert polys and Fraction(cert["claim"]["areas"]["undecided_fraction"]) <= Fraction(1, 10)
+    k = polys[0]
+
+    def moved_vertex(bad):
+        v = bad["boxes"]["proved"][k][1]["vertices"][0]
+        v[0] = str(Fraction(v[0]) * 3)
+    _rejects(cert, moved_vertex, "maps it outside the open polytope|is singular")
+
+    def dropped_basis(bad):
+        bad["boxes"]["proved"][k][1]["bases"].pop()
+    _rejects(cert, dropped_basis, "one basis per")
+
+    def enlarged(bad):  # the polytope box grown to the whole window (it reaches a = 1/64 ... and beyond its box)
+        path = bad["boxes"]["proved"][k][0]
+        bad["boxes"] = {"proved": [["", bad["boxes"]["proved"][k][1]]], "refuted": [], "undecided": []}
+    bad = copy.deepcopy(cert)
+    enlarged(bad)
+    bad["claim"]["window"] = [["a", "0", "1/8"], ["b", "1/4", "1/2"]]  # a = 0: rho(T_0) = 1, no norm is < 1
+    with pytest.raises(CheckFailure, match="outside the open polytope"):
+        check_certificate(bad)
+
+
+@pytest.mark.slow
+def test_six_point_family_c1_slice_c0(tmp_path):
+    """six-point-family (b, c) C^1 (the sum rules (1+z)^2 | alpha hold identically): on the line c = 0 it is
+    the 4-point scheme with w = -b, C^1 exactly for 0 < w < w*, w* the real root of 32w^3 + 4w - 1
+    (Hechler, Mößner, Reif, Linear Algebra Appl. 430 (2009); JSR.md §2).  The boxes must agree on the slice:
+    no proved box meets c = 0 outside -w* < b < 0, no refuted box meets it inside."""
+    code, text, err = run_cli(["decide", "six-point-family", "--smoothness", "1", "--window", "b=-1/4,0",
+                               "--window", "c=-1/32,1/32", "--area-gap", "1/4", "--out", tmp_path, "--json"])
+    assert code == 0, err
+    cert = json.loads(Path(json.loads(text)["certificate"]).read_text())
+    roots = [r.real for r in np.roots([32, 0, 4, -1]) if abs(r.imag) < 1e-12]
+    w_star = roots[0]  # 0.19272...
+    assert abs(w_star - 0.1927292) < 1e-6
+    window = (Fraction(-1, 4), Fraction(0), Fraction(-1, 32), Fraction(1, 32))
+    seen = {"proved": 0, "refuted": 0}
+    for key in ("proved", "refuted"):
+        for path, _ in cert["boxes"][key]:
+            x0, x1, y0, y1 = box_corners(window, path)
+            if not y0 <= 0 <= y1:
+                continue
+            seen[key] += 1
+            if key == "proved":
+                assert -w_star < x0 and x1 <= 0, (x0, x1)
+            else:
+                assert x1 <= -w_star or x0 >= 0, (x0, x1)
+    assert seen["proved"] > 0
+
+
+def test_work_limits_before_evaluation(region):
+    """A hostile file gets a verdict at once: sizes and the Bernstein work are bounded before any evaluation
+    (prover/check/limits.py MAX_REGION_*)."""
+    cert = region[2]
+
+    def big_l(bad):
+        bad["boxes"]["proved"][0][1] = 11
+    _rejects(cert, big_l, "MAX_REGION_STEPS")
+
+    def deep(bad):
+        bad["boxes"]["undecided"][0] = "0" * 25
+    _rejects(cert, deep, "MAX_REGION_DEPTH")
+
+    def many(bad):  # 4^8 leaves at L = 10: far above MAX_REGION_WORK
+        paths = [""]
+        for _ in range(8):
+            paths = [p + d for p in paths for d in "0123"]
+        bad["boxes"] = {"proved": [[p, 10] for p in paths], "refuted": [], "undecided": []}
+    _rejects(cert, many, "MAX_REGION_WORK")
+
+
+def test_box_domain_in_the_registry():
+    """The box domain's evidence kinds enter through the registry (prover/methods/registry.py BOX) and point to the
+    checker module registered for the format (prover/check/kinds.py)."""
+    import importlib
+
+    from prover.check import kinds
+    from prover.methods import registry
+    names = [e.name for e in registry.BOX]
+    assert names == ["box-step-norm", "box-polytope", "box-product"]
+    for e in registry.BOX:
+        module, func = e.check.split(":")
+        assert getattr(importlib.import_module(module), func) is kinds.FORMATS["prover-region-certificate"].walker
+    assert "L-step operator of ΔD^0 S" in registry.entry("box-step-norm").statement_for(0)

@@ -10,6 +10,8 @@ Each leaf is
   with sign +1 (−1) in a signed sum whose largest coefficient bounds it; an entry of unfixed sign
   counts with the largest absolute coefficient.  The bound < 1 gives the L-step operator ∞-norm
   < 1 at every point of the box: ``ΔD^l S`` is contractive, ``C^l`` (DGL88 Theorems 3.4, 4.1);
+* **proved** with an invariant polytope (:mod:`prover.methods.plane.polytope`) where no L-step
+  norm at the centre is < 1 but the float JSR estimate is;
 * **refuted** by a condition ``f ≤ 0`` of :mod:`prover.methods.plane.refute` (all Bernstein
   coefficients of f on the box ≤ 0);
 * **undecided** otherwise (left when the undecided area is at most ``gap`` times the window's,
@@ -25,15 +27,17 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 from fractions import Fraction
-from itertools import product as cartesian
 
 import numpy as np
 from flint import fmpq
 
+from prover.check.limits import MAX_REGION_WORK
 from prover.algebra.bernstein2 import bernstein_float, bernstein_integers, bernstein_rows, dense_rows
 from prover.methods.plane.family import FloatGuide, PlaneFamily
 from prover.methods.plane.refute import TESTS, Condition, condition_polynomial
+from prover.methods.jsr.polytope_search import estimate_jsr
 from prover.methods.jsr.products import lyndon_words
+from prover.methods.plane.polytope import box_polytope, control_matrices, reuse_polytope
 
 __all__ = ["Leaf", "RegionSearch", "box_of", "search_region"]
 
@@ -73,6 +77,7 @@ class Leaf:
     path: str
     status: str            # "proved", "refuted", "undecided"
     steps: int | None = None       # L of a proved box
+    polytope: object = None        # or its BoxPolytope
     condition: int | None = None   # index of the refuting condition
 
 
@@ -95,9 +100,12 @@ class RegionSearch:
     max_length: int = 6
     max_depth: int = 12
     time_limit: float | None = None
+    polytopes: bool = True
+    max_vertices: int = 24
     conditions: list[Condition] = field(default_factory=list)
     leaves: list[Leaf] = field(default_factory=list)
     stopped: str | None = None
+    work: int = 0
 
     def __post_init__(self):
         self.guide = FloatGuide(self.fam)
@@ -105,6 +113,7 @@ class RegionSearch:
         self._cond_index: dict[tuple[str, str], int] = {}
         self._cond_cache: dict[tuple[str, str], object] = {}
         self._cond_dense: dict[tuple[str, str], tuple] = {}
+        self._recent: list = []
         self.words = lyndon_words(self.max_length, "0123456789"[:self.fam.arity])
 
     # -- proofs ---------------------------------------------------------------
@@ -195,13 +204,49 @@ class RegionSearch:
                     self.conditions.append(Condition(key[0], key[1], self.condition(*key)))
                 return Leaf(path, "refuted", condition=self._cond_index[key])
         norms = FloatGuide.norms(mats, self.max_steps)
-        tried = 0
-        for L, nv in enumerate(norms, start=1):
-            if nv < 1 and tried < 2:
-                tried += 1
-                if self.proves(box, L):
-                    return Leaf(path, "proved", steps=L)
+        small = [L for L, nv in enumerate(norms, start=1) if nv < 1]
+        for L in [L for L in small if L <= 4][:2]:  # short L-step rows first (cheap to check)
+            if self.proves(box, L):
+                return Leaf(path, "proved", steps=L)
+        poly = self.polytope(path, box, mats)  # then a polytope (a few hundred bases) before long rows
+        if poly is not None:
+            return Leaf(path, "proved", polytope=poly)
+        for L in [L for L in small if L > 4][:2]:
+            if self.proves(box, L):
+                return Leaf(path, "proved", steps=L)
         return None
+
+    def polytope(self, path, box, mats):
+        """A polytope of an earlier box (its own bases) or a new one, if the float JSR estimate is < 1."""
+        if not self.polytopes or len(path) < 3:
+            return None
+        if estimate_jsr(tuple(mats), 6).rho >= 1 - 1e-6:
+            return None
+        controls = None
+        for k, prev in enumerate(self._recent):  # a polytope that proved a box before, often a neighbour
+            controls = controls or control_matrices(self.fam, box)
+            poly = reuse_polytope(prev, controls)
+            if poly is not None:
+                self._recent.insert(0, self._recent.pop(k))
+                return poly
+        poly = box_polytope(self.fam, box, mats, max_vertices=self.max_vertices)
+        if poly is not None:
+            self._recent = [poly] + self._recent[:3]
+        return poly
+
+    def leaf_work(self, leaf: Leaf) -> int:
+        """The checker's work count of a leaf (prover/check/limits.py MAX_REGION_WORK)."""
+        n, m = self.fam.size, self.fam.arity
+        dx, dy = self.fam.degrees()
+        if leaf.status == "proved" and leaf.polytope is not None:
+            return len(leaf.polytope.bases) * (n ** 3 + 16)
+        if leaf.status == "proved":
+            L = leaf.steps
+            return (1 + n * (m ** L - 1) // (m - 1)) * (L * dx + 1) * (L * dy + 1)
+        if leaf.status == "refuted":
+            fx, fy = self.conditions[leaf.condition].f.degrees()
+            return (fx + 1) * (fy + 1)
+        return 0
 
     def run(self) -> list[Leaf]:
         t0 = time.monotonic()
@@ -225,6 +270,12 @@ class RegionSearch:
                     break
                 leaf = self.classify(path)
                 if leaf is not None:
+                    self.work += self.leaf_work(leaf)
+                    if self.work > MAX_REGION_WORK * 9 // 10:  # the checker's limit, with room for the products
+                        leaves += [Leaf(p, "undecided") for p in [path] + level[k + 1:] + nxt]
+                        self.stopped = "work limit"
+                        level, nxt = [], []
+                        break
                     leaves.append(leaf)
                     undecided -= total / 4 ** depth
                 elif depth < self.max_depth:
