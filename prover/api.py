@@ -469,7 +469,7 @@ def certify(scheme, smoothness: int, steps: int, *, max_steps: bool = False, dif
 
 
 def decide(scheme, smoothness: int, *, sets=(), param_range=None, gap=DEFAULT_GAP, max_length: int | None = None,
-           steps: int = 4, out=None, time_limit=None, executor=None) -> Certificate:
+           steps: int = 4, window=None, area_gap=None, out=None, time_limit=None, executor=None) -> Certificate:
     """``prover decide``: the two-sided Cˡ answer, L-step norms (L = 1..``steps``), spectral
     radii of products of length <= ``max_length`` (default 6; m-ary: the largest K with
     m^K <= 2^6) that refute, invariant polytopes that prove, until every undecided piece is
@@ -483,6 +483,10 @@ def decide(scheme, smoothness: int, *, sets=(), param_range=None, gap=DEFAULT_GA
     >>> c = decide("corner-cutting", 1)            # doctest: +SKIP
     >>> c["claim"]["curve"]["polynomial"], c.linked.proved   # doctest: +SKIP
     ('a - b - 1/2', [Interval(lower=0, upper=1/2)])
+
+    Where the sum rules hold on the whole plane (corner cutting C⁰) it gives the
+    ``prover-region-certificate`` of a window covered by boxes: ``window`` as ``--window``
+    (``["a=0,2", "b=-1,1"]`` or ``"a=0,2,b=-1,1"``), ``area_gap`` as ``--area-gap`` (default 1/100).
     """
     from prover.workflows import decide as wf
     from prover.workflows import decide_curve
@@ -493,7 +497,20 @@ def decide(scheme, smoothness: int, *, sets=(), param_range=None, gap=DEFAULT_GA
                                steps=_steps("--steps", steps), time_limit=_seconds(time_limit))
     keep = out is not None
     plane = decide_curve.plane_spec(options)
+    region = plane is not None and decide_curve.holds_identically(plane, options.smoothness)
+    if (window is not None or area_gap is not None) and not region:
+        raise InputError("--window and --area-gap are for two free parameters where the sum rules hold on the "
+                         "whole plane (e.g. prover decide corner-cutting --smoothness 0)")
     with _directory(out) as directory:
+        if region:
+            from prover.workflows import decide_region
+
+            windows = [window] if isinstance(window, str) else list(window or [])
+            res = decide_region.run_decide_region(
+                plane, options.smoothness, windows,
+                area_gap=decide_region.DEFAULT_AREA_GAP if area_gap is None else _positive("--area-gap", area_gap),
+                out=directory, time_limit=options.time_limit)
+            return _certificate(res.cert, res.path, keep, res.stopped)
         if plane is not None:
             res = decide_curve.run_decide_on_curve(dataclasses.replace(options, out=directory), plane,
                                                    executor=executor)

@@ -131,3 +131,16 @@ def test_decide_on_two_parameters_links_the_decision(tmp_path):
     p = prover.decide("corner-cutting", 2)
     assert p["claim"]["point"]["at"] == ["3/4", "1/4"] and p.linked.proved == [] and p.linked.refuted
     assert prover.decide("corner-cutting", 3).linked is None
+
+
+def test_decide_on_a_plane_region():
+    # DGL88 §5.1: corner cutting's C^0 sum rule holds on the whole plane; the window is covered by boxes
+    import prover
+
+    c = prover.decide("corner-cutting", 0, window="a=0,2,b=-1,1", area_gap="1/5")
+    areas = c["claim"]["areas"]
+    assert c.kind == "prover-region-certificate" and areas["window"] == "4"
+    assert Fraction(areas["undecided_fraction"]) <= Fraction(1, 5)
+    assert Fraction(areas["proved"]) + Fraction(areas["refuted"]) + Fraction(areas["undecided"]) == 4
+    with pytest.raises(InputError, match="--window and --area-gap are for two free parameters"):
+        prover.decide("four-point", 1, window="a=0,1")
