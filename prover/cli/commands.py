@@ -117,15 +117,23 @@ def cmd_decide(args, interactive: bool) -> CommandRun:
     if plane is not None and decide_curve.holds_identically(plane, opts.smoothness):  # boxes of a window
         from prover.render.region import region_json, region_text
         from prover.workflows import decide_region
+        if args.plot:
+            from prover.workflows.region_figure import check_picture_path
+            check_picture_path(args.plot)
         res = decide_region.run_decide_region(plane, opts.smoothness, args.window, area_gap=args.area_gap or decide_region.DEFAULT_AREA_GAP,
                                               out=args.out, time_limit=args.time_limit)
+        plot = None
+        if args.plot:
+            from prover.workflows.region_figure import write_region_picture
+            plot = write_region_picture(res.cert, args.plot)
         if args.json:
-            return CommandRun("decide", 0, json_text(region_json(res)), res)
-        return CommandRun("decide", 0, region_text(res), res)
-    if args.window or args.area_gap is not None:
+            return CommandRun("decide", 0, json_text({**region_json(res), **({"plot": plot} if plot else {})}), res)
+        text = region_text(res).rstrip("\n") + (f"\n  picture: {plot}" if plot else "")
+        return CommandRun("decide", 0, text + "\n", res)
+    if args.window or args.area_gap is not None or args.plot:
         from prover.errors import InputError
-        raise InputError("--window and --area-gap are for two free parameters where the sum rules hold on the "
-                         "whole plane (e.g. prover decide corner-cutting --smoothness 0)")
+        raise InputError("--window, --area-gap and --plot are for two free parameters where the sum rules hold on "
+                         "the whole plane (e.g. prover decide corner-cutting --smoothness 0)")
     if plane is not None:  # two free parameters: the curve of the sum rules, then decide on it
         from prover.render.variety import curve_json, curve_text
         with _executor(args.jobs) as executor, _progress(args, None, "polytopes", interactive) as bar:

@@ -273,6 +273,9 @@ def build_parser() -> argparse.ArgumentParser:
     dec.add_argument("--area-gap", type=_positive_rational("--area-gap"), default=None, metavar="G",
                      help="two free parameters: refine boxes until the undecided area is at most G of the window "
                           "(default 1/100)")
+    dec.add_argument("--plot", metavar="PNG",
+                     help="two free parameters, sum rules on the whole plane: draw the region picture of the checked "
+                          "certificate (proved, refuted, undecided boxes; refuted sets' boundaries; known lines)")
     _add_time(dec, " (checked between polytopes; what is proved by then stays proved)")
     dec.add_argument("--json", action="store_true", help="print one JSON object (shaped like certify's)")
 
