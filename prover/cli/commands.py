@@ -168,6 +168,23 @@ def cmd_report(args, interactive: bool) -> CommandRun:
     from prover.workflows import report
     from prover.workflows.reproduce import CommandRun
 
+    from prover.input.spec import PlaneSpec, load_scheme
+    plane = None if _sets(args) else load_scheme(args.scheme, plane=True)
+    if isinstance(plane, PlaneSpec):  # two free parameters: regions, curves, points (issue 19)
+        from prover.render.plane_report import plane_report_text
+        from prover.workflows import decide_region, plane_report
+        if args.param_range is not None:
+            from prover.errors import InputError
+            raise InputError(f"{plane.name} has two free parameters ({', '.join(plane.params)}): give --window "
+                             "NAME=LO,HI for each, not --param-range (or fix one with --set NAME=EXPR)")
+        popts = plane_report.PlaneReportOptions(args.scheme, args.max_smoothness, tuple(args.window or ()),
+                                                args.area_gap or decide_region.DEFAULT_AREA_GAP, args.gap,
+                                                args.max_length, args.steps, args.time_limit, args.out)
+        res = plane_report.run_plane_report(popts, plane)
+        return CommandRun("report", 0, plane_report_text(res), res)
+    if args.window or args.area_gap is not None:
+        from prover.errors import InputError
+        raise InputError("--window and --area-gap are for a scheme with two free parameters")
     opts = report.ReportOptions(args.scheme, _sets(args), args.param_range, args.max_smoothness, args.gap,
                                 args.max_length, args.steps, args.time_limit, args.out)
     with _progress(args, None, "steps", interactive) as bar:  # polytopes tried, stages done, band pieces

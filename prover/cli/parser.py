@@ -327,6 +327,12 @@ def build_parser() -> argparse.ArgumentParser:
                                                   "costs the checker minutes for six-point schemes)")
     rpt.add_argument("--steps", type=_dgl_steps("--steps"), default=4, metavar="L",
                      help="L-step norms for L = 1..L first (default 4)")
+    rpt.add_argument("--window", action="append", metavar="NAME=LO,HI",
+                     help="two free parameters: the window of the C^k regions where the sum rules hold on the whole "
+                          "plane (as for decide; default: decide's)")
+    rpt.add_argument("--area-gap", type=_positive_rational("--area-gap"), default=None, metavar="G",
+                     help="two free parameters: refine each region until the undecided area is at most G of the "
+                          "window (default 1/100)")
     rpt.add_argument("--out", default="report", metavar="DIR",
                      help="directory for the report, its plots and its certificates (default: report)")
     _add_time(rpt, " (a budget for the whole run, shared between the C^k decisions)")
