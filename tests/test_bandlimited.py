@@ -6,6 +6,7 @@ import pytest
 
 from prover.methods.explore.bandlimited import FIG4_POLYGON, _pad, limit_curve, refine
 from prover.render.kobbelt_figures import bandlimited_figure
+from prover.workflows.figure_data import bandlimited_data
 from prover.workflows.kobbelt_registry import bandlimited_check
 
 
@@ -52,9 +53,9 @@ def test_real_input_and_registry_check(tmp_path):
     got = bandlimited_check({"levels": 4, "tolerance": 1e-12, "curve_vertices": 7})
     assert got["interpolates"] == "yes" and got["reproduces"] == "yes" and got["bandlimited"]["points"] == 96
     path = tmp_path / "b.png"
-    assert bandlimited_figure(str(path), FIG4_POLYGON, 2) == "b.png"
+    assert bandlimited_figure(str(path), bandlimited_data(FIG4_POLYGON, 2)) == "b.png"
     first = path.read_bytes()
-    bandlimited_figure(str(path), FIG4_POLYGON, 2)
+    bandlimited_figure(str(path), bandlimited_data(FIG4_POLYGON, 2))
     assert path.read_bytes() == first
     with pytest.raises(ValueError):
         refine(z, -1)

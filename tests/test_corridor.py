@@ -1,5 +1,5 @@
 """K98 §5, Corollary 8: Cᵏ corridors for μ(x) = λ(x) - 1, decided exactly (prover/methods/kobbelt/corridor.py);
-the figures (prover/render/kobbelt_figures.py)."""
+the figures (prover/render/kobbelt_figures.py draws, prover/workflows/figure_data.py computes)."""
 
 import json
 import math
@@ -12,7 +12,8 @@ from prover.cli.main import main
 from prover.errors import InputError
 from prover.input.spec import load_scheme
 from prover.methods.kobbelt.corridor import corridor, lower_polynomial, mu_coefficients
-from prover.render.kobbelt_figures import corridor_figure, fig3_figure, lower_bound_float, mu_float
+from prover.render.kobbelt_figures import corridor_figure, fig3_figure
+from prover.workflows.figure_data import corridor_panel, fig3_panels, lower_bound_float, mu_float
 
 
 def sch(name, *sets):
@@ -93,7 +94,8 @@ def test_cli_text_json_and_plot(tmp_path, capsys):
 
 
 def test_figures(tmp_path):
-    assert fig3_figure(str(tmp_path / "f.png")) == "f.png"
+    assert fig3_figure(str(tmp_path / "f.png"), fig3_panels()) == "f.png"
     mu, _ = mu_coefficients(sch("dd-6"))
-    corridor_figure(str(tmp_path / "g.png"), [(2, 5, mu, "dd-6"), (0, 1, None, None), (1, 3, mu, None)])
+    corridor_figure(str(tmp_path / "g.png"), [corridor_panel(2, 5, mu, "dd-6"), corridor_panel(0, 1, None, None),
+                                            corridor_panel(1, 3, mu, None)])
     assert (tmp_path / "g.png").stat().st_size > 1000

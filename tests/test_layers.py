@@ -244,16 +244,17 @@ def test_only_the_package_imports_the_api():
 def test_figures_compute_nothing():
     # issue 19 item 7: the plot functions receive plain data (prover/workflows/figure_data.py computes it);
     # no plotting module of prover/render imports prover.methods, at module level or inside a function
-    plotting = ("prover.render.figures", "prover.render.plotting", "prover.render.region_plot")
+    plotting = ("prover.render.figures", "prover.render.plotting", "prover.render.region_plot",
+                "prover.render.kobbelt_figures")
     assert _offenders([m for m in plotting if m in MODULES], ("prover.methods",)) == {}
     assert "prover.render.figures" in MODULES and "prover.render.region_plot" in MODULES
 
 
 def test_render_reaches_into_methods_only_where_listed():
     # the render modules that still import prover.methods today: the registry (names and kinds of the
-    # evidence a certificate shows), the Fourier/K98 texts (their result types), K98's figures and
-    # text helpers (kobbelt: computing, to be moved as figures.py was), and text.py's numeric NOTE
+    # evidence a certificate shows), the Fourier/K98 texts (their result types), K98's text helpers,
+    # and text.py's numeric NOTE (K98's figures draw data computed in prover/workflows/figure_data.py)
     allowed = {"prover.render.scheme_view", "prover.render.text", "prover.render.conclusion",
                "prover.render.evidence_view", "prover.render.context", "prover.render.k98",
-               "prover.render.kobbelt_text", "prover.render.kobbelt_figures"}
+               "prover.render.kobbelt_text"}
     assert set(_offenders(_modules_under("prover.render"), ("prover.methods",))) <= allowed

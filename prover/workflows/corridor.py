@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from prover.input.spec import load_scheme
 from prover.methods.kobbelt.corridor import CorridorResult, corridor
 from prover.render.kobbelt_figures import corridor_figure
+from prover.workflows.figure_data import corridor_panel
 from prover.workflows.common import check_plot_path, draw, require_binary
 
 __all__ = ["CorridorOptions", "CorridorRun", "run_corridor"]
@@ -43,5 +44,5 @@ def run_corridor(options: CorridorOptions) -> CorridorRun:
     plot = None
     if options.plot:
         label = spec.scheme.name + "".join(f" {s}" for s in options.sets)
-        plot = draw(options.plot, lambda: corridor_figure(options.plot, [(res.k, res.N, res.mu, f"μ of {label}")]))
+        plot = draw(options.plot, lambda: corridor_figure(options.plot, [corridor_panel(res.k, res.N, res.mu, f"μ of {label}")]))
     return CorridorRun(res, plot)

@@ -3,7 +3,10 @@
 * :func:`four_point_norms_data` — the DGL88 report's figure: float L-step norms of ΔS and Δ²S
   of the 4-point scheme on a grid, and the exact certified intervals of each L (at their float
   endpoints);
-* :func:`sweep_norm_curves` — ``prover sweep --plot``: ‖L-step of ΔᵗDᴷS‖∞ on a grid per t.
+* :func:`sweep_norm_curves` — ``prover sweep --plot``: ‖L-step of ΔᵗDᴷS‖∞ on a grid per t;
+* :func:`corridor_panel`, :func:`fig3_panels`, :func:`bandlimited_data` — the K98 figures of
+  :mod:`prover.render.kobbelt_figures` (Corollary 8's corridors with μ, §7.4's band-limited scheme);
+* :func:`curve_polylines` — a curve f(x, y) = 0 sampled in a window (the region picture).
 
 Curves are float evaluations of the exact symbols (pictures, not proofs); the intervals are
 the exact regions of :func:`prover.methods.dgl.contract.contractivity_region` (intersected with
@@ -19,7 +22,9 @@ from prover.exact.region import intersect
 from prover.input.spec import load_scheme
 from prover.methods.dgl.contract import contractivity_region
 from prover.methods.dgl.spectral import spectral_region
+from prover.methods.explore.bandlimited import FIG4_POLYGON, limit_curve, refine
 from prover.methods.explore.numeric import coefficient_array, step_norms
+from prover.methods.kobbelt.corridor import mu_coefficients
 
 FOUR_POINT_WINDOW = (-0.6, 0.6)
 
@@ -71,6 +76,50 @@ def sweep_norm_curves(scheme, smoothness: int, rows, grid: np.ndarray) -> dict:
         else:
             out[t] = None
     return out
+
+
+# -- K98 figures (floats, pictures only) ---------------------------------------------------------
+
+FIG3_SCHEMES = ((0, "dd-2"), (1, "dd-4"), (2, "dd-6"), (3, "dd-8"))
+"""K98 Fig. 3: corridors k = 0..3 with l = k + 1; μ of the Deslauriers-Dubuc (2k+2)-point scheme in each."""
+
+
+def mu_float(mu: tuple, x):
+    """``μ(x) = sum_n mu[n] cos 2πnx`` in floats."""
+    x = np.asarray(x, dtype=float)
+    return sum(float(c) * np.cos(2 * np.pi * n * x) for n, c in enumerate(mu) if c != 0)
+
+
+def lower_bound_float(k: int, N: int, x):
+    """The lower corridor bound of Corollary 8 on (0, ¼) (floats, for the figure)."""
+    x = np.asarray(x, dtype=float)
+    s, c = np.sin(np.pi * x) ** N, np.cos(np.pi * x) ** N
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return (2.0 ** (1 - k) * np.sin(2 * np.pi * x) ** N - s - c) / (s - c)
+
+
+def corridor_panel(k: int, N: int, mu: tuple | None, label: str | None) -> dict:
+    """One panel of :func:`prover.render.kobbelt_figures.corridor_figure`: the corridor's lower
+    bound on a grid of (0, ¼) clipped to [-1, 1], and μ on [0, ½] (None without μ)."""
+    x = np.linspace(0, 0.25, 801)[1:-1]
+    xs = np.linspace(0, 0.5, 1001)
+    return {"k": k, "N": N, "label": label, "x": x, "low": np.clip(lower_bound_float(k, N, x), -1.0, 1.0),
+            "xs": xs, "mu": None if mu is None else mu_float(mu, xs)}
+
+
+def fig3_panels() -> list[dict]:
+    """K98 Fig. 3: the C^k corridor with l = k + 1 and μ of dd-(2k+2), k = 0..3."""
+    panels = []
+    for k, name in FIG3_SCHEMES:
+        mu, _ = mu_coefficients(load_scheme(name).scheme)
+        panels.append(corridor_panel(k, 2 * k + 1, mu, f"μ of {name}"))
+    return panels
+
+
+def bandlimited_data(polygon=FIG4_POLYGON, levels: int = 3) -> dict:
+    """K98 §7.4 (Fig. 4 style): the polygon, its refinements 1..levels and the limit (2048 points)."""
+    p0 = np.asarray(polygon, dtype=float)
+    return {"polygon": p0, "levels": [refine(p0, i) for i in range(1, levels + 1)], "limit": limit_curve(p0, 2048)}
 
 
 # -- curves f(x, y) = 0 in a window (for drawing only) ------------------------------------------

@@ -38,7 +38,7 @@ from flint import fmpq
 from prover.errors import InputError
 from prover.exact.algebraic import RealAlgebraic, algebraic_text
 from prover.render.figures import four_point_norms_figure
-from prover.workflows.figure_data import four_point_norms_data
+from prover.workflows.figure_data import bandlimited_data, fig3_panels, four_point_norms_data
 from prover.render.k98 import render_k98_report
 from prover.render.kobbelt_figures import bandlimited_figure, fig3_figure
 from prover.render.kobbelt_text import corridor_json, corridor_text
@@ -285,8 +285,8 @@ def run_reproduce(options: ReproduceOptions, run_command: RunCommand, *, tick=No
         figures.append(four_point_norms_figure(os.path.join(report_dir, "dgl88-four-point-norms.png"),
                                                four_point_norms_data()))
     if paper == "k98":  # K7 (Fig. 3 corridors) and K8 (Fig. 4, band-limited scheme) figures
-        figures.append(fig3_figure(os.path.join(report_dir, "k98-corridors.png")))
-        figures.append(bandlimited_figure(os.path.join(report_dir, "k98-bandlimited.png")))
+        figures.append(fig3_figure(os.path.join(report_dir, "k98-corridors.png"), fig3_panels()))
+        figures.append(bandlimited_figure(os.path.join(report_dir, "k98-bandlimited.png"), bandlimited_data()))
     render = render_k98_report if paper == "k98" else render_report  # K98: Table 1 side by side
     for ext in ("md", "tex"):
         kw = {"ci_claims": CI_CLAIMS[paper]} if paper in CI_CLAIMS else {}

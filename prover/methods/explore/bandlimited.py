@@ -16,8 +16,8 @@ inverse transform.  This is zero padding; it interpolates (``P_m[2^m i] =
 p_i``) because the padded spectrum is periodic-summed back onto ``P̂_0``.
 
 Points are complex numbers ``x + iy`` (or ``(n, 2)`` arrays); float results,
-pictures, no proof (the picture: :func:`prover.render.kobbelt_figures.bandlimited_figure`;
-the registry check K8: :func:`prover.workflows.kobbelt_registry.bandlimited_check`).
+pictures, no proof (the picture: :func:`prover.render.kobbelt_figures.bandlimited_figure`
+of :func:`prover.workflows.figure_data.bandlimited_data`; the registry check K8: :func:`prover.workflows.kobbelt_registry.bandlimited_check`).
 """
 
 from __future__ import annotations
