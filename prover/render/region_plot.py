@@ -84,7 +84,8 @@ def plot_region(data: dict, path: str) -> str:
     handles = [Patch(facecolor=PROVED, alpha=0.55, edgecolor="darkgreen", label=f"proved C^{l} (boxes, exact)"),
                Patch(facecolor="none", hatch="//", edgecolor=REFUTED, label=f"refuted C^{l} (exact)"),
                Patch(facecolor=UNDECIDED, edgecolor="0.6", label="undecided")]
-    for k, curve in enumerate(data.get("curves") or []):
+    curves = data.get("curves") or []
+    for k, curve in enumerate(curves):
         label = curve.get("label")
         color = CURVE_COLORS[k % len(CURVE_COLORS)]
         lines = curve.get("polylines")
@@ -96,7 +97,7 @@ def plot_region(data: dict, path: str) -> str:
                 ax.plot(xs, ys, color=color, lw=1.6)
         longest = max(lines, key=len, default=[])
         if label and len(longest) >= 2:
-            mx, my = longest[len(longest) // 2]
+            mx, my = longest[len(longest) * (k + 1) // (len(curves) + 1)]  # labels spread along their curves
             ax.annotate(label, (float(mx), float(my)), xytext=(4, 4), textcoords="offset points",
                         fontsize=8, color=color)
         if label:
