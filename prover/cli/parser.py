@@ -277,6 +277,9 @@ def build_parser() -> argparse.ArgumentParser:
     dec.add_argument("--area-gap", type=_positive_rational("--area-gap"), default=None, metavar="G",
                      help="two free parameters: refine boxes until the undecided area is at most G of the window "
                           "(default 1/100)")
+    dec.add_argument("--plot", metavar="PNG",
+                     help="two free parameters, sum rules on the whole plane: draw the region picture of the checked "
+                          "certificate (proved, refuted, undecided boxes; refuted sets' boundaries; known lines)")
     _add_time(dec, " (checked between polytopes; what is proved by then stays proved)")
     dec.add_argument("--json", action="store_true", help="print one JSON object (shaped like certify's)")
 
@@ -328,6 +331,12 @@ def build_parser() -> argparse.ArgumentParser:
                                                   "costs the checker minutes for six-point schemes)")
     rpt.add_argument("--steps", type=_dgl_steps("--steps"), default=4, metavar="L",
                      help="L-step norms for L = 1..L first (default 4)")
+    rpt.add_argument("--window", action="append", metavar="NAME=LO,HI",
+                     help="two free parameters: the window of the C^k regions where the sum rules hold on the whole "
+                          "plane (as for decide; default: decide's)")
+    rpt.add_argument("--area-gap", type=_positive_rational("--area-gap"), default=None, metavar="G",
+                     help="two free parameters: refine each region until the undecided area is at most G of the "
+                          "window (default 1/100)")
     rpt.add_argument("--out", default="report", metavar="DIR",
                      help="directory for the report, its plots and its certificates (default: report)")
     _add_time(rpt, " (a budget for the whole run, shared between the C^k decisions)")
