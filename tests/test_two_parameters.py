@@ -120,10 +120,12 @@ def test_variety_certificate_rejects_changed_coefficients(corner):
 
 
 def test_smoothness_zero_is_a_plane_region(tmp_path):
-    # C^0 of corner cutting: consistency holds identically in (a, b) (DGL88 (5.2)): a 2-D region
-    code, out, err = run_cli(["decide", "corner-cutting", "--smoothness", "0", "--out", tmp_path])
-    assert code == 2 and out == "" and "\n" not in err.strip() and "2-D regions are not supported yet" in err
-    assert not list(tmp_path.iterdir())
+    # C^0 of corner cutting: consistency holds identically in (a, b) (DGL88 (5.2)): a 2-D region,
+    # covered by boxes (tests/test_region.py has the details)
+    code, out, err = run_cli(["decide", "corner-cutting", "--smoothness", "0", "--area-gap", "1/5",
+                              "--out", tmp_path])
+    assert code == 0, err
+    assert out.startswith("corner-cutting: C^0 on the window") and (tmp_path / "corner-cutting-C0-region.json").exists()
 
 
 def test_c2_of_corner_cutting_lives_only_at_chaikin(tmp_path):
