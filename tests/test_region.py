@@ -136,7 +136,6 @@ def _leaves(cert):
 
 def test_tampered_boxes_rejected(region):
     cert = region[2]
-    leaves = _leaves(cert)
     window = (Fraction(0), Fraction(2), Fraction(-1), Fraction(1))
 
     # a refuted box claimed proved (it contains points with rho(T_e) >= 1)
@@ -268,7 +267,6 @@ def test_polytope_boxes(near_edge):
     _rejects(cert, dropped_basis, "one basis per")
 
     def enlarged(bad):  # the polytope box grown to the whole window (it reaches a = 1/64 ... and beyond its box)
-        path = bad["boxes"]["proved"][k][0]
         bad["boxes"] = {"proved": [["", bad["boxes"]["proved"][k][1]]], "refuted": [], "undecided": []}
     bad = copy.deepcopy(cert)
     enlarged(bad)
