@@ -14,6 +14,7 @@ from fractions import Fraction
 from prover.certificates.common import generator_info
 from prover.certificates.variety import plane_scheme_json
 from prover.input.spec import PlaneSpec
+from prover.methods.plane.quadtree import box_of
 
 __all__ = ["FORMAT", "VERSION", "build_region_certificate", "polynomial_terms", "region_plain", "box_corners"]
 
@@ -69,14 +70,9 @@ def build_region_certificate(spec: PlaneSpec, l: int, window, search, area_gap: 
 
 
 def box_corners(window, path: str) -> tuple[Fraction, Fraction, Fraction, Fraction]:
-    """``(x0, x1, y0, y1)`` of the box ``path`` in ``window = (x0, x1, y0, y1)`` (Fractions)."""
-    x0, x1, y0, y1 = window
-    for d in path:
-        k = int(d)
-        xm, ym = (x0 + x1) / 2, (y0 + y1) / 2
-        x0, x1 = (xm, x1) if k & 1 else (x0, xm)
-        y0, y1 = (ym, y1) if k >> 1 else (y0, ym)
-    return (x0, x1, y0, y1)
+    """``(x0, x1, y0, y1)`` of the box ``path`` in ``window = (x0, x1, y0, y1)`` (Fractions): the
+    quadtree's own rule (:func:`prover.methods.plane.quadtree.box_of`)."""
+    return box_of(window, path)
 
 
 def region_plain(cert: dict) -> dict:

@@ -62,7 +62,8 @@ def exact_rows_bound(dense, degrees, rows, box) -> bool:
 
 
 def box_of(window, path: str):
-    """The closed box of ``path`` inside ``window = (x0, x1, y0, y1)`` (fmpq)."""
+    """The closed box of ``path`` inside ``window = (x0, x1, y0, y1)`` (fmpq or Fraction): digit d takes
+    the x-half ``d & 1`` and the y-half ``d >> 1``."""
     x0, x1, y0, y1 = window
     for d in path:
         k = int(d)
