@@ -10,9 +10,9 @@ from flint import fmpq
 
 from prover.certificates.dgl import build_certificate
 from prover.check import check_certificate
-from prover.errors import CheckFailure
 from prover.input.spec import load_scheme
 from prover.methods.dgl.smoothness import analyse_smoothness
+from check_helpers import rejects
 
 
 @pytest.fixture(scope="module")
@@ -23,12 +23,6 @@ def cert():
     a = analyse_smoothness(spec.scheme, 1, 2, max_steps=True, param_range=(fmpq(0), fmpq(1, 4)),
                            max_length=4, gap=fmpq(1, 50))
     return json.loads(json.dumps(build_certificate(spec, a)))
-
-
-def rejects(cert, fragment):
-    with pytest.raises(CheckFailure) as exc:
-        check_certificate(cert)
-    assert fragment in str(exc.value), str(exc.value)
 
 
 def items(cert, kind):

@@ -18,6 +18,7 @@ from prover.errors import CheckFailure
 from prover.methods.jsr.extremal import dominant_rational_root, exact_root, extremal_polytope
 from prover.methods.jsr.matrices import MatrixFamily
 from tests.cli_helpers import run_cli
+from tests.check_helpers import rejects
 
 BEYOND = Path(__file__).resolve().parent.parent / "certificates" / "beyond"
 
@@ -27,12 +28,6 @@ def regularity(tmp_path, *args):
     assert code == 0, err
     j = json.loads(out)
     return j, json.loads(Path(j["certificate"]).read_text(encoding="utf-8"))
-
-
-def rejects(cert, fragment):
-    with pytest.raises(CheckFailure) as exc:
-        check_certificate(cert)
-    assert fragment in str(exc.value), str(exc.value)
 
 
 # (scheme and --set, the exact value's closed form, its float, the piece's l and rho)

@@ -12,6 +12,7 @@ import pytest
 from prover.check import check_certificate
 from prover.errors import CheckFailure
 from tests.cli_helpers import run_cli
+from tests.check_helpers import rejects
 
 # SageMath's documented example (sage.matrix.matrix_double_dense / joint spectral radius: "A1^12 A2 is the
 # spectrum maximising product", JSR ≈ 0.6596789089552835); Guglielmi-Protasov, Found. Comput. Math. 13 (2013)
@@ -30,12 +31,6 @@ def jsr(tmp_path, text, *extra):
     assert code == 0, err
     j = json.loads(out)
     return j, json.loads(Path(j["certificate"]).read_text(encoding="utf-8"))
-
-
-def rejects(cert, fragment):
-    with pytest.raises(CheckFailure) as exc:
-        check_certificate(cert)
-    assert fragment in str(exc.value), str(exc.value)
 
 
 @pytest.fixture(scope="module")

@@ -13,6 +13,7 @@ from prover.errors import CheckFailure
 from prover.input.spec import load_scheme
 from prover.methods.jsr.holder import band, bracket_at, interpolatory
 from tests.cli_helpers import run_cli
+from tests.check_helpers import rejects
 
 
 def cert_of(name, sets, l):
@@ -54,12 +55,6 @@ def test_cubic_bspline_is_exactly_three_below_and_has_no_upper_end():
     c = cert_of("bspline-3", [], 2)
     check_certificate(c)
     assert bracket(c) == (3, None) and not c["claim"]["interpolatory"]
-
-
-def rejects(cert, fragment):
-    with pytest.raises(CheckFailure) as exc:
-        check_certificate(cert)
-    assert fragment in str(exc.value), str(exc.value)
 
 
 def test_lambda_too_small(dd6):

@@ -34,7 +34,7 @@ from prover.methods.jsr.matrices import MatrixFamily, word_product_at
 from prover.methods.jsr.polytope import Representation, norm_bound_at
 from prover.methods.jsr.polytope_search import ExactBases, estimate_jsr, lp_support
 
-__all__ = ["ExtremalPolytope", "dominant_rational_root", "exact_root", "extremal_polytope"]
+__all__ = ["ExtremalPolytope", "dominant_rational_root", "exact_root", "extremal_polytope", "kernel_vector"]
 
 SMALL = fmpq(1, 64)  # the scale of the unit vectors added when the orbit does not span R^N
 
@@ -74,22 +74,29 @@ def exact_root(x: fmpq, p: int) -> fmpq | None:
     return fmpq(num, den) if num**p == x.p and den**p == x.q else None
 
 
-def _eigenvector(P: fmpq_mat, r: fmpq) -> list[fmpq]:
-    """The eigenvector of the simple eigenvalue ``r`` (exact, from the rref of ``P − rI``), scaled so
-    that its first coordinate of largest modulus is 1."""
-    N = P.nrows()
-    A = P - r * fmpq_mat(N, N, [fmpq(int(i == j)) for i in range(N) for j in range(N)])
+def kernel_vector(A: fmpq_mat) -> list[fmpq]:
+    """The first vector of the rref basis of ``ker A`` (exact; ``A`` singular): 1 at the first free
+    column, minus that column of the reduced rows at the pivots."""
+    N = A.ncols()
     R, rank = A.rref()
     pivots, row = [], 0
     for c in range(N):
         if row < rank and R[row, c] != 0:
             pivots.append(c)
             row += 1
-    free = next(c for c in range(N) if c not in pivots)  # rank N − 1: one free column
+    free = next(c for c in range(N) if c not in pivots)
     v = [fmpq(0)] * N
     v[free] = fmpq(1)
     for k, c in enumerate(pivots):
         v[c] = -R[k, free]
+    return v
+
+
+def _eigenvector(P: fmpq_mat, r: fmpq) -> list[fmpq]:
+    """The eigenvector of the simple eigenvalue ``r`` (exact, :func:`kernel_vector` of ``P − rI``),
+    scaled so that its first coordinate of largest modulus is 1."""
+    N = P.nrows()
+    v = kernel_vector(P - r * fmpq_mat(N, N, [fmpq(int(i == j)) for i in range(N) for j in range(N)]))
     big = max(abs(x) for x in v)
     top = next(x for x in v if abs(x) == big)
     return [x / top for x in v]

@@ -35,6 +35,7 @@ from flint import fmpq, fmpq_mat, fmpq_poly, fmpz_poly
 from prover.check.limits import MAX_JSR_WORK
 from prover.exact.algebraic import RealAlgebraic, real_roots
 from prover.exact.numberfield import Element, NumberField, pth_root
+from prover.methods.jsr.extremal import kernel_vector
 from prover.methods.jsr.matrices import word_product_at
 from prover.methods.jsr.polytope_search import estimate_jsr, lp_support
 
@@ -283,18 +284,7 @@ def _plane_vector(K: NumberField, P: fmpq_mat, g: fmpq_poly) -> list[Element]:
     acc = fmpq_mat(N, N)
     for c in reversed(g.coeffs()):
         acc = acc * P + fmpq_mat(N, N, [fmpq(c) if i == j else fmpq(0) for i in range(N) for j in range(N)])
-    R, rank = acc.rref()
-    pivots, row = [], 0
-    for c in range(N):
-        if row < rank and R[row, c] != 0:
-            pivots.append(c)
-            row += 1
-    free = next(c for c in range(N) if c not in pivots)
-    v = [fmpq(0)] * N
-    v[free] = fmpq(1)
-    for k, c in enumerate(pivots):
-        v[c] = -R[k, free]
-    return _normalised([K(x) for x in v])
+    return _normalised([K(x) for x in kernel_vector(acc)])
 
 
 class _Hull:
