@@ -115,7 +115,7 @@ def test_a_wrong_basis_or_box_is_rejected(near_end):
         verify(symbol, bad)
     wide = copy.deepcopy(item)  # a mu range that misses the branch
     wide["boxes"][0][3] = wide["boxes"][0][2]
-    rejects(symbol, wide, "0 < m1 < m2")
+    rejects(symbol, wide, "a box needs a < b and m1 < m2")
     gap = copy.deepcopy(item)
     del gap["boxes"][1]
     rejects(symbol, gap, "contiguous")

@@ -26,7 +26,7 @@ What is verified (JSR.md §6, §7; Guglielmi–Protasov, Found. Comput. Math. 13
 Any comparison a ball cannot decide rejects.  Work limits before any evaluation.
 """
 
-from flint import arb, arb_mat, arb_poly, fmpq, fmpq_mpoly_ctx, fmpq_poly
+from flint import arb, arb_mat, fmpq, fmpq_mpoly_ctx, fmpq_poly
 from flint import ctx as flint_ctx
 
 from prover.check import jsr_matrices as J
@@ -152,107 +152,140 @@ def _deriv(terms, var):
     return out
 
 
-def _poly_ball(p, w):
-    return arb(0) if p.is_zero() else arb_poly([arb(fmpq(c)) for c in p.coeffs()])(w)
+class _Poly:
+    """One exact polynomial of Q[w, mu] as ball terms, with its two partial derivatives."""
+
+    __slots__ = ("v", "dw", "dm")
+
+    def __init__(self, p):
+        d = {(int(k[0]), int(k[1])): fmpq(c) for k, c in p.to_dict().items()}
+        self.v = [(i, j, arb(c)) for (i, j), c in d.items()]
+        self.dw = [(i - 1, j, arb(c * i)) for (i, j), c in d.items() if i]
+        self.dm = [(i, j - 1, arb(c * j)) for (i, j), c in d.items() if j]
 
 
-def _det_d(A, dA):
-    """``det A`` and its derivatives along the matrices ``dA`` (row replacement)."""
-    n = A.nrows()
-    out = []
-    for D in dA:
-        s = arb(0)
-        for k in range(n):
-            s += arb_mat([[(D if r == k else A)[r, c] for c in range(n)] for r in range(n)]).det()
-        out.append(s)
-    return A.det(), out
+def _sum_terms(terms, wp, mp):
+    s = arb(0)
+    for i, j, c in terms:
+        s += c * wp[i] * mp[j]
+    return s
 
 
-def _adj_col(A, dA, c):
-    """Column ``c`` of ``adj(A)`` = ``(−1)^{r+c} M_{c,r}``, and its derivatives along ``dA``."""
-    n = A.nrows()
-    col, dcol = [], [[] for _ in dA]
-    for r in range(n):
-        rows, cols = [i for i in range(n) if i != c], [j for j in range(n) if j != r]
-        if n > 1:
-            d, dd = _det_d(arb_mat([[A[i, j] for j in cols] for i in rows]),
-                           [arb_mat([[D[i, j] for j in cols] for i in rows]) for D in dA])
-        else:
-            d, dd = arb(1), [arb(0) for _ in dA]
-        col.append(d * (-1) ** (r + c))
-        for k, x in enumerate(dd):
-            dcol[k].append(x * (-1) ** (r + c))
-    return arb_mat([[x] for x in col]), [arb_mat([[x] for x in dc]) for dc in dcol]
+def _pows(x, k):
+    out = [arb(1)]
+    for _ in range(k):
+        out.append(out[-1] * x)
+    return out
 
 
-def _values(T, starts, units, vertices, W, Mu):
-    """Each vertex at the balls ``(W, Mu)`` with its partial derivatives in w and mu: ``(v, v_w, v_mu)``;
-    and the matrices as ``(T_i(W), T_i'(W))``."""
-    Tb = [(arb_mat([[_poly_ball(e, W) for e in row] for row in M]),
-           arb_mat([[_poly_ball(e.derivative(), W) if e.degree() >= 1 else arb(0) for e in row] for row in M]))
-          for M in T]
-    n = Tb[0][0].nrows()
-    eye = arb_mat([[1 if i == j else 0 for j in range(n)] for i in range(n)])
-    v0 = []
-    for word, col in starts:
-        P, Pw = Tb[int(word[0])]
-        for ch in word[1:]:
-            Q, Qw = Tb[int(ch)]
-            P, Pw = P * Q, Pw * Q + P * Qw
-        p = len(word)
-        v, (vw, vm) = _adj_col(P - eye * Mu ** p, [Pw, eye * (-p * Mu ** (p - 1))], col)
-        v0.append((v, vw, vm))
-    zero = arb_mat(n, 1)
-    for k, q in units:  # constant starts q e_k, numbered after the eigenvector starts
-        v0.append((arb_mat([[arb(q) if r == k else arb(0)] for r in range(n)]), zero, zero))
-    memo = {}
+class _Sheared:
+    """The box ``{a <= w <= b, m1 <= mu - s (w - c) <= m2}`` (``c = (a + b)/2``) in the variables
+    ``(w, d = mu - s (w - c))``: for ``v = P / mu^e`` the centre value and, on the box, ``v`` and its
+    partial derivatives ``v_W = v_w + s v_mu`` and ``v_d = v_mu``."""
 
-    def value(s, word):
-        if (s, word) not in memo:
-            if not word:
-                memo[(s, word)] = v0[s]
-            else:
-                x, xw, xm = value(s, word[1:])
-                M, Mw = Tb[int(word[0])]
-                y = M * x
-                memo[(s, word)] = (y / Mu, (Mw * x + M * xw) / Mu, M * xm / Mu - y / Mu ** 2)
-        return memo[(s, word)]
+    def __init__(self, a, b, m1, m2, s, wdeg, mdeg):
+        t = abs(s) * (b - a) / 2
+        self.W, self.Mu = _ball(a, b), _ball(m1 - t, m2 + t)
+        self.cw, self.cm, self.s = arb((a + b) / 2), arb((m1 + m2) / 2), arb(s)
+        self.dW, self.dD = self.W - self.cw, _ball(m1, m2) - self.cm
+        self.wc, self.mc = _pows(self.cw, wdeg), _pows(self.cm, mdeg)
+        self.wb, self.mb = _pows(self.W, wdeg), _pows(self.Mu, mdeg)
 
-    return [value(s, w) for s, w in vertices], Tb
+    def vector(self, polys, e):
+        """``(v(c), v(B), v_W(B), v_d(B))`` as column balls (mean value theorem on the convex box)."""
+        vc, vb, vW, vd = [], [], [], []
+        me, me1, mce = self.Mu ** e, self.Mu ** (e + 1), self.cm ** e
+        for p in polys:
+            pc = _sum_terms(p.v, self.wc, self.mc)
+            pw, pm = _sum_terms(p.dw, self.wb, self.mb), _sum_terms(p.dm, self.wb, self.mb)
+            pb = pc + (pw + self.s * pm) * self.dW + pm * self.dD
+            dmu = pm / me - pb * arb(e) / me1
+            vc.append(pc / mce)
+            vb.append(pb / me)
+            vW.append(pw / me + self.s * dmu)
+            vd.append(dmu)
+        col = lambda xs: arb_mat([[x] for x in xs])  # noqa: E731
+        return col(vc), col(vb), col(vW), col(vd)
 
 
-def check_box(where, T, terms, dw, dmu, starts, units, vertices, basis_pairs, a, b, m1, m2):
-    """The box ``[a, b] x [m1, m2]`` (module docstring, 3.): the enclosure of the branch, then per basis
-    pair the mean-value enclosure ``c(B) ⊂ c(centre) + c_w(B)(W − c_w) + c_mu(B)(M − c_mu)`` with
-    ``c_w = V_S^-1 (y_w − V_S,w c)`` on the box (``V_S`` invertible on the whole box by the ball solve)."""
-    if not (a < b and 0 < m1 < m2):
-        fail(where, "a box needs a < b and 0 < m1 < m2")
-    W, c, Mu = _ball(a, b), arb((a + b) / 2), _ball(m1, m2)
-    lo = _eval(terms, c, arb(m1)) + _eval(dw, W, arb(m1)) * (W - c)
-    hi = _eval(terms, c, arb(m2)) + _eval(dw, W, arb(m2)) * (W - c)
+def _mid_inverse(M):
+    """An exact (radius 0) matrix near ``M^-1`` (``M^-1 y = (R M)^-1 (R y)`` for any invertible ``R``)."""
+    inv = M.inv()
+    n = M.nrows()
+    return arb_mat([[inv[r, k].mid() for k in range(n)] for r in range(n)])
+
+
+def check_box(where, terms, dw, dmu, polys, basis_pairs, degrees, a, b, m1, m2, s):
+    """The box ``{a <= w <= b, m1 <= mu - s (w - c) <= m2}`` (module docstring, 3.): the enclosure of the
+    branch (with ``G(w, d) = F(w, d + s (w - c))``: ``G(w, m1)``, ``G(w, m2)`` of strict opposite signs
+    by the mean-value form ``G(c, m) + (F_w + s F_mu)(B) (W - c)``, and ``F_mu != 0`` on the box),
+    then per basis pair the mean-value enclosure ``c(B) ⊂ c(centre) + c_W(B) dW + c_d(B) dd`` with
+    ``c_W = V_S^-1 (y_W - V_S,W c)``, every solve preconditioned by an exact matrix ``R`` near
+    ``V_S(centre)^-1`` (``V_S`` invertible on the whole box by the ball solve).  ``polys``: the exact
+    vertices and images ``(polynomials, e)``, ``v = P / mu^e``."""
+    if not a < b:
+        fail(where, "a box needs a < b and m1 < m2")
+    if not m1 < m2:
+        fail(where, "a box needs a < b and m1 < m2")
+    B = _Sheared(a, b, m1, m2, s, *degrees)
+    if not B.Mu > 0:
+        fail(where, "mu must be positive on the box")
+    sides = []
+    for m in (m1, m2):
+        line = arb(m) + B.s * B.dW
+        sides.append(_eval(terms, B.cw, arb(m)) + (_eval(dw, B.W, line) + B.s * _eval(dmu, B.W, line)) * B.dW)
+    lo, hi = sides
     if not ((lo < 0 and hi > 0) or (lo > 0 and hi < 0)):
-        fail(where, "F(w, m1) and F(w, m2) are not proved of opposite signs on the box")
-    d = _eval(dmu, W, Mu)
+        fail(where, "F(w, m1 + s(w - c)) and F(w, m2 + s(w - c)) are not proved of opposite signs on the box")
+    d = _eval(dmu, B.W, B.Mu)
     if not (d > 0 or d < 0):
         fail(where, "dF/dmu is not proved nonzero on the box")
-    cm = arb((m1 + m2) / 2)
-    box, Tb = _values(T, starts, units, vertices, W, Mu)
-    mid, Tc = _values(T, starts, units, vertices, c, cm)
-    n = Tb[0][0].nrows()
+    memo = {}
+
+    def vec(key):
+        if key not in memo:
+            memo[key] = B.vector(*polys[key])
+        return memo[key]
+
+    n = None
     for i, j, S in basis_pairs:
-        x, xw, xm = box[j]
-        M, Mw = Tb[i]
-        y, yw, ym = M * x / Mu, (Mw * x + M * xw) / Mu, M * xm / Mu - M * x / Mu ** 2
-        VS, VSw, VSm, V0 = (arb_mat([[src[k][part][r, 0] for k in S] for r in range(n)])
-                            for src, part in ((box, 0), (box, 1), (box, 2), (mid, 0)))
+        cols = [vec(("v", k)) for k in S]
+        n = len(S)
+        V0, VW, Vd = (arb_mat([[cl[part][r, 0] for cl in cols] for r in range(n)]) for part in (0, 2, 3))
+        y0, _, yW, yd = vec(("y", i, j))
         try:
-            c_box = VS.solve(y)
-            c0 = V0.solve(Tc[i][0] * mid[j][0] / cm)
-            cs = c0 + VS.solve(yw - VSw * c_box) * (W - c) + VS.solve(ym - VSm * c_box) * (Mu - cm)
+            c0 = V0.solve(y0)
+            R = _mid_inverse(V0)
+            RW, Rd = R * VW, R * Vd
+            A = R * V0 + RW * B.dW + Rd * B.dD
+            cb = A.solve(R * y0 + (R * yW) * B.dW + (R * yd) * B.dD)
+            cs = c0 + A.solve(R * yW - RW * cb) * B.dW + A.solve(R * yd - Rd * cb) * B.dD
         except (ZeroDivisionError, ValueError):
             fail(where, f"basis {S} of (T_{i}, v_{j}) is not proved invertible on the box")
         if not sum((abs(cs[r, 0]) for r in range(n)), arb(0)) < 1:
             fail(where, f"sum |c| < 1 is not proved for (T_{i}, v_{j}) on the box")
+
+
+def box_polys(T, starts, units, vertices, basis_pairs):
+    """``{("v", k): (polys, e), ("y", i, j): (polys, e)}``: the exact vertices ``v_k = P_k / mu^e`` of the
+    bases and the images ``T_i v_j / mu = (T_i P_j) / mu^(e_j + 1)`` over Q[w, mu]."""
+    need = {k for _, _, S in basis_pairs for k in S} | {j for _, j, _ in basis_pairs}
+    V = exact_vertices(T, starts, units, vertices, need)
+    ctx = _ctx()
+    zero = ctx.from_dict({})
+    n = len(T[0])
+    TL = [[[_lift(e) for e in row] for row in M] for M in T]
+    out = {}
+    for k in need:
+        P, e = V[k]
+        out[("v", k)] = ([_Poly(p) for p in P], e)
+    for i, j, _ in basis_pairs:
+        P, e = V[j]
+        img = [sum((TL[i][r][c] * P[c] for c in range(n) if not TL[i][r][c].is_zero()), zero) for r in range(n)]
+        out[("y", i, j)] = ([_Poly(p) for p in img], e + 1)
+    wdeg = max((t[0] for ps, _ in out.values() for p in ps for t in p.v), default=0)
+    mdeg = max((t[1] for ps, _ in out.values() for p in ps for t in p.v), default=0)
+    return out, (wdeg, mdeg)
 
 
 def exact_vertices(T, starts, units, vertices, needed):
@@ -405,15 +438,17 @@ def curve_interval(item, where, claim, T):
     old = flint_ctx.prec
     flint_ctx.prec = max(old, PRECISION)
     try:
+        polys, degrees = box_polys(T, starts, units, vertices, basis_pairs)
         for k, bx in enumerate(boxes):
             w = f"{where}.boxes[{k}]"
-            if not (isinstance(bx, list) and len(bx) == 4):
-                fail(w, "a box is [a, b, m1, m2]")
-            a, b, m1, m2 = (rational(x, w) for x in bx)
+            if not (isinstance(bx, list) and len(bx) in (4, 5)):
+                fail(w, "a box is [a, b, m1, m2] or [a, b, m1, m2, slope]")
+            a, b, m1, m2 = (rational(x, w) for x in bx[:4])
+            sl = rational(bx[4], w) if len(bx) == 5 else fmpq(0)
             if parsed and parsed[-1][1] != a:
                 fail(w, "the boxes must be contiguous in w")
-            check_box(w, T, terms, dw, dmu, starts, units, vertices, basis_pairs, a, b, m1, m2)
-            parsed.append((a, b, m1, m2))
+            check_box(w, terms, dw, dmu, polys, basis_pairs, degrees, a, b, m1, m2, sl)
+            parsed.append((a, b, m1, m2, sl))
     finally:
         flint_ctx.prec = old
     if not parsed:
@@ -430,19 +465,23 @@ def curve_interval(item, where, claim, T):
         hi = alg_from_json(field(iv, "upper", w, dict), f"{w}.upper")
         if cmp_ext(lo, hi) >= 0 or cmp_ext(Alg.of(parsed[0][0]), lo) > 0 or cmp_ext(hi, Alg.of(parsed[-1][1])) > 0:
             fail(w, f"({show(lo)}, {show(hi)}) is not an interval inside the boxes")
-        for a, b, m1, m2 in parsed:
+        for a, b, m1, m2, sl in parsed:
             A, B = Alg.of(a), Alg.of(b)
             x = lo if cmp_ext(lo, A) > 0 else A
             y = hi if cmp_ext(hi, B) < 0 else B
-            if cmp_ext(x, y) >= 0 or m2 < 1:
+            top = m2 + abs(sl) * (b - a) / 2  # mu <= top on the sheared box
+            if cmp_ext(x, y) >= 0 or top < 1:
                 continue
-            if m1 >= 1 or f1.is_zero() or not no_root_between(f1, x, y):
+            if f1.is_zero() or not no_root_between(f1, x, y):
                 fail(w, f"mu < 1 is not proved on ({show(x)}, {show(y)})")
             q = _inside_rational(x, y)
             g = fmpq_poly([sum((c * q ** i for (i, jj), c in terms.items() if jj == d), fmpq(0))
                            for d in range(max(j for _, j in terms) + 1)])
-            s1, s0 = g(fmpq(1)), g(m1)
-            if s1 == 0 or (s1 > 0) == (s0 > 0):
+            low = m1 + sl * (q - (a + b) / 2)  # mu(q) is the one root of g in [low, low + m2 - m1]
+            if low + (m2 - m1) < 1:
+                continue
+            s1, s0 = g(fmpq(1)), g(low)
+            if low >= 1 or s1 == 0 or (s1 > 0) == (s0 > 0):
                 fail(w, f"mu < 1 is not proved at {q}")
         out.append(Interval(lo, hi))
     if not out:

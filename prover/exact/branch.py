@@ -77,27 +77,51 @@ class Curve:
         return eval_terms(self.terms, c, mu) + eval_terms(self.dw, W, mu) * (W - c)
 
 
-def encloses_branch(curve: Curve, a: fmpq, b: fmpq, m1: fmpq, m2: fmpq) -> bool:
-    """Whether the box proves a unique continuous root ``μ(w) ∈ [m1, m2]`` of ``F(w, ·)`` for
-    every ``w ∈ [a, b]`` (module docstring; False when a ball cannot decide)."""
+def box_mu_range(a: fmpq, b: fmpq, m1: fmpq, m2: fmpq, slope: fmpq = fmpq(0)) -> tuple[fmpq, fmpq]:
+    """The μ range ``[m1 − |s|h/2, m2 + |s|h/2]`` of the sheared box (``h = b − a``; exact)."""
+    t = abs(fmpq(slope)) * (fmpq(b) - fmpq(a)) / 2
+    return fmpq(m1) - t, fmpq(m2) + t
+
+
+def encloses_branch(curve: Curve, a: fmpq, b: fmpq, m1: fmpq, m2: fmpq, slope: fmpq = fmpq(0)) -> bool:
+    """Whether the sheared box ``{(w, μ): a ≤ w ≤ b, m1 ≤ μ − s(w − c) ≤ m2}`` (``s = slope``,
+    ``c = (a + b)/2``; ``s = 0``: the rectangle) proves a unique continuous root ``μ(w)`` of
+    ``F(w, ·)`` with ``μ(w) − s(w − c) ∈ [m1, m2]`` for every ``w ∈ [a, b]``: with
+    ``G(w, δ) = F(w, δ + s(w − c))``, ``G(w, m1)`` and ``G(w, m2)`` of strict opposite signs on
+    ``[a, b]`` (mean-value form, ``G_w = F_w + s F_μ``) and ``∂G/∂δ = F_μ ≠ 0`` on the box
+    (module docstring; False when a ball cannot decide)."""
     if not (a < b and m1 < m2):
         return False
+    s = fmpq(slope)
     with _precision():
-        lo, hi = curve.mean_value(a, b, arb(m1)), curve.mean_value(a, b, arb(m2))
+        W, c = ball(a, b), arb((fmpq(a) + fmpq(b)) / 2)
+        dW = W - c
+
+        def side(m):
+            at_c = eval_terms(curve.terms, c, arb(m))
+            mu_w = arb(m) + arb(s) * dW
+            return at_c + (eval_terms(curve.dw, W, mu_w) + arb(s) * eval_terms(curve.dmu, W, mu_w)) * dW
+
+        lo, hi = side(fmpq(m1)), side(fmpq(m2))
         if not ((lo < 0 and hi > 0) or (lo > 0 and hi < 0)):
             return False
-        d = eval_terms(curve.dmu, ball(a, b), ball(m1, m2))
+        r1, r2 = box_mu_range(a, b, m1, m2, s)
+        d = eval_terms(curve.dmu, W, ball(r1, r2))
         return bool(d > 0 or d < 0)
 
 
-def below_one_at(curve: Curve, q: fmpq, m1: fmpq, m2: fmpq) -> bool:
-    """``μ(q) < 1`` for the root ``μ(q) ∈ [m1, m2]`` of a box enclosing the branch (exact)."""
-    if m2 < 1:
+def below_one_at(curve: Curve, q: fmpq, m1: fmpq, m2: fmpq, slope: fmpq = fmpq(0),
+                 centre: fmpq = fmpq(0)) -> bool:
+    """``μ(q) < 1`` for the root ``μ(q) ∈ [m1 + s(q − c), m2 + s(q − c)]`` of a (sheared) box
+    enclosing the branch (``s = slope``, ``c = centre``; exact)."""
+    shift = fmpq(slope) * (fmpq(q) - fmpq(centre))
+    lo, hi = fmpq(m1) + shift, fmpq(m2) + shift
+    if hi < 1:
         return True
-    if m1 >= 1:
+    if lo >= 1:
         return False
     f = curve.at_w(q)
-    s1, s0 = f(fmpq(1)), f(fmpq(m1))
+    s1, s0 = f(fmpq(1)), f(lo)
     return s1 != 0 and (s1 > 0) != (s0 > 0)
 
 
@@ -187,3 +211,57 @@ def adjugate_column_pair(A: arb_mat, dA: list[arb_mat], c: int) -> tuple[arb_mat
         for k, x in enumerate(dd):
             dcols[k].append(x * sign)
     return arb_mat([[x] for x in col]), [arb_mat([[x] for x in dc]) for dc in dcols]
+
+
+# -- centred forms of exact polynomials in (w, μ) ---------------------------------------------
+#
+# A vector whose coordinates are exact polynomials ``P(w, μ)`` (``fmpq_mpoly``) is enclosed on a
+# box B with centre c by ``P(c) + P_w(B)(W − c_w) + P_μ(B)(M − c_μ)`` (mean value theorem): the
+# value at the centre is a thin ball, the derivatives are evaluated term by term on B.  Unlike
+# products of ball matrices (wrapping grows with the length of a word) or ball determinants (an
+# adjugate of an interval matrix), the overestimation is of the order of the box's width only.
+
+
+class PolyVector:
+    """Coordinates ``P_r(w, μ)`` (``fmpq_mpoly`` over :func:`curve_context`) with their partial
+    derivatives, as term lists for ball evaluation."""
+
+    def __init__(self, coords):
+        def terms(p):
+            return [(int(k[0]), int(k[1]), arb(fmpq(c))) for k, c in p.to_dict().items()]
+        self.value = [terms(p) for p in coords]
+        self.dw = [terms(p.derivative("w")) for p in coords]
+        self.dmu = [terms(p.derivative("mu")) for p in coords]
+        self.wdeg = max((i for t in self.value for i, _, _ in t), default=0)
+        self.mudeg = max((j for t in self.value for _, j, _ in t), default=0)
+
+
+class Powers:
+    """``W^i`` and ``M^j`` of two balls, computed once (an enclosure of each power)."""
+
+    def __init__(self, W: arb, M: arb, wdeg: int, mudeg: int):
+        self.w, self.mu = [arb(1)], [arb(1)]
+        for _ in range(wdeg):
+            self.w.append(self.w[-1] * W)
+        for _ in range(mudeg):
+            self.mu.append(self.mu[-1] * M)
+
+    def eval(self, terms) -> arb:
+        s = arb(0)
+        for i, j, c in terms:
+            s += c * self.w[i] * self.mu[j]
+        return s
+
+
+def centred_vector(pv: PolyVector, centre: Powers, box: Powers, dW: arb, dM: arb):
+    """``(P(c), P(B), P_w(B), P_μ(B))`` as column balls: ``P(B) ⊂ P(c) + P_w(B) dW + P_μ(B) dM``
+    with ``dW = W − c_w``, ``dM = M − c_μ`` (mean value theorem on the convex box)."""
+    at_c = [centre.eval(t) for t in pv.value]
+    dw = [box.eval(t) for t in pv.dw]
+    dm = [box.eval(t) for t in pv.dmu]
+    val = [v + a * dW + b * dM for v, a, b in zip(at_c, dw, dm)]
+    return _column(at_c), _column(val), _column(dw), _column(dm)
+
+
+def _column(xs) -> arb_mat:
+    return arb_mat([[x] for x in xs])

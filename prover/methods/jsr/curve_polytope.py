@@ -37,8 +37,9 @@ from flint import arb, arb_mat, fmpq, fmpq_mpoly
 from prover.check.curve_polytope import MAX_EQUALS, MAX_SIZE, WORK_SCALE, curve_work
 from prover.check.limits import MAX_POLYTOPE_WORK
 from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
-from prover.exact.branch import (Curve, adjugate_column, adjugate_column_pair, ball, below_one_at, curve_context,
-                                 encloses_branch, matrix_ball, matrix_pair, precision)
+from prover.exact.branch import (Curve, Powers, PolyVector, ball, below_one_at, box_mu_range, centred_vector,
+                                 curve_context, encloses_branch, precision)
+from prover.exact.lineset import LineSet
 from prover.exact.region import Interval
 from prover.exact.serial import endpoint_json, q_str
 from prover.methods.jsr.curve_search import bareiss_det, lift, mu_float, propose
@@ -56,7 +57,8 @@ class CurvePolytope:
     """A curve polytope (module docstring): ``F``, the start ``(word, column)`` pairs, the
     constant starts ``(k, scale)`` (numbered after them), the vertices ``(start, word)``, per pair
     ``("image", k)``, ``("equals", (k, ±1))`` or
-    ``("basis", S)``, the boxes ``(a, b, m1, m2)`` (contiguous), and the claimed open
+    ``("basis", S)``, the sheared boxes ``(a, b, m1, m2, s)`` (contiguous; ``μ − s(w − (a+b)/2) ∈ [m1, m2]``,
+    :func:`centered_failure`), and the claimed open
     intervals where ``μ(w) < 1`` inside ``(boxes[0].a, boxes[-1].b)``."""
 
     F: fmpq_mpoly
@@ -69,87 +71,108 @@ class CurvePolytope:
     info: dict = field(default_factory=dict)
 
 
-def _vertex_values(mats, cand, W: arb, Mu: arb, first_order: bool):
-    """The vertices at the ball point ``(W, Mu)``: a list of ``(v, v_w, v_mu)`` (the derivatives
-    None unless ``first_order``), and the matrices ``(T, T')``."""
-    T = [matrix_pair(M, W) if first_order else (matrix_ball(M, W), None) for M in mats]
-    n = T[0][0].nrows()
-    zero = arb_mat(n, 1)
-    eye = arb_mat([[1 if i == j else 0 for j in range(n)] for i in range(n)])
-    starts = []
-    for word, col in cand.starts:
-        P, Pw = T[int(word[0])]
-        for ch in word[1:]:
-            Q, Qw = T[int(ch)]
-            P, Pw = P * Q, (Pw * Q + P * Qw if first_order else None)
-        p = len(word)
-        A = P - eye * Mu ** p
-        if first_order:
-            v, (vw, vm) = adjugate_column_pair(A, [Pw, eye * (-p * Mu ** (p - 1))], col)
-        else:
-            v, vw, vm = adjugate_column(A, col), None, None
-        starts.append((v, vw, vm))
-    memo: dict = {}
+class BoxData:
+    """The exact polynomial vectors of a proposal, for centred enclosures on boxes: each vertex
+    ``v_j = P_j / μ^{e_j}`` and each basis pair's image ``T_i v_j / μ = (T_i P_j) / μ^{e_j + 1}``
+    (:func:`exact_vertices`; products of exact polynomials, so no wrapping along words)."""
 
-    def value(s, word):
-        key = (s, word)
-        if key not in memo:
-            if not word:
-                memo[key] = starts[s]
-            else:
-                x, xw, xm = value(s, word[1:])
-                M, Mw = T[int(word[0])]
-                y = M * x
-                if first_order:
-                    memo[key] = (y / Mu, (Mw * x + M * xw) / Mu, M * xm / Mu - y / Mu**2)
-                else:
-                    memo[key] = (y / Mu, None, None)
-        return memo[key]
-
-    for k, scale in cand.units:  # constant starts scale * e_k, numbered after the eigenvector starts
-        starts.append((arb_mat([[arb(scale) if r == k else arb(0)] for r in range(n)]), zero, zero) if first_order
-                      else (arb_mat([[arb(scale) if r == k else arb(0)] for r in range(n)]), None, None))
-    return [value(s, word) for s, word in cand.vertices], T
+    def __init__(self, mats, cand):
+        ctx = curve_context()
+        zero = ctx.from_dict({})
+        n = len(mats[0])
+        T = [[[lift(e) for e in row] for row in M] for M in mats]
+        V = exact_vertices(mats, cand)
+        self.vertices = [(PolyVector(P), e) for P, e in V]
+        self.images = {}
+        for (i, j), (how, what) in cand.pairs.items():
+            if how != "basis":
+                continue
+            P, e = V[j]
+            img = [sum((T[i][r][k] * P[k] for k in range(n) if not T[i][r][k].is_zero()), zero) for r in range(n)]
+            self.images[(i, j)] = (PolyVector(img), e + 1)
+        self.wdeg = max(pv.wdeg for pv, _ in list(self.vertices) + list(self.images.values()))
+        self.mudeg = max(pv.mudeg for pv, _ in list(self.vertices) + list(self.images.values()))
 
 
-def centered_failure(mats, curve: Curve, cand, a, b, m1, m2) -> str | None:
-    """Why the box ``[a, b] × [m1, m2]`` does not prove the polytope (None: it does): the branch
-    enclosure, then for every basis pair, on the box,
-    ``c = V_S⁻¹ y`` (``y = T_i v_j / μ``) lies in ``c(centre) + c_w(B)(W − c_w) + c_μ(B)(M − c_μ)``
-    with ``c_w = V_S⁻¹(y_w − V_{S,w} c)`` (and ``μ``) evaluated on the whole box (mean value theorem;
-    ``V_S`` invertible on the box by the ball solve).  None when it proves the box."""
-    if not m1 > 0:
+def box_data(mats, cand) -> BoxData:
+    """:class:`BoxData` of ``cand``, computed once (kept on the proposal)."""
+    data = getattr(cand, "box_data", None)
+    if data is None:
+        data = BoxData(mats, cand)
+        cand.box_data = data
+    return data
+
+
+def _scaled(vec, e: int, cm: arb, Mu: arb, s: arb):
+    """``v = P / μ^e`` on the sheared box from ``P``'s centred enclosure in ``(w, δ)``
+    (``μ = δ + s(w − c)``): ``(v(c), v(B), v_W(B), v_δ(B))`` with the total derivative
+    ``v_W = v_w + s v_μ`` and ``v_δ = v_μ``."""
+    Pc, PB, Pw, Pm = vec
+    me, me1 = Mu ** e, Mu ** (e + 1)
+    vm = Pm / me - PB * arb(e) / me1
+    return Pc / cm ** e, PB / me, Pw / me + s * vm, vm
+
+
+def _approximate_inverse(V: arb_mat) -> arb_mat:
+    """The midpoint of a ball inverse of ``V`` as an exact matrix of balls of radius 0 (any
+    invertible ``R`` gives ``V⁻¹y = (RV)⁻¹(Ry)``; a good one makes ``RV`` nearly the identity)."""
+    inv = V.inv()
+    n = V.nrows()
+    return arb_mat([[inv[r, k].mid() for k in range(n)] for r in range(n)])
+
+
+def centered_failure(mats, curve: Curve, cand, a, b, m1, m2, slope=fmpq(0)) -> str | None:
+    """Why the sheared box ``{a ≤ w ≤ b, m1 ≤ μ − s(w − c_w) ≤ m2}`` (``s = slope``; 0: the
+    rectangle ``[a, b] × [m1, m2]``) does not prove the polytope (None: it does): the branch
+    enclosure, then for every basis pair, on the box, in the variables ``(w, δ = μ − s(w − c_w))``,
+    ``c = V_S⁻¹ y`` (``y = T_i v_j / μ``) lies in ``c(centre) + c_W(B)(W − c_w) + c_δ(B)(Δ − c_δ)``
+    with ``c_W = V_S⁻¹(y_W − V_{S,W} c)`` (and ``δ``) on the whole box (mean value theorem;
+    ``V_S`` invertible on the box by the ball solve), every solve preconditioned by an
+    approximate inverse ``R`` of ``V_S`` at the centre (``V_S = V_S(c) + V_{S,W} dW + V_{S,δ} dδ``
+    with ``R`` applied to the derivatives first, so the wrapping of a nearly singular basis is not
+    paid for twice).  The vertices and images are exact
+    polynomial vectors over ``μ`` powers, enclosed in centred form (:func:`~prover.exact.branch.centred_vector`);
+    along the curve's slope the large partial derivatives in ``μ`` multiply only the box's
+    thickness ``m2 − m1``."""
+    r1, r2 = box_mu_range(a, b, m1, m2, slope)
+    if not r1 > 0:
         return "the enclosure of mu must be positive"
-    if not encloses_branch(curve, a, b, m1, m2):
+    if not encloses_branch(curve, a, b, m1, m2, slope):
         return "the box does not enclose a unique branch of F"
+    data = box_data(mats, cand)
     with precision():
-        W, Mu = ball(a, b), ball(m1, m2)
-        cw, cm = arb((a + b) / 2), arb((m1 + m2) / 2)
-        box, Tb = _vertex_values(mats, cand, W, Mu, True)
-        mid, Tc = _vertex_values(mats, cand, cw, cm, False)
-        n = Tb[0][0].nrows()
+        W, Mu, D = ball(a, b), ball(r1, r2), ball(m1, m2)
+        cw, cm, s = arb((a + b) / 2), arb((m1 + m2) / 2), arb(fmpq(slope))
+        dW, dD = W - cw, D - cm
+        at_c, on_b = Powers(cw, cm, data.wdeg, data.mudeg), Powers(W, Mu, data.wdeg, data.mudeg)
+
+        def enclose(pv, e):
+            Pc, _, Pw, Pm = centred_vector(pv, at_c, on_b, dW, dD)
+            PW = Pw + Pm * s
+            return _scaled((Pc, Pc + PW * dW + Pm * dD, Pw, Pm), e, cm, Mu, s)
+
+        verts: dict = {}
+        n = len(mats[0])
         based = 0
         for (i, j), (how, what) in sorted(cand.pairs.items()):
             if how != "basis":
                 continue
-            x, xw, xm = box[j]
-            M, Mw = Tb[i]
-            y = M * x / Mu
-            yw = (Mw * x + M * xw) / Mu
-            ym = M * xm / Mu - M * x / Mu**2
-            VS = arb_mat([[box[k][0][r, 0] for k in what] for r in range(n)])
-            VSw = arb_mat([[box[k][1][r, 0] for k in what] for r in range(n)])
-            VSm = arb_mat([[box[k][2][r, 0] for k in what] for r in range(n)])
-            V0 = arb_mat([[mid[k][0][r, 0] for k in what] for r in range(n)])
-            y0 = Tc[i][0] * mid[j][0] / cm
+            for k in what:
+                if k not in verts:
+                    verts[k] = enclose(*data.vertices[k])
+            y0, _, yW, yD = enclose(*data.images[(i, j)])
+            V0, _, VW, VD = (arb_mat([[verts[k][part][r, 0] for k in what] for r in range(n)]) for part in range(4))
             try:
-                c_box = VS.solve(y)
                 c0 = V0.solve(y0)
-                dcw = VS.solve(yw - VSw * c_box)
-                dcm = VS.solve(ym - VSm * c_box)
+                R = _approximate_inverse(V0)
+                RW, RD = R * VW, R * VD  # the derivatives preconditioned before they meet dW, dD
+                A = R * V0 + RW * dW + RD * dD  # R V_S(B) ≈ I
+                c_box = A.solve(R * y0 + (R * yW) * dW + (R * yD) * dD)
+                dcw = A.solve(R * yW - RW * c_box)
+                dcm = A.solve(R * yD - RD * c_box)
             except (ZeroDivisionError, ValueError):
                 return f"basis {list(what)} of (T_{i}, v_{j}) not proved invertible"
-            c = c0 + dcw * (W - cw) + dcm * (Mu - cm)
+            c = c0 + dcw * dW + dcm * dD
             total = sum((abs(c[r, 0]) for r in range(n)), arb(0))
             if not total < 1:
                 return f"sum |c| < 1 not proved for (T_{i}, v_{j})"
@@ -249,15 +272,29 @@ class BranchValues:
         return self.cache[q]
 
 
-def _enclosure(values: BranchValues, a: fmpq, b: fmpq) -> tuple[fmpq, fmpq]:
-    """The μ range proposed for the box (checked by :func:`centered_failure`): the exact ``μ(a)``,
-    ``μ(b)`` widened by a quarter of their distance (and ``2^-60``), rounded outward to ``2^-64``;
-    exact rules, so the same bytes on every machine."""
-    (a1, a2), (b1, b2) = values.at(a), values.at(b)
-    lo, hi = min(a1, b1), max(a2, b2)
-    pad = (hi - lo) / 4 + fmpq(1, 2**60)
+SLOPE_GRID = 2**32
+"""The slope of a sheared box is a multiple of ``2^-32`` (an exact rounding rule)."""
+
+
+def _enclosure(values: BranchValues, curve: Curve, a: fmpq, b: fmpq) -> tuple[fmpq, fmpq, fmpq]:
+    """The sheared box proposed for ``[a, b]`` (checked by :func:`centered_failure`): the slope
+    ``s`` of the chord from ``μ(a)`` to ``μ(b)`` (exact values, rounded to :data:`SLOPE_GRID`) and
+    the range of ``δ = μ − s(w − c)`` at ``a``, ``c``, ``b`` widened by ``4^k`` times its width (the
+    curve's sagitta; the least ``k ≤ 10`` for which :func:`~prover.exact.branch.encloses_branch`
+    holds) and ``2^-60``, rounded outward to ``2^-64``; exact rules, so the same bytes on every
+    machine.  Returns ``(m1, m2, s)``."""
+    c = (a + b) / 2
+    (a1, a2), (c1, c2), (b1, b2) = values.at(a), values.at(c), values.at(b)
+    s = fmpq(((b1 - a1) / (b - a) * SLOPE_GRID).floor(), SLOPE_GRID)
+    ds = [(a1 - s * (a - c), a2 - s * (a - c)), (c1, c2), (b1 - s * (b - c), b2 - s * (b - c))]
+    lo, hi = min(x for x, _ in ds), max(y for _, y in ds)
     grid = 2**64
-    return fmpq(((lo - pad) * grid).floor(), grid), fmpq(-((-(hi + pad) * grid).floor()), grid)
+    for k in range(11):
+        pad = (hi - lo) * 4**k + fmpq(1, 2**60)
+        m1, m2 = fmpq(((lo - pad) * grid).floor(), grid), fmpq(-((-(hi + pad) * grid).floor()), grid)
+        if encloses_branch(curve, a, b, m1, m2, s):
+            break
+    return m1, m2, s
 
 
 def grow_run(mats, fam: MatrixFamily, curve: Curve, cand, s: fmpq, lo: fmpq, hi: fmpq,
@@ -284,10 +321,10 @@ def grow_run(mats, fam: MatrixFamily, curve: Curve, cand, s: fmpq, lo: fmpq, hi:
                 break
             y = min(x + h, hi) if direction > 0 else max(x - h, lo)
             a, b = (x, y) if direction > 0 else (y, x)
-            m1, m2 = _enclosure(values, a, b)
-            reason = centered_failure(mats, curve, cand, a, b, m1, m2)
+            m1, m2, sl = _enclosure(values, curve, a, b)
+            reason = centered_failure(mats, curve, cand, a, b, m1, m2, sl)
             if reason is None:
-                boxes.append((a, b, m1, m2))
+                boxes.append((a, b, m1, m2, sl))
                 x, h = y, h * 2
             elif h / 2 >= hmin:
                 h /= 2
@@ -336,10 +373,8 @@ def below_one(curve: Curve, boxes) -> list[Interval]:
     out = []
     for lo, hi in zip(cuts, cuts[1:]):
         q = rational_between(lo, hi)
-        box = next(bx for bx in boxes if bx[0] <= q <= bx[1])
-        if below_one_at(curve, q, box[2], box[3]):
-            if out and out[-1].upper == lo and False:
-                pass
+        a, b, m1, m2, sl = next(bx for bx in boxes if bx[0] <= q <= bx[1])
+        if below_one_at(curve, q, m1, m2, sl, (a + b) / 2):
             out.append(Interval(lo, hi))
     return out
 
@@ -382,7 +417,7 @@ class CurvePolytopeEvidence:
                 "units": [{"unit": int(k), "scale": q_str(q)} for k, q in cp.units],
                 "vertices": verts,
                 "pairs": pairs,
-                "boxes": [[q_str(a), q_str(b), q_str(m1), q_str(m2)] for a, b, m1, m2 in cp.boxes],
+                "boxes": [[q_str(a), q_str(b), q_str(m1), q_str(m2), q_str(sl)] for a, b, m1, m2, sl in cp.boxes],
                 "intervals": [{"lower": endpoint_json(iv.lower), "upper": endpoint_json(iv.upper)}
                               for iv in cp.intervals]}
 
@@ -401,24 +436,36 @@ def _rational_near(x: RealAlgebraic, d: fmpq, below: bool) -> fmpq:
     return rational_between(RealAlgebraic.from_rational(lb), RealAlgebraic.from_rational(lb + d))
 
 
+MAX_CURVE_ATTEMPTS = 6
+"""Curve polytopes tried per undecided piece at most (the first at its middle, then one at the
+middle of each part still open; a heuristic budget)."""
+
+
 def curve_evidence(problem, facts) -> list[CurvePolytopeEvidence]:
     """Curve polytopes for the pieces left undecided by the methods before (``facts``), only
     when the problem asks for the exact answer (``gap == 0``) and ``ΔDˡS`` exists identically.
     Each piece ``(x, y)`` is attacked on ``[x − L/4, y + L/4]`` (``L`` its length, rational ends
-    next to it); the float search proposes, the boxes prove (module docstring)."""
+    next to it); what stays open of it is attacked again the same way (a new proposal at its
+    middle: the polytope's combinatorics may change along the branch), up to
+    :data:`MAX_CURVE_ATTEMPTS` per piece.  The float search proposes, the boxes prove (module
+    docstring)."""
     if problem.gap is None or problem.gap != 0 or facts.conditions.status != "identically":
         return []
     if len(mats_size(problem)) > MAX_SIZE:  # the checker's limit on the size of the matrices
         return []
     universe = problem.universe().minus(facts.failing).minus(facts.proved)
     out, work = [], 0
-    for piece in universe.pieces():
+    pending = [(piece, n) for n, piece in enumerate(universe.pieces())]
+    tries: dict[int, int] = {}
+    while pending:
+        piece, root = pending.pop(0)
         if problem.should_stop is not None and problem.should_stop():
             break
         if piece.lower is None or piece.upper is None:
             facts.attempts.append({"target": None, "value": None, "proved": None, "seconds": 0.0,
                                    "error": "curve polytope: an unbounded piece is not attacked"})
             continue
+        tries[root] = tries.get(root, 0) + 1
         width = float(piece.upper) - float(piece.lower)
         d = fmpq(max(int(width / 4 * 2**60), 1), 2**60)
         a = _rational_near(piece.lower, d, True)
@@ -439,6 +486,7 @@ def curve_evidence(problem, facts) -> list[CurvePolytopeEvidence]:
                         + (", ".join(f"({float(iv.lower):.9g}, {float(iv.upper):.9g})" for cp in cps
                                      for iv in cp.intervals) or "nothing")
                         + f" in {entry['seconds']:.2f} s" + (f" ({why})" if why else ""))
+        kept = []
         for cp in cps:  # the checker's work limit (prover/check/curve_polytope.py), summed over the items
             cost = curve_work(len(mats_size(problem)), len(cp.vertices), len(cp.pairs), len(cp.boxes))
             if work + cost > WORK_SCALE * MAX_POLYTOPE_WORK:
@@ -446,6 +494,10 @@ def curve_evidence(problem, facts) -> list[CurvePolytopeEvidence]:
                 continue
             work += cost
             out.append(CurvePolytopeEvidence(cp))
+            kept.extend(cp.intervals)
+        if kept and tries[root] < MAX_CURVE_ATTEMPTS:
+            rest = LineSet.from_piece(piece).minus(LineSet.from_region(kept))
+            pending.extend((p, root) for p in rest.pieces())
     return out
 
 
