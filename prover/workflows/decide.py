@@ -97,7 +97,8 @@ def run_decide(options: DecideOptions, *, executor=None, tick=None, log=None) ->
         why = time_limit_text(options.time_limit) if should_stop is not None and should_stop() else \
             "no polytope found for them"
         if options.gap == 0:
-            fails = [a["error"] for a in (analysis.facts.attempts or []) if a.get("curve") and a.get("error")]
+            curve = [a for a in (analysis.facts.attempts or []) if a.get("curve") and a.get("error")]
+            fails = [a["error"] for a in curve if a.get("open")] or [a["error"] for a in curve]
             why = why if not fails else "; ".join(fails)
             stopped = f"{len(long_pieces)} undecided piece(s) remain with --gap 0 ({why})"
         else:

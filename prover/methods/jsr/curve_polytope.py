@@ -42,7 +42,7 @@ from prover.exact.branch import (Curve, Powers, PolyVector, ball, below_one_at, 
 from prover.exact.lineset import LineSet
 from prover.exact.region import Interval
 from prover.exact.serial import endpoint_json, q_str
-from prover.methods.jsr.curve_search import bareiss_det, lift, mu_float, propose
+from prover.methods.jsr.curve_search import bareiss_det, end_study, lift, mu_float, propose
 from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, family, scheme_matrices, word_product
 
 MIN_WIDTH_BITS = 24
@@ -495,9 +495,19 @@ def curve_evidence(problem, facts) -> list[CurvePolytopeEvidence]:
             work += cost
             out.append(CurvePolytopeEvidence(cp))
             kept.extend(cp.intervals)
+        rest = LineSet.from_piece(piece).minus(LineSet.from_region(kept)).pieces() if kept else [piece]
         if kept and tries[root] < MAX_CURVE_ATTEMPTS:
-            rest = LineSet.from_piece(piece).minus(LineSet.from_region(kept))
-            pending.extend((p, root) for p in rest.pieces())
+            pending.extend((p, root) for p in rest)
+            continue
+        for p in rest:  # stays open: say which piece and why (the last failure, and a float study of its ends)
+            fam = family(problem.scheme.symbol, problem.smoothness, problem.scheme.arity)
+            notes = [n for e in (p.lower, p.upper) if e is not None
+                     for n in [end_study(fam, float(e))] if n is not None]
+            facts.attempts.append({"target": None, "value": None, "proved": None, "seconds": 0.0, "curve": True,
+                                   "open": True,
+                                   "error": f"curve polytope: [{float(p.lower):.9g}, {float(p.upper):.9g}] stays open "
+                                            f"after {tries[root]} attempt(s) (last: {why or 'nothing proved'})"
+                                            + (f"; {notes[0]}" if notes else "")})
     return out
 
 

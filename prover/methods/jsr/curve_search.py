@@ -18,8 +18,9 @@ from flint import fmpq, fmpq_mpoly
 
 from prover.check.curve_polytope import MAX_START_WORK
 from prover.exact.branch import curve_context
-from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, word_product, word_product_float
+from prover.methods.jsr.matrices import MatrixFamily, PolyMatrix, alphabet, word_product, word_product_float
 from prover.methods.jsr.polytope_search import Gauge, estimate_jsr, lp_support, spectral_radius
+from prover.methods.jsr.products import lyndon_words
 
 INSIDE = 1 + 1e-9
 
@@ -254,3 +255,26 @@ def _dyadic(x: float) -> fmpq:
 
 def mu_float(fam: MatrixFamily, word: str, w: float) -> float:
     return spectral_radius(word_product_float(fam.floats(w), word)) ** (1.0 / len(word))
+
+
+def end_study(fam: MatrixFamily, w: float, max_length: int = 6) -> str | None:
+    """Why curve polytopes may not reach the end ``w`` (floats; a diagnosis for the user, never a
+    claim): the Lyndon words of length ≤ ``max_length`` whose ``ρ(P)^{1/|P|}`` ties the largest
+    one at ``w`` (relative 1e-9) and how many eigenvalues of the best product have that modulus.
+    A text when the best product is not dominant there (more than the best word and its mirror
+    image tie, or a second eigenvalue of the same modulus), else None."""
+    Tf = fam.floats(w)
+    scored = [(spectral_radius(word_product_float(Tf, u)) ** (1.0 / len(u)), u)
+              for u in lyndon_words(max_length, alphabet(fam.count))]
+    top = max(r for r, _ in scored)
+    tied = [u for r, u in scored if r >= top * (1 - 1e-9)]
+    best = min(tied, key=lambda u: (len(u), u))
+    ev = np.abs(np.linalg.eigvals(word_product_float(Tf, best)))
+    lead = int(np.sum(ev >= ev.max() * (1 - 1e-9)))
+    if len(tied) <= 2 and lead == 1:
+        return None
+    return (f"at w = {w:.9g} (float study) {len(tied)} of the {len(scored)} products of length <= {max_length} reach "
+            f"the largest rho(P)^(1/|P|) = {top:.9g} and T_{best} has {lead} eigenvalue(s) of that modulus: no "
+            "dominant spectrum-maximising product there, so the images a curve polytope needs strictly inside "
+            "approach its boundary; each polytope stops short of this end and the next needs longer vertex "
+            "chains: finitely many curve polytopes cannot reach it")
