@@ -206,3 +206,75 @@ def test_the_exact_certificate_is_accepted_and_guarded(exact_cert):
     wrong = copy.deepcopy(exact_cert)  # the curve of T_0 alone: F does not divide its characteristic polynomial
     next(e for e in wrong["evidence"] if e["kind"] == "curve-polytope")["starts"][0]["word"] = "0"
     cert_rejects(wrong, "F does not divide")
+
+
+def test_a_changed_slope_or_a_malformed_box_is_rejected(near_end):
+    symbol, _, item = near_end
+    assert all(len(b) == 5 for b in item["boxes"])  # [a, b, m1, m2, slope]: sheared along the branch
+    bent = copy.deepcopy(item)  # the box tilted away from the branch: it no longer encloses it
+    bent["boxes"][0][4] = str(fmpq(bent["boxes"][0][4]) + 1)
+    rejects(symbol, bent, "are not proved of opposite signs")
+    long = copy.deepcopy(item)
+    long["boxes"][0] = long["boxes"][0] + ["0"]
+    rejects(symbol, long, "a box is [a, b, m1, m2] or [a, b, m1, m2, slope]")
+
+
+def test_a_flat_box_is_what_a_slope_of_zero_means(near_end):
+    # [a, b, m1, m2] is the slope-0 box: the same box with an explicit "0" checks the same way
+    symbol, _, item = near_end
+    k = len(item["boxes"]) - 1
+    flat4, flat5 = copy.deepcopy(item), copy.deepcopy(item)
+    for it in (flat4, flat5):
+        a, b, m1, m2, s = (fmpq(x) for x in it["boxes"][k])
+        t = abs(s) * (b - a) / 2  # the rectangle around the sheared box
+        it["boxes"][k] = [str(a), str(b), str(m1 - t), str(m2 + t)] + (["0"] if it is flat5 else [])
+    outcomes = []
+    for it in (flat4, flat5):
+        try:
+            verify(symbol, it)
+            outcomes.append("accepted")
+        except CheckFailure as exc:
+            outcomes.append(str(exc).split(": ", 1)[1])
+    assert outcomes[0] == outcomes[1]
+
+
+@pytest.fixture(scope="module")
+def six_point():
+    from prover.input.spec import load_scheme
+    return load_scheme("six-point").scheme.symbol
+
+
+def test_six_point_c1_right_end_is_exact(six_point):
+    # Weissman's 6-point family (P5), C^1: the curve of T_0's leading eigenvalue is
+    # F = mu^2 + mu/8 - 4 w mu - 64 w^2 (a factor of det(mu I - T_0)); F(w, 1) = -(512w^2 + 32w - 9)/8,
+    # so the proved end is (-1 + sqrt(19))/32 ≈ 0.1049656, where the spectral condition refutes C^1
+    cps, _ = prove_curve(six_point, 1, fmpq(104, 1000), fmpq(105, 1000), sample=fmpq(1045, 10000))
+    [cp] = cps
+    w, mu = cp.F.context().gens()
+    assert cp.F == mu**2 + mu / 8 - 4 * w * mu - 64 * w**2
+    [iv] = cp.intervals
+    assert iv.upper.minpoly.coeffs() == [-9, 32, 512] and abs(float(iv.upper) - 0.10496559198564605) < 1e-15
+    assert float(iv.lower) < 0.1045
+    item = json.loads(json.dumps(CurvePolytopeEvidence(cp).json()))
+    ivs, line = C.curve_interval(item, "item", None, scheme_matrices(six_point, 1))
+    assert len(ivs) == 1 and "JSR = mu(w)" in line
+    bad = copy.deepcopy(item)  # a basis pair that is not contained
+    k = next(k for k, p in enumerate(bad["pairs"]) if "basis" in p)
+    bad["pairs"][k]["basis"] = list(range(8))
+    with pytest.raises(CheckFailure):
+        C.curve_interval(bad, "item", None, scheme_matrices(six_point, 1))
+
+
+def test_six_point_c2_end_is_exact(six_point):
+    # P5, C^2: near the end the s.m.p. is T_0T_1; its curve has F(w, 1) = -(524288w^5 - 65536w^4 + 12800w^3
+    # - 352w^2 + 61w - 3)/2, whose root ≈ 0.0447159 is where the product T_0T_1 refutes C^2
+    cps, why = prove_curve(six_point, 2, fmpq(446, 10000), fmpq(448, 10000), sample=fmpq(447, 10000))
+    [cp] = cps
+    assert why is None and [s for s, _ in cp.starts] == ["01"]
+    [iv] = cp.intervals
+    assert iv.lower == iv.lower.from_rational(fmpq(446, 10000))
+    assert iv.upper.minpoly.coeffs() == [-3, 61, -352, 12800, -65536, 524288]
+    assert abs(float(iv.upper) - 0.04471586164368289) < 1e-15
+    item = json.loads(json.dumps(CurvePolytopeEvidence(cp).json()))
+    ivs, _ = C.curve_interval(item, "item", None, scheme_matrices(six_point, 2))
+    assert len(ivs) == 1
