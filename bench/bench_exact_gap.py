@@ -7,6 +7,8 @@ size.
 
     .venv/bin/python bench/bench_exact_gap.py                 # the four-point C^1 case
     .venv/bin/python bench/bench_exact_gap.py --all           # also dual-four-point C^2 on (0, 1/16)
+    .venv/bin/python bench/bench_exact_gap.py --six           # the six-point (Weissman) C^1 and C^2 cases (P5),
+                                                              # --gap 0 only (issue 18: <= 2 min run + check)
 """
 
 from __future__ import annotations
@@ -23,8 +25,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 PROVER = [sys.executable, "-m", "prover"]
 
-CASES = [("four-point", ["--smoothness", "1"])]
-MORE = [("dual-four-point", ["--smoothness", "2", "--param-range=0,1/16"])]
+GAPS = ("1e-6", "0")
+CASES = [("four-point", ["--smoothness", "1"], GAPS)]
+MORE = [("dual-four-point", ["--smoothness", "2", "--param-range=0,1/16"], GAPS),
+        ("four-point", ["--smoothness", "0"], ("0",))]  # the end -1/2 stays open (README, P0)
+SIX = [("six-point", ["--smoothness", "1", "--param-range=-1/10,1/5", "--max-length", "4"], ("0",)),
+       ("six-point", ["--smoothness", "2", "--param-range=0,1/10", "--max-length", "4"], ("0",)),
+       ("six-point", ["--smoothness", "2", "--param-range=0,1/10"], ("0",))]
 
 
 def timed(args: list[str]) -> tuple[float, float, str]:
@@ -55,12 +62,13 @@ def run(scheme: str, opts: list[str], gap: str, out: str) -> dict:
 
 
 def main(argv: list[str]) -> None:
-    cases = CASES + (MORE if "--all" in argv else [])
+    cases = ([] if "--six" in argv and "--all" not in argv else CASES) + (MORE if "--all" in argv else []) \
+        + (SIX if "--six" in argv or "--all" in argv else [])
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for scheme, opts in cases:
-            for gap in ("1e-6", "0"):
-                rows.append(run(scheme, opts, gap, os.path.join(tmp, gap)))
+        for n, (scheme, opts, gaps) in enumerate(cases):
+            for gap in gaps:
+                rows.append(run(scheme, opts, gap, os.path.join(tmp, f"{n}-{gap}")))
     print("| scheme | options | --gap | decide s (cpu) | check s (cpu) | total s (cpu) | undecided | polytopes | "
           "curve polytopes | boxes | certificate bytes |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")

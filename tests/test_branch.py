@@ -71,9 +71,9 @@ def test_the_centred_form_encloses_a_polynomial_vector_tightly():
     a, b, m1, m2 = Q(1, 3), Q(1, 3) + Q(1, 1000), Q(1, 2), Q(1, 2) + Q(1, 1000)
     W, M = arb(a).union(arb(b)), arb(m1).union(arb(m2))
     cw, cm = arb((a + b) / 2), arb((m1 + m2) / 2)
-    at_c, on_b = Powers(cw, cm, pv.wdeg, pv.mudeg), Powers(W, M, pv.wdeg, pv.mudeg)
+    at_c, on_b = Powers(cw, cm), Powers(W, M)
     Pc, PB, Pw, Pm = centred_vector(pv, at_c, on_b, W - cw, M - cm)
-    naive = Powers(W, M, pv.wdeg, pv.mudeg).eval(pv.value[0])
+    naive = Powers(W, M).eval(pv.value[0])
     for x in (a, b, (a + b) / 2):
         for y in (m1, m2):
             exact = fmpq(P[0].subs({"w": x, "mu": y}).to_dict().get((0, 0), 0))

@@ -26,7 +26,7 @@ What is verified (JSR.md §6, §7; Guglielmi–Protasov, Found. Comput. Math. 13
 Any comparison a ball cannot decide rejects.  Work limits before any evaluation.
 """
 
-from flint import arb, arb_mat, fmpq, fmpq_mpoly_ctx, fmpq_poly
+from flint import arb, arb_mat, arb_poly, fmpq, fmpq_mpoly_ctx, fmpq_poly
 from flint import ctx as flint_ctx
 
 from prover.check import jsr_matrices as J
@@ -153,29 +153,34 @@ def _deriv(terms, var):
 
 
 class _Poly:
-    """One exact polynomial of Q[w, mu] as ball terms, with its two partial derivatives."""
+    """One exact polynomial of Q[w, mu] and its two partial derivatives, each as the coefficient
+    polynomials in w of the powers of mu (``arb_poly``; Horner in mu over ``arb_poly`` in w)."""
 
     __slots__ = ("v", "dw", "dm")
 
     def __init__(self, p):
         d = {(int(k[0]), int(k[1])): fmpq(c) for k, c in p.to_dict().items()}
-        self.v = [(i, j, arb(c)) for (i, j), c in d.items()]
-        self.dw = [(i - 1, j, arb(c * i)) for (i, j), c in d.items() if i]
-        self.dm = [(i, j - 1, arb(c * j)) for (i, j), c in d.items() if j]
+        self.v = _by_mu(d)
+        self.dw = _by_mu({(i - 1, j): c * i for (i, j), c in d.items() if i})
+        self.dm = _by_mu({(i, j - 1): c * j for (i, j), c in d.items() if j})
 
 
-def _sum_terms(terms, wp, mp):
-    s = arb(0)
-    for i, j, c in terms:
-        s += c * wp[i] * mp[j]
-    return s
-
-
-def _pows(x, k):
-    out = [arb(1)]
-    for _ in range(k):
-        out.append(out[-1] * x)
+def _by_mu(d):
+    if not d:
+        return []
+    out = []
+    for j in range(max(j for _, j in d) + 1):
+        row = {i: c for (i, jj), c in d.items() if jj == j}
+        out.append(arb_poly([arb(row.get(i, fmpq(0))) for i in range(max(row) + 1)]) if row else None)
     return out
+
+
+def _sum_terms(rows, w, mu):
+    """``sum_j A_j(w) mu^j`` at balls (an enclosure)."""
+    s = arb(0)
+    for A in reversed(rows):
+        s = s * mu + (A(w) if A is not None else arb(0))
+    return s
 
 
 class _Sheared:
@@ -183,21 +188,19 @@ class _Sheared:
     ``(w, d = mu - s (w - c))``: for ``v = P / mu^e`` the centre value and, on the box, ``v`` and its
     partial derivatives ``v_W = v_w + s v_mu`` and ``v_d = v_mu``."""
 
-    def __init__(self, a, b, m1, m2, s, wdeg, mdeg):
+    def __init__(self, a, b, m1, m2, s):
         t = abs(s) * (b - a) / 2
         self.W, self.Mu = _ball(a, b), _ball(m1 - t, m2 + t)
         self.cw, self.cm, self.s = arb((a + b) / 2), arb((m1 + m2) / 2), arb(s)
         self.dW, self.dD = self.W - self.cw, _ball(m1, m2) - self.cm
-        self.wc, self.mc = _pows(self.cw, wdeg), _pows(self.cm, mdeg)
-        self.wb, self.mb = _pows(self.W, wdeg), _pows(self.Mu, mdeg)
 
     def vector(self, polys, e):
         """``(v(c), v(B), v_W(B), v_d(B))`` as column balls (mean value theorem on the convex box)."""
         vc, vb, vW, vd = [], [], [], []
         me, me1, mce = self.Mu ** e, self.Mu ** (e + 1), self.cm ** e
         for p in polys:
-            pc = _sum_terms(p.v, self.wc, self.mc)
-            pw, pm = _sum_terms(p.dw, self.wb, self.mb), _sum_terms(p.dm, self.wb, self.mb)
+            pc = _sum_terms(p.v, self.cw, self.cm)
+            pw, pm = _sum_terms(p.dw, self.W, self.Mu), _sum_terms(p.dm, self.W, self.Mu)
             pb = pc + (pw + self.s * pm) * self.dW + pm * self.dD
             dmu = pm / me - pb * arb(e) / me1
             vc.append(pc / mce)
@@ -215,7 +218,7 @@ def _mid_inverse(M):
     return arb_mat([[inv[r, k].mid() for k in range(n)] for r in range(n)])
 
 
-def check_box(where, terms, dw, dmu, polys, basis_pairs, degrees, a, b, m1, m2, s):
+def check_box(where, terms, dw, dmu, polys, basis_pairs, a, b, m1, m2, s):
     """The box ``{a <= w <= b, m1 <= mu - s (w - c) <= m2}`` (module docstring, 3.): the enclosure of the
     branch (with ``G(w, d) = F(w, d + s (w - c))``: ``G(w, m1)``, ``G(w, m2)`` of strict opposite signs
     by the mean-value form ``G(c, m) + (F_w + s F_mu)(B) (W - c)``, and ``F_mu != 0`` on the box),
@@ -227,7 +230,7 @@ def check_box(where, terms, dw, dmu, polys, basis_pairs, degrees, a, b, m1, m2, 
         fail(where, "a box needs a < b and m1 < m2")
     if not m1 < m2:
         fail(where, "a box needs a < b and m1 < m2")
-    B = _Sheared(a, b, m1, m2, s, *degrees)
+    B = _Sheared(a, b, m1, m2, s)
     if not B.Mu > 0:
         fail(where, "mu must be positive on the box")
     sides = []
@@ -283,9 +286,7 @@ def box_polys(T, starts, units, vertices, basis_pairs):
         P, e = V[j]
         img = [sum((TL[i][r][c] * P[c] for c in range(n) if not TL[i][r][c].is_zero()), zero) for r in range(n)]
         out[("y", i, j)] = ([_Poly(p) for p in img], e + 1)
-    wdeg = max((t[0] for ps, _ in out.values() for p in ps for t in p.v), default=0)
-    mdeg = max((t[1] for ps, _ in out.values() for p in ps for t in p.v), default=0)
-    return out, (wdeg, mdeg)
+    return out
 
 
 def exact_vertices(T, starts, units, vertices, needed):
@@ -438,7 +439,7 @@ def curve_interval(item, where, claim, T):
     old = flint_ctx.prec
     flint_ctx.prec = max(old, PRECISION)
     try:
-        polys, degrees = box_polys(T, starts, units, vertices, basis_pairs)
+        polys = box_polys(T, starts, units, vertices, basis_pairs)
         for k, bx in enumerate(boxes):
             w = f"{where}.boxes[{k}]"
             if not (isinstance(bx, list) and len(bx) in (4, 5)):
@@ -447,7 +448,7 @@ def curve_interval(item, where, claim, T):
             sl = rational(bx[4], w) if len(bx) == 5 else fmpq(0)
             if parsed and parsed[-1][1] != a:
                 fail(w, "the boxes must be contiguous in w")
-            check_box(w, terms, dw, dmu, polys, basis_pairs, degrees, a, b, m1, m2, sl)
+            check_box(w, terms, dw, dmu, polys, basis_pairs, a, b, m1, m2, sl)
             parsed.append((a, b, m1, m2, sl))
     finally:
         flint_ctx.prec = old

@@ -222,35 +222,49 @@ def adjugate_column_pair(A: arb_mat, dA: list[arb_mat], c: int) -> tuple[arb_mat
 # adjugate of an interval matrix), the overestimation is of the order of the box's width only.
 
 
+def nested(p) -> list:
+    """``p(w, μ) = Σ_j A_j(w) μ^j`` as the list of ``A_j`` (``arb_poly``, exact rational
+    coefficients as balls), for Horner evaluation in ``μ`` over ``arb_poly`` evaluation in ``w``."""
+    by_mu: dict[int, dict[int, fmpq]] = {}
+    for k, c in p.to_dict().items():
+        by_mu.setdefault(int(k[1]), {})[int(k[0])] = fmpq(c)
+    top = max(by_mu, default=-1)
+    out = []
+    for j in range(top + 1):
+        cs = by_mu.get(j)
+        if not cs:
+            out.append(None)
+            continue
+        out.append(arb_poly([arb(cs.get(i, fmpq(0))) for i in range(max(cs) + 1)]))
+    return out
+
+
+def nested_eval(nest: list, W: arb, M: arb) -> arb:
+    """``Σ_j A_j(W) M^j`` (Horner in ``M``; an enclosure of the values on ``W × M``)."""
+    s = arb(0)
+    for A in reversed(nest):
+        s = s * M + (A(W) if A is not None else arb(0))
+    return s
+
+
 class PolyVector:
     """Coordinates ``P_r(w, μ)`` (``fmpq_mpoly`` over :func:`curve_context`) with their partial
-    derivatives, as term lists for ball evaluation."""
+    derivatives, nested for ball evaluation (:func:`nested`)."""
 
     def __init__(self, coords):
-        def terms(p):
-            return [(int(k[0]), int(k[1]), arb(fmpq(c))) for k, c in p.to_dict().items()]
-        self.value = [terms(p) for p in coords]
-        self.dw = [terms(p.derivative("w")) for p in coords]
-        self.dmu = [terms(p.derivative("mu")) for p in coords]
-        self.wdeg = max((i for t in self.value for i, _, _ in t), default=0)
-        self.mudeg = max((j for t in self.value for _, j, _ in t), default=0)
+        self.value = [nested(p) for p in coords]
+        self.dw = [nested(p.derivative("w")) for p in coords]
+        self.dmu = [nested(p.derivative("mu")) for p in coords]
 
 
 class Powers:
-    """``W^i`` and ``M^j`` of two balls, computed once (an enclosure of each power)."""
+    """A point of evaluation: the balls ``W`` and ``M``."""
 
-    def __init__(self, W: arb, M: arb, wdeg: int, mudeg: int):
-        self.w, self.mu = [arb(1)], [arb(1)]
-        for _ in range(wdeg):
-            self.w.append(self.w[-1] * W)
-        for _ in range(mudeg):
-            self.mu.append(self.mu[-1] * M)
+    def __init__(self, W: arb, M: arb):
+        self.W, self.M = W, M
 
-    def eval(self, terms) -> arb:
-        s = arb(0)
-        for i, j, c in terms:
-            s += c * self.w[i] * self.mu[j]
-        return s
+    def eval(self, nest) -> arb:
+        return nested_eval(nest, self.W, self.M)
 
 
 def centred_vector(pv: PolyVector, centre: Powers, box: Powers, dW: arb, dM: arb):

@@ -82,6 +82,10 @@ class BoxData:
         n = len(mats[0])
         T = [[[lift(e) for e in row] for row in M] for M in mats]
         V = exact_vertices(mats, cand)
+        with precision():  # the coefficients as balls of PRECISION bits
+            self._build(T, V, cand, n, zero)
+
+    def _build(self, T, V, cand, n, zero):
         self.vertices = [(PolyVector(P), e) for P, e in V]
         self.images = {}
         for (i, j), (how, what) in cand.pairs.items():
@@ -90,8 +94,6 @@ class BoxData:
             P, e = V[j]
             img = [sum((T[i][r][k] * P[k] for k in range(n) if not T[i][r][k].is_zero()), zero) for r in range(n)]
             self.images[(i, j)] = (PolyVector(img), e + 1)
-        self.wdeg = max(pv.wdeg for pv, _ in list(self.vertices) + list(self.images.values()))
-        self.mudeg = max(pv.mudeg for pv, _ in list(self.vertices) + list(self.images.values()))
 
 
 def box_data(mats, cand) -> BoxData:
@@ -144,7 +146,7 @@ def centered_failure(mats, curve: Curve, cand, a, b, m1, m2, slope=fmpq(0)) -> s
         W, Mu, D = ball(a, b), ball(r1, r2), ball(m1, m2)
         cw, cm, s = arb((a + b) / 2), arb((m1 + m2) / 2), arb(fmpq(slope))
         dW, dD = W - cw, D - cm
-        at_c, on_b = Powers(cw, cm, data.wdeg, data.mudeg), Powers(W, Mu, data.wdeg, data.mudeg)
+        at_c, on_b = Powers(cw, cm), Powers(W, Mu)
 
         def enclose(pv, e):
             Pc, _, Pw, Pm = centred_vector(pv, at_c, on_b, dW, dD)
