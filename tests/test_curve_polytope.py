@@ -217,6 +217,9 @@ def test_a_changed_slope_or_a_malformed_box_is_rejected(near_end):
     long = copy.deepcopy(item)
     long["boxes"][0] = long["boxes"][0] + ["0"]
     rejects(symbol, long, "a box is [a, b, m1, m2] or [a, b, m1, m2, slope]")
+    negative = copy.deepcopy(item)  # mu <= 0 in the box: the vertices divide by powers of mu
+    negative["boxes"][0][2] = "-1"
+    rejects(symbol, negative, "mu must be positive on the box")
 
 
 def test_a_flat_box_is_what_a_slope_of_zero_means(near_end):
