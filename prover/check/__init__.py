@@ -27,9 +27,10 @@ Trust base — what a verdict of this package relies on, and nothing else:
   linear systems by exact Gaussian elimination over the field.
 * curve polytopes (``curve_polytope``): ``fmpq_mpoly`` in Q[w, mu] (+, -, *, powers, ``divmod`` by the
   one curve polynomial F: the characteristic polynomials by Bareiss with exact divisions, F dividing
-  them and the identities of the cycle), ``arb`` / ``arb_poly`` / ``arb_mat`` balls (+, *, /, ``det`` of
-  minors, ``solve``) for the boxes in (w, mu): the branch enclosure and every strict containment; a
-  comparison a ball cannot decide rejects.
+  them, the identities of the cycle and the exact vertex polynomials), ``arb`` / ``arb_poly`` / ``arb_mat``
+  balls (+, *, /, Horner evaluation, ``inv`` (its midpoint only preconditions), ``solve``) for the boxes
+  in (w, mu), sheared along the branch: the branch enclosure and every strict containment (mean-value
+  forms); a comparison a ball cannot decide rejects.
 
 Nothing from the rest of ``prover`` is used except ``prover.errors``; every decision
 is exact (rationals, root counts by Descartes' rule with bisection, real algebraic numbers) or, in the Fourier

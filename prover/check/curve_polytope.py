@@ -12,11 +12,15 @@ What is verified (JSR.md §6, §7; Guglielmi–Protasov, Found. Comput. Math. 13
    start: exact; an
    ``equals`` pair ``T_i v_j / μ = ±v_k`` is verified as ``F | (T_i P_j μ^{e_k} ∓ P_k μ^{e_j+1})``
    over Q[w, μ] (``v = P / μ^e``; the remainder by the single divisor F is 0 iff it divides).
-3. The boxes ``[a, b] × [m1, m2]`` (contiguous in w, ``m1 > 0``): with ``arb`` balls,
-   ``F(w, m1)``, ``F(w, m2)`` of strict opposite signs on ``[a, b]`` (mean-value form) and
-   ``∂F/∂μ ≠ 0`` on the box — a unique continuous root ``μ(w) ∈ [m1, m2]``; and for every
-   ``basis`` pair, on the whole box, ``V_S`` invertible (ball solve) with ``Σ|V_S⁻¹T_i v_j/μ| < 1``
-   (a mean-value enclosure of ``c`` from the centre of the box and the derivatives on it).
+3. The boxes ``[a, b, m1, m2, s]`` = ``{a ≤ w ≤ b, m1 ≤ μ − s(w − c) ≤ m2}``, ``c = (a + b)/2``
+   (contiguous in w; four entries: ``s = 0``; ``μ > 0`` on the box): with ``arb`` balls,
+   ``F(w, m1 + s(w − c))``, ``F(w, m2 + s(w − c))`` of strict opposite signs on ``[a, b]`` (mean-value
+   form, derivative ``F_w + s F_μ``) and ``∂F/∂μ ≠ 0`` on the box — a unique continuous root ``μ(w)``
+   with ``μ(w) − s(w − c) ∈ [m1, m2]``; and for every ``basis`` pair, on the whole box, ``V_S``
+   invertible (ball solve) with ``Σ|V_S⁻¹T_i v_j/μ| < 1``: the vertices and images are the exact
+   polynomial vectors ``P(w, μ)/μ^e`` (``P = T_word x_s`` over Q[w, μ]), enclosed in centred form in
+   ``(w, δ = μ − s(w − c))``, and ``c`` by a mean-value enclosure from the centre, every solve
+   preconditioned by an exact matrix ``R`` near ``V_S(centre)⁻¹`` (``V_S⁻¹y = (R V_S)⁻¹ R y``).
    Then ``T_i K ⊆ μ K`` for all i: ``JSR(w) ≤ μ(w)``; with 1., ``JSR(w) = μ(w)``.
 4. Each claimed open interval lies in the boxes' range and ``μ(w) < 1`` on it: per box either
    ``m2 < 1``, or ``F(w, 1)`` has no root in the part of the interval in the box and

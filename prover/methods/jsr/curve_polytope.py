@@ -17,10 +17,15 @@ Then ``T_i(w) K ⊆ μ K`` for every ``i``, so ``JSR(w) ≤ μ``, and ``μ^{p_s}
 ``Π_s(w)``, so ``JSR(w) ≥ μ``: **JSR(w) = μ(w) exactly** (Guglielmi–Protasov, Found. Comput.
 Math. 13 (2013), with the eigenvalue as a variable; no dominance needs to be proved).
 
-The branch: the parameter interval is cut into boxes ``[a, b] × [m1, m2]`` on which
+The branch: the parameter interval is cut into boxes ``{a ≤ w ≤ b, m1 ≤ μ − s(w − c) ≤ m2}``
+(sheared along the branch's slope ``s``, ``c = (a + b)/2``) on which
 :func:`prover.exact.branch.encloses_branch` proves a unique continuous root ``μ(w)`` of
-``F(w, ·)`` in ``[m1, m2]``; on each box the basis conditions are proved with balls (arb) for
-all ``(w, μ)`` in the box at once (:func:`centered_failure`, a mean-value enclosure).  ``Cˡ``
+``F(w, ·)`` there; on each box the basis conditions are proved with balls (arb) for all
+``(w, μ)`` in the box at once (:func:`centered_failure`, a mean-value enclosure of exact
+polynomial vertices).  Why not rectangles: off the curve the vertices ``adj(Π − μ^p I) e_c`` are
+no eigenvectors, so ``c`` changes fast with ``μ`` at fixed ``w`` (six-point C¹: ``|∂c/∂μ| ~ 10³``
+while ``|dc/dw| ~ 10`` along the curve, whose slope is ``≈ −8``); a rectangle around a steep branch
+is ``|μ'|`` times taller than the sheared box and pays that partial derivative on its height.  ``Cˡ``
 holds where ``μ(w) < 1``: its ends are roots of ``F(w, 1)``, the same algebraic numbers where
 products refute (JSR.md §2).
 
