@@ -23,9 +23,13 @@ The branch: the parameter interval is cut into boxes ``{a ≤ w ≤ b, m1 ≤ μ
 ``F(w, ·)`` there; on each box the basis conditions are proved with balls (arb) for all
 ``(w, μ)`` in the box at once (:func:`centered_failure`, a mean-value enclosure of exact
 polynomial vertices).  Why not rectangles: off the curve the vertices ``adj(Π − μ^p I) e_c`` are
-no eigenvectors, so ``c`` changes fast with ``μ`` at fixed ``w`` (six-point C¹: ``|∂c/∂μ| ~ 10³``
-while ``|dc/dw| ~ 10`` along the curve, whose slope is ``≈ −8``); a rectangle around a steep branch
-is ``|μ'|`` times taller than the sheared box and pays that partial derivative on its height.  ``Cˡ``
+no eigenvectors, and the partial derivatives of ``c`` cancel only along the curve (six-point C¹
+at θ = −0.0545, floats: ``|∂c/∂w| ≈ 210`` at fixed ``μ``, ``|∂c/∂μ| ≈ 28``, but ``|dc/dw| ≈ 15``
+along the curve, whose slope is ``≈ −7.8``); a rectangle of width ``h`` around that branch pays
+``≈ (210 + 8·28) h``, the sheared box ``≈ 15 h`` plus ``28`` times its thickness (``O(h²)``).  Exact
+polynomial vertices avoid the wrapping of ball products along long words and of ball
+determinants (the adjugate), and the preconditioned solves that of nearly singular bases
+(condition numbers up to ``10³`` here).  ``Cˡ``
 holds where ``μ(w) < 1``: its ends are roots of ``F(w, 1)``, the same algebraic numbers where
 products refute (JSR.md §2).
 
