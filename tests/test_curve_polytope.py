@@ -281,3 +281,25 @@ def test_six_point_c2_end_is_exact(six_point):
     item = json.loads(json.dumps(CurvePolytopeEvidence(cp).json()))
     ivs, _ = C.curve_interval(item, "item", None, scheme_matrices(six_point, 2))
     assert len(ivs) == 1
+
+
+def test_a_sheared_box_proves_where_the_rectangle_does_not(six_point):
+    # P5, C^1 at theta = 0.1018 (the end (-1 + sqrt(19))/32 ≈ 0.1049656): the branch has slope ≈ 10.2 and
+    # the worst image lies 3e-3 inside the polytope; off the curve c changes fast with mu, so the rectangle
+    # around the box (10 times taller) pays that derivative: it proves nothing down to 2^-19, while the
+    # box sheared along the branch proves a width of 2^-16 (floats propose, the boxes are exact proofs)
+    from prover.exact.branch import Curve
+    from prover.methods.jsr import curve_polytope as CP
+    from prover.methods.jsr.curve_search import propose
+    from prover.methods.jsr.matrices import family
+    w0 = fmpq(1018, 10000)
+    fam, mats = family(six_point, 1), scheme_matrices(six_point, 1)
+    cand = propose(fam, mats, w0)
+    curve = Curve(cand.F)
+    values = CP.BranchValues(fam, curve, cand.starts[0][0])
+    a, b = w0, w0 + fmpq(1, 2**16)
+    m1, m2, s = CP._enclosure(values, curve, a, b)
+    assert abs(float(s) - 10.2) < 0.1
+    assert CP.centered_failure(mats, curve, cand, a, b, m1, m2, s) is None
+    t = abs(s) * (b - a) / 2  # the rectangle around the same box
+    assert "sum |c| < 1 not proved" in CP.centered_failure(mats, curve, cand, a, b, m1 - t, m2 + t)
