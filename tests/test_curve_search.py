@@ -20,3 +20,15 @@ def test_a_dominant_end_has_no_diagnosis():
     # end (-1 + sqrt(19))/32 ≈ 0.1049656 (P5): the best product and its mirror image only
     assert end_study(family(load_scheme("four-point").scheme.symbol, 0), 0.5) is None
     assert end_study(family(load_scheme("six-point").scheme.symbol, 1), 0.10496559198564605) is None
+
+
+def test_t0_at_minus_one_half_has_the_eigenvalues_one_and_minus_one():
+    # exact: det(x I - T_0(-1/2)) = (x - 1)(x + 1)(x - 1/2)^2 (x + 1/2) for the matrices of ΔS of the 4-point
+    # scheme, so two eigenvalues of modulus 1 (the leading branch mu(w) = (1 + sqrt(1 - 16w))/4 and 2w meet
+    # |.| = 1 at w = -1/2): the end point where the products tie
+    from flint import fmpq, fmpq_mat, fmpq_poly
+    from prover.methods.jsr.matrices import scheme_matrices
+    [T0, _] = scheme_matrices(load_scheme("four-point").scheme.symbol, 0)
+    M = fmpq_mat([[e(fmpq(-1, 2)) for e in row] for row in T0])
+    x = fmpq_poly([0, 1])
+    assert M.charpoly() == (x - 1) * (x + 1) * (x - fmpq(1, 2)) ** 2 * (x + fmpq(1, 2))
