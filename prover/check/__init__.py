@@ -134,7 +134,7 @@ def check_certificate(cert: dict) -> list[str]:
         version = field(cert, "version", "top level", int)
         if version in fmt.retired:
             fail("version", f"version {version} of {name} is no longer accepted: {fmt.retired[version]}")
-        if version != fmt.version:
+        if version != fmt.version and version not in fmt.older:
             fail("version", f"unsupported version {version} of {name} (this checker reads version {fmt.version})")
         return fmt.walker(cert, version, fmt.kinds)
     except CheckFailure:

@@ -46,6 +46,7 @@ class Format(NamedTuple):
     walker: Callable     # walker(cert, version, kinds) -> lines
     kinds: object
     retired: dict = {}   # older version -> why it is no longer accepted
+    older: tuple = ()    # older versions still accepted (the walker receives the version and reads it)
 
 
 DGL = Kinds(
@@ -82,7 +83,8 @@ FORMATS = {
     walk.FORMAT: Format(walk.VERSION, walk.check, DGL),
     fourier.FORMAT: Format(fourier.VERSION, fourier.check_fourier, None),
     fourier_range.FORMAT: Format(fourier_range.VERSION, fourier_range.check_fourier_range, None),
-    regularity.FORMAT: Format(regularity.VERSION, regularity.check_regularity, None, regularity.RETIRED),
+    regularity.FORMAT: Format(regularity.VERSION, regularity.check_regularity, None, regularity.RETIRED,
+                               regularity.OLDER),
     properties.FORMAT: Format(properties.VERSION, properties.check_properties, None),
     variety.FORMAT: Format(variety.VERSION, variety.check_variety, None, variety.RETIRED),
     jsr_family.FORMAT: Format(jsr_family.VERSION, jsr_family.check_jsr, None),

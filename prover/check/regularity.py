@@ -22,7 +22,23 @@ Re-derives from ``scheme`` (arity m, ``scheme.arity``) the m matrices ``T_0, …
 * ``upper`` is given only when the scheme is interpolatory (rule 0 is ``f_{mi} = f_{i+s}``),
   the stability hypothesis of the theorem, which the checker decides from the coefficients.
 
-Version 2 is retired: its upper end used the matrices of ``ΔD^l S`` at the claim's ``l``.
+* ``holder-curve`` (version 4, a *function piece* ``{"function": {"product", "top_word"}}``): the item is a
+  ``curve-polytope`` (:func:`prover.check.curve_polytope.curve_interval`: ``F | χ`` of every start, the boxes
+  enclose a unique branch ``μ(w)`` and prove the polytope on them, so ``ρ_l(w) = μ(w)``) whose boxes cover
+  exactly ``[lower_end, upper_end]`` with ``1/m ≤ m1`` and ``m2 < 1`` on every box; the scheme is
+  interpolatory; the sum rules have the identical order ``K`` at every value of the closed piece (no root
+  there of the remainders of ``σ_m^{K+1}``); ``F`` divides ``det((m^{K−1−l} μ)^q I − P(top_word))`` for the
+  matrices of ``ΔD^{K−1}S`` over Q[w, μ] (so ``ρ_{K−1}(w) ≥ m^{K−1−l} μ(w)``).  Both ends of the theorem are
+  then ``l − log_m μ(w)``: the regularity is exactly that function on the piece; ``lower``/``upper`` bound
+  its range (``l − log_m`` of the largest ``m2`` and of the smallest ``m1``);
+* point pieces (version 4): ``lower_end = upper_end = value``, the bracket at that value (a value where the
+  order of the sum rules jumps, e.g. the 4-point scheme at ω = 1/16);
+* ``claim.breakpoints`` (version 4): between two function pieces, a real algebraic number ``at`` where
+  either the sum-rule order jumps (its minimal polynomial divides the gcd of the remainders) or the two
+  curves ``F`` meet: ``at`` is the only real root of ``Res_μ(F_left, F_right)`` between the pieces.
+
+Version 2 is retired: its upper end used the matrices of ``ΔD^l S`` at the claim's ``l``.  Version 3 (no
+function pieces, point pieces or breakpoints) is still read.
 """
 
 from math import comb
@@ -36,12 +52,16 @@ from prover.check.exact import NONE, decimal, fail, field, integer, only_fields,
 from prover.check.limits import MAX_PRODUCT_LENGTH
 from prover.check.polytope import item_work, representation, vertices_of
 from prover.check.scheme import check_scheme
+from prover.check import curve_polytope as C
 from prover.check import jsr_family as JF
+from prover.check.algebraic import count_roots, show
+from prover.check.limits import MAX_POLYTOPE_WORK
 from prover.check import numberfield as NF
 from prover.check.algebraic import Alg, cmp_q
 from prover.check.algebraic_json import alg_from_json
 
-FORMAT, VERSION = "prover-regularity-certificate", 3
+FORMAT, VERSION = "prover-regularity-certificate", 4
+OLDER = (3,)
 RETIRED = {2: "its upper end l - log_m mu came from a product of the matrices of ΔD^l S at the claim's l, which "
               "also carry the eigenvalue 1/m of polynomial generation when sigma_m^(l+2) divides the symbol, so it "
               "could be false (e.g. 1 for dd-4 at l = 0, whose regularity is 2); regenerate it with this version"}
@@ -211,6 +231,124 @@ def _interpolatory(rule):
     return len(nonzero) == 1 and nonzero[0] == D.ONE
 
 
+def _jump_poly(alpha, m):
+    """The gcd ``g(w)`` of the remainders of ``σ_m^{K+1}``, ``K`` the identical order: the sum-rule order
+    exceeds ``K`` exactly at the real roots of ``g`` (``0`` when ``σ_m^{K+1}`` never divides)."""
+    K = D.multiplicity(alpha, m)
+    g = fmpq_poly([])
+    for r in D.taylor_at_minus_one(alpha, K + 1, m):
+        if not r.is_zero():
+            g = r if g.is_zero() else g.gcd(r)
+    return g
+
+
+def _scaled_divides(F, T, word, scale, where):
+    """``F`` divides ``det((scale μ)^q I − P(word))`` in Q[w, μ] (``q = |word|``; ``P`` over Q[w])."""
+    cx = C._ctx()
+    mu = cx.gens()[1]
+    P = J.product(T, word)
+    n = len(P)
+    lam = (mu * scale) ** len(word)
+    chi = C._det([[(lam if i == j else cx.from_dict({})) - C._lift(P[i][j]) for j in range(n)] for i in range(n)])
+    if not divmod(chi, F)[1].is_zero():
+        fail(where, f"F does not divide det(({scale} mu)^{len(word)} I - P({word})) for the matrices of the top "
+                    "difference scheme")
+
+
+def _log_q(l, x, m):
+    with ctx.workprec(200):
+        return arb(l) - arb(x).log() / arb(m).log()
+
+
+def _function_piece(pc, w, item, item_where, l, T, Ttop, top, m, a, b, interp, jumps):
+    """A version-4 function piece (module docstring): the regularity is exactly ``l − log_m μ(w)`` on
+    ``[a, b]``.  Returns ``(F as an mpoly, the start word, the line)``."""
+    fn = field(pc, "function", w, dict)
+    only_fields(fn, f"{w}.function", ("product", "top_word"))
+    if not interp:
+        fail(f"{w}.function", "an exact value needs the stability hypothesis (an interpolatory scheme)")
+    if top < l:
+        fail(f"{w}.smoothness", f"K - 1 = {top} < l = {l}")
+    sub = {k: v for k, v in item.items() if k != "piece"}
+    _, line = C.curve_interval(sub, item_where, None, T)
+    boxes = [[rational(x, f"{item_where}.boxes") for x in bx] for bx in item["boxes"]]
+    if boxes[0][0] != a or boxes[-1][1] != b:
+        fail(w, f"the piece [{a}, {b}] is not the range [{boxes[0][0]}, {boxes[-1][1]}] of its boxes")
+    for k, (_, _, m1, m2) in enumerate(boxes):
+        if not (m1 >= fmpq(1, m) and m2 < 1):
+            fail(f"{item_where}.boxes[{k}]", f"mu is not proved in [1/{m}, 1) on the box (m1 = {m1}, m2 = {m2})")
+    word = field(item["starts"][0], "word", f"{item_where}.starts[0]", str)
+    if field(fn, "product", f"{w}.function", str) != word:
+        fail(f"{w}.function.product", f"is not the first start product {word!r} of the curve polytope")
+    if not jumps.is_zero() and count_roots(jumps, a, b, True, True):
+        fail(w, f"the order of the sum rules jumps inside [{a}, {b}] (a root of {poly_text(jumps)})")
+    tw = J.word_of(field(fn, "top_word", f"{w}.function", str), f"{w}.function.top_word", m)
+    if len(tw) > C.MAX_START or len(tw) * len(Ttop[0]) > C.MAX_START_WORK:
+        fail(f"{w}.function.top_word", f"at most {C.MAX_START} letters and N x letters <= {C.MAX_START_WORK}")
+    F = C._mpoly(C.curve_of(item, item_where))
+    _scaled_divides(F, Ttop, tw, fmpq(m) ** (top - l), f"{w}.function.top_word")
+    lower = _decimal(field(pc, "lower", w, str), f"{w}.lower")
+    if field(pc, "upper", w, str, NONE) is None:
+        fail(f"{w}.upper", "a function piece states the largest value of its function")
+    upper = _decimal(pc["upper"], f"{w}.upper")
+    with ctx.workprec(200):
+        if not arb(lower) <= _log_q(l, max(bx[3] for bx in boxes), m):
+            fail(f"{w}.lower", f"{pc['lower']} is not certainly below {l} - log_{m}(mu) on the piece")
+        if not arb(upper) >= _log_q(l, min(bx[2] for bx in boxes), m):
+            fail(f"{w}.upper", f"{pc['upper']} is not certainly above {l} - log_{m}(mu) on the piece")
+    if upper < lower:
+        fail(f"{w}.upper", "below the lower end")
+    return F, word, (f"regularity on w in [{a}, {b}]: exactly {l} - log_{m} mu(w), mu(w) the root of F in the "
+                     f"boxes (rho_{l} = mu by the {line}; P({tw}) of ΔD^{top} S has the eigenvalue "
+                     f"({m}^{top - l} mu)^{len(tw)}), in [{pc['lower']}, {pc['upper']}]")
+
+
+def _breakpoints(cl, pieces, curves, jumps, version):
+    """``claim.breakpoints`` (version 4, module docstring)."""
+    if "breakpoints" not in cl:  # optional (version 4)
+        return []
+    bps = field(cl, "breakpoints", "claim", list)
+    if version < 4:
+        fail("claim.breakpoints", "needs version 4")
+    if len(bps) > C.MAX_INTERVALS:
+        fail("claim.breakpoints", f"at most {C.MAX_INTERVALS}")
+    lines = []
+    for n, bp in enumerate(bps):
+        w = f"claim.breakpoints[{n}]"
+        only_fields(bp, w, ("at", "left", "right", "why"))
+        x = alg_from_json(field(bp, "at", w, dict), f"{w}.at")
+        k1, k2 = field(bp, "left", w, int), field(bp, "right", w, int)
+        if not (0 <= k1 < k2 < len(pieces)) or k1 not in curves or k2 not in curves:
+            fail(w, "left < right must name two function pieces")
+        if any(k in curves for k in range(k1 + 1, k2)):
+            fail(w, "another function piece lies between left and right")
+        lo, hi = rational(pieces[k1]["upper_end"], w), rational(pieces[k2]["lower_end"], w)
+        if cmp_q(x, lo) < 0 or cmp_q(x, hi) > 0:
+            fail(f"{w}.at", f"is not between the pieces ([{lo}, {hi}])")
+        why = field(bp, "why", w, str)
+        if why == "sum-rules":
+            if jumps.is_zero() or not (jumps % x.poly).is_zero():
+                fail(f"{w}.at", "is not a value where the order of the sum rules jumps")
+            lines.append(f"breakpoint {show(x)}: the order of the sum rules jumps there")
+        elif why == "curves":
+            F1, F2 = curves[k1], curves[k2]
+            if F1 == F2:
+                fail(w, "the two pieces have the same curve")
+            R = F1.resultant(F2, "mu")
+            cs = [fmpq(0)] * (R.degrees()[0] + 1)
+            for (i, j), c in R.to_dict().items():
+                if j:
+                    fail(w, "internal: the resultant depends on mu")
+                cs[i] += fmpq(c)
+            g = fmpq_poly(cs)
+            if g.is_zero() or not (g % x.poly).is_zero() or count_roots(g, lo, hi, True, True) != 1:
+                fail(f"{w}.at", "is not the only real root of Res_mu(F_left, F_right) between the pieces")
+            lines.append(f"breakpoint {show(x)}: the curves of pieces {k1} and {k2} meet only there between them")
+        else:
+            fail(f"{w}.why", "must be 'sum-rules' or 'curves'")
+    return lines
+
+
 def check_work(items, T, m=2):
     """Refuse beyond MAX_POLYTOPE_WORK, from the items' sizes, before any of them is verified
     (``T``: the largest matrices any item uses)."""
@@ -233,7 +371,7 @@ def check_regularity(cert, version=VERSION, kinds=None):
     info = check_scheme(cert, with_arity=True)
     m, alpha, param = info.arity, D.scheme_symbol(info.rules), info.param
     cl = field(cert, "claim", "top level", dict)
-    only_fields(cl, "claim", ("smoothness", "theorem", "interpolatory", "param_range", "pieces"))
+    only_fields(cl, "claim", ("smoothness", "theorem", "interpolatory", "param_range", "pieces", "breakpoints"))
     l0 = integer(cl, "smoothness", "claim", 0, "MAX_SMOOTHNESS")
     if field(cl, "theorem", "claim", str) != THEOREM:
         fail("claim.theorem", f"is not the checker's theorem: {THEOREM!r}")
@@ -273,9 +411,13 @@ def check_regularity(cert, version=VERSION, kinds=None):
             fail(f"claim.pieces[{k}].upper", "an upper end needs the stability hypothesis (an interpolatory scheme)")
     algebraic = [isinstance(pc, dict) and isinstance(pc.get("exact"), dict) and isinstance(pc["exact"].get("rho"), dict)
                  for pc in pieces]
+    function = [isinstance(pc, dict) and "function" in pc for pc in pieces]
+    if any(function) and version < 4:
+        fail("claim.pieces", "function pieces need version 4")
     expected = [x for k in range(len(pieces))
-                for x in [(k, "holder-polytope")] + ([(k, "holder-product")] if uppers[k] is not None else [])
-                + ([(k, "holder-field-polytope")] if algebraic[k] else [])]
+                for x in ([(k, "holder-curve")] if function[k] else
+                          [(k, "holder-polytope")] + ([(k, "holder-product")] if uppers[k] is not None else [])
+                          + ([(k, "holder-field-polytope")] if algebraic[k] else []))]
     if len(items) != len(expected):
         fail("evidence", f"{len(items)} items for {len(pieces)} pieces (one holder-polytope per piece and one "
                          f"holder-product per piece with an upper end: {len(expected)})")
@@ -284,10 +426,21 @@ def check_regularity(cert, version=VERSION, kinds=None):
             fail(f"evidence[{n}]", f"must be the {kind!r} item of piece {k} (per piece: polytope, then the product "
                                    "when the piece has an upper end)")
     at = {(k, kind): (n, item) for n, (item, (k, kind)) in enumerate(zip(items, expected))}
-    check_work(items, matrices_of(l0, "claim.smoothness"), m)  # the largest matrices: l0 is the smallest l
+    check_work([it for it in items if not (isinstance(it, dict) and it.get("kind") == "holder-curve")],
+               matrices_of(l0, "claim.smoothness"), m)  # the largest matrices: l0 is the smallest l
+    curve_items = [(n, it) for n, it in enumerate(items) if it.get("kind") == "holder-curve"]
+    if curve_items:
+        N0, total = len(matrices_of(l0, "claim.smoothness")[0]), 0
+        for n, it in curve_items:
+            wn = f"evidence[{n}] (holder-curve)"
+            total += C.curve_work(N0, len(field(it, "vertices", wn, list)), len(field(it, "pairs", wn, list)),
+                                  len(field(it, "boxes", wn, list)))
+        within("evidence (holder-curve)", "the work of the curve polytopes", total, "MAX_POLYTOPE_WORK", C.WORK_SCALE)
+    jumps = _jump_poly(alpha, m)
+    curves = {}
     for k, pc in enumerate(pieces):
         w = f"claim.pieces[{k}]"
-        only_fields(pc, w, ("lower_end", "upper_end", "value", "smoothness", "lower", "upper", "exact"))
+        only_fields(pc, w, ("lower_end", "upper_end", "value", "smoothness", "lower", "upper", "exact", "function"))
         l = integer(pc, "smoothness", w, 0, "MAX_SMOOTHNESS")
         if l < l0:
             fail(f"{w}.smoothness", f"{l} is below claim.smoothness = {l0} (the smallest l of the pieces)")
@@ -301,11 +454,23 @@ def check_regularity(cert, version=VERSION, kinds=None):
             if None in ends:
                 fail(w, "needs lower_end, upper_end and value")
             a, b, v = (rational(x, f"{w}.{e}") for x, e in zip(ends, ("lower_end", "upper_end", "value")))
-            if not a < b or not a <= v <= b:
-                fail(w, f"needs lower_end < upper_end and the value in [{a}, {b}]")
+            if not (a < b or (a == b and version >= 4)) or not a <= v <= b:
+                fail(w, f"needs lower_end < upper_end (or equal: a point piece, version 4) and the value in [{a}, {b}]")
             if not window[0] <= a or not b <= window[1] or (k and not previous <= a):
                 fail(w, "pieces must lie in claim.param_range, in increasing order, without overlap")
             previous = b
+        if function[k]:
+            if param is None:
+                fail(w, "a function piece needs a parameter")
+            n, citem = at[(k, "holder-curve")]
+            top_k = order - 1
+            F, _, line = _function_piece(pc, w, citem, f"evidence[{n}] (holder-curve)", l, T,
+                                         matrices_of(top_k, w), top_k, m, a, b, interp, jumps)
+            curves[k] = F
+            lines.append(line)
+            continue
+        if a == b:  # a point piece: the bracket at the value
+            b = None
         n, poly_item = at[(k, "holder-polytope")]
         lam = rational(field(poly_item, "lambda", f"evidence[{n}]", str), f"evidence[{n}].lambda")
         if not 0 < lam < 1:
@@ -323,7 +488,7 @@ def check_regularity(cert, version=VERSION, kinds=None):
         if not (lower <= l + 1 and below):
             fail(f"{w}.lower", f"{pc['lower']} is not certainly below min({l} - log_{m}({lam}), {l + 1})"
                  + ("" if exact_ball is None else " nor below the exact value"))
-        where = "the scheme" if param is None else f"{param} in [{a}, {b}]"
+        where = "the scheme" if param is None else (f"{param} = {a}" if b is None else f"{param} in [{a}, {b}]")
         line = f"regularity on {where}: rho_{l} <= {lam} ({nv} vertices)" + (f" so >= {pc['lower']}" if exact_ball is None
                                                                              else "")
         upper = uppers[k]
@@ -355,4 +520,5 @@ def check_regularity(cert, version=VERSION, kinds=None):
                 _exact(exact, f"{w}.exact", l, lam, m, top, mu)
                 line += f"; the ends meet: exactly {l} - log_{m}({lam})" + ("" if param is None else f" at {v}")
         lines.append(line)
+    lines += _breakpoints(cl, pieces, curves, jumps, version)
     return lines

@@ -154,8 +154,8 @@ def cmd_regularity(args, interactive: bool) -> CommandRun:
     from prover.workflows.reproduce import CommandRun
 
     opts = regularity.RegularityOptions(args.scheme, _sets(args), args.smoothness, args.tolerance, args.param_range,
-                                        args.points, args.out, args.plot, args.time_limit)
-    with _progress(args, args.points if args.param_range is not None else None,
+                                        args.points, args.out, args.plot, args.time_limit, args.exact)
+    with _progress(args, args.points if args.param_range is not None and not args.exact else None,
                    "pieces" if args.param_range is not None else "searching", interactive) as bar:
         res = regularity.run_regularity(opts, tick=bar.step)
     if args.json:

@@ -301,6 +301,10 @@ def build_parser() -> argparse.ArgumentParser:
     reg.add_argument("--param-range", type=_typed(_param_range), metavar="LO,HI", help="a band over (LO, HI)")
     reg.add_argument("--points", type=_positive_int("--points"), default=9, metavar="N",
                      help="pieces of the band (default 9)")
+    reg.add_argument("--exact", action="store_true",
+                     help="with --param-range: the exact regularity l - log_m mu(w) as a function of the parameter "
+                          "on the pieces where a curve polytope closes (mu^p an eigenvalue of the dominant product), "
+                          "brackets elsewhere, breakpoints exact")
     reg.add_argument("--plot", metavar="PNG", help="draw the band next to the float bracket")
     reg.add_argument("--out", default="certificates", metavar="DIR",
                      help="directory for the .json, .md and .tex certificate (default: certificates)")

@@ -28,7 +28,7 @@ from prover.render.scheme_view import file_scheme_line, scheme_view
 from prover.render.style import LATEX, MARKDOWN
 
 __all__ = ["regularity_markdown", "regularity_latex", "regularity_documents", "log_closed_form", "exact_form",
-           "missing_pieces"]
+           "missing_pieces", "function_form", "breakpoint_text"]
 
 
 def missing_pieces(cert: dict) -> list[tuple[Fraction, Fraction]]:
@@ -103,6 +103,67 @@ def algebraic_log_form(l: int, rho: dict, m: int) -> tuple[str, str]:
         return (f"{l} - \\log_{{{m}}}\\frac{{{num_l}}}{{{den}}}", f"{l} - log_{m}(({num_t})/{den})")
     return (f"{l} - \\log_{{{m}}} \\mu,\\ \\mu = {algebraic_latex(mu)}",
             f"{l} - log_{m}(mu), mu = {algebraic_text(mu)}")
+
+
+def _curve_terms_text(terms: list, pvar: str, evar: str, latex: bool) -> str:
+    """``F(w, μ)`` from its checked ``[i, j, coefficient]`` terms (descending in the eigenvalue, then in the
+    parameter), as LaTeX or plain text, with the parameter ``pvar`` and the eigenvalue ``evar``."""
+    parts = []
+    for i, j, c in sorted(terms, key=lambda t: (-t[1], -t[0])):
+        q = Fraction(c)
+        if latex:
+            mono = "".join(x for x in ((f"{pvar}^{{{i}}}" if i > 1 else pvar if i == 1 else ""),
+                                       (f"{evar}^{{{j}}}" if j > 1 else evar if j == 1 else "")))
+        else:
+            mono = "*".join(x for x in ((f"{pvar}^{i}" if i > 1 else pvar if i == 1 else ""),
+                                        (f"{evar}^{j}" if j > 1 else evar if j == 1 else "")) if x)
+        mag = abs(q)
+        coef = ((f"\\tfrac{{{mag.numerator}}}{{{mag.denominator}}}" if latex else str(mag))
+                if mag.denominator != 1 else str(mag.numerator))
+        body = mono if mono and mag == 1 else (coef + ("" if latex or not mono else "*") + mono)
+        parts.append(("-" if q < 0 else "+") + " " + body)
+    text = " ".join(parts) if parts else "0"
+    return text[2:] if text.startswith("+ ") else "-" + text[2:]
+
+
+def _names(cert: dict) -> tuple[str, str, str, str]:
+    """(parameter, eigenvalue) names as (LaTeX, text): ``μ`` for the eigenvalue, ``λ`` when the parameter
+    is itself called mu (the ternary 4-point scheme)."""
+    from prover.render.doc import Doc
+    from prover.render.style import MARKDOWN
+    var = Doc(cert, MARKDOWN).var or "x"
+    if var == "mu":
+        return var, "\\lambda", var, "lambda"
+    return var, "\\mu", var, "mu"
+
+
+def function_form(cert: dict, k: int) -> tuple[str, str] | None:
+    """The exact function ``l − log_m μ(w)`` of function piece ``k`` of a checked certificate, as (LaTeX,
+    text), with ``F`` and the product ``Π`` (``μ^p`` an eigenvalue of ``Π(w)``), from the checked
+    ``holder-curve`` item; None for another piece."""
+    pieces = cert["claim"]["pieces"]
+    if k >= len(pieces) or not pieces[k].get("function"):
+        return None
+    p, item = pieces[k], _evidence(cert, k, "holder-curve")
+    l, m, word = p["smoothness"], cert["scheme"].get("arity", 2), p["function"]["product"]
+    pl, el, pt, et = _names(cert)
+    terms = (item.get("curve") or {}).get("terms") or []
+    power_l = el if len(word) == 1 else f"{el}^{{{len(word)}}}"
+    power_t = et if len(word) == 1 else f"{et}^{len(word)}"
+    latex = (f"{l} - \\log_{{{m}}} {el}({pl}),\\ {_curve_terms_text(terms, pl, el, True)} = 0,\\ "
+             f"{power_l} \\text{{ an eigenvalue of }} {_word(word)}({pl})")
+    text = (f"{l} - log_{m} {et}({pt}), {et}({pt}) the root of {_curve_terms_text(terms, pt, et, False)} = 0 "
+            f"in the boxes ({power_t} an eigenvalue of T_{word}({pt}))")
+    return latex, text
+
+
+def breakpoint_text(bp: dict) -> str:
+    """A checked breakpoint as text: its value (closed form from minpoly and isolating interval) and why."""
+    lo, hi = (fmpq(*map(int, x.split("/"))) for x in bp["at"]["isolating"])
+    x = RealAlgebraic(fmpz_poly(bp["at"]["minpoly"]), lo, hi)
+    why = ("the order of the sum rules jumps" if bp["why"] == "sum-rules"
+           else f"the curves of pieces {bp['left']} and {bp['right']} meet (the only root between them)")
+    return f"{algebraic_text(x)}: {why}"
 
 
 def _evidence(cert: dict, k: int, kind: str) -> dict:

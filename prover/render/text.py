@@ -29,7 +29,7 @@ from prover.methods import registry
 from prover.methods.explore.numeric import NOTE, product_length
 from prover.render.numbers import bound_decimal
 from prover.render.provenance import provenance_line
-from prover.render.regularity import exact_form, log_closed_form, missing_pieces
+from prover.render.regularity import breakpoint_text, exact_form, function_form, log_closed_form, missing_pieces
 from prover.render.show import rules_text, symbol_text
 
 __all__ = ["short_rationals", "not_c0_text", "interval_text", "region_text", "piece_text", "pieces_text", "proved_text", "refuted_pieces",
@@ -320,11 +320,25 @@ def regularity_text(res) -> str:
                 lines.append(f"  no exact value (search): {j['why_not_exact']}")
     else:
         lines.append(f"  band over {len(j['band'])} pieces (lower end on the whole piece, upper end at its value):")
-        for p in j["band"]:
+        for k, p in enumerate(j["band"]):
+            fn = function_form(res.cert, k)
+            if fn is not None:
+                lines.append(f"    [{p['lower_end']}, {p['upper_end']}] exactly {fn[1]} (values in "
+                             f"[{p['lower']}, {p['upper']}])")
+                continue
+            if p["lower_end"] == p["upper_end"]:
+                lines.append(f"    at {p['value']} (the order of the sum rules jumps): in [{p['lower']}, "
+                             f"{p['upper'] or 'inf'}]" + (f" (exactly {exact_form(res.cert, k)[1]})"
+                                                          if exact_form(res.cert, k) else ""))
+                continue
             lines.append(f"    [{p['lower_end']}, {p['upper_end']}] (ΔD^{p['smoothness']}S, so C^{p['smoothness']}): "
                          f">= {p['lower']}" + (f", <= {p['upper']} at {p['value']}" if p["upper"] else ""))
         if j["missing"]:
             lines.append("  not certified (no polytope closed): " + ", ".join(f"[{a}, {b}]" for a, b in j["missing"]))
+        for bp in res.cert["claim"].get("breakpoints") or []:
+            lines.append(f"  breakpoint {breakpoint_text(bp)}")
+        for n in getattr(res, "notes", None) or []:
+            lines.append(f"  exact search: {n}")
     if getattr(res, "stopped", None):
         lines.append(f"  stopped: {res.stopped}")
     if res.plot:

@@ -28,6 +28,7 @@ from prover.errors import InputError, Undecided
 from prover.input.spec import SchemeSpec, load_scheme
 from prover.methods.explore.numeric import regularity_bracket, steps_for_arity
 from prover.methods.jsr.holder import band, bracket_at, default_smoothness, interpolatory
+from prover.methods.jsr.holder_function import FunctionPiece, exact_band
 from prover.methods.jsr.matrices import family
 from prover.render.figures import plot_regularity
 from prover.render.regularity import regularity_documents
@@ -47,6 +48,7 @@ class RegularityOptions:
     out: str = "certificates"
     plot: str | None = None
     time_limit: float | None = None        # seconds for the search (None: no limit)
+    exact: bool = False                    # with param_range: exact function pieces (curve polytopes) where they close
 
 
 @dataclass(frozen=True)
@@ -60,6 +62,7 @@ class BandPiece:
     smoothness: int
     lower: Fraction
     upper: Fraction | None
+    function: dict | None = None    # an exact piece: {"product", "top_word"} (the certificate's, checked)
 
 
 @dataclass
@@ -74,6 +77,7 @@ class RegularityResult:
     plot: str | None = None
     stopped: str | None = None      # why the run ended early, and what it claims
     why_not_exact: str | None = None  # at a value without an exact answer: what the exact search found (not a claim)
+    notes: list | None = None       # --exact: what the exact search did not close, and why (search, not a claim)
 
 
 def _smoothness(spec: SchemeSpec, asked: int | None, value=None) -> int:
@@ -106,6 +110,8 @@ def pieces_work(s, pieces) -> int:
     with the matrices of its own ``ΔD^l S``; products bounded by the largest matrices)."""
     work = 0
     for p in pieces:
+        if isinstance(p, FunctionPiece):  # counted by the checker's curve-polytope limit
+            continue
         fam = family(s.symbol, p.smoothness, s.arity)
         N, d = fam.size, fam.degree
         work += polytope_work(N, len(p.vertices), [len(r.bases) for r in p.bases.values()], d)
@@ -135,6 +141,9 @@ def run_regularity(options: RegularityOptions, *, tick=None) -> RegularityResult
             tick(0)
         return stop is not None and stop()
 
+    breaks, notes = [], None
+    if options.exact and options.param_range is None:
+        raise InputError("--exact needs --param-range LO,HI (at a value the exact value is always tried)")
     if s.param is None:
         if options.param_range is not None:
             raise InputError("--param-range given but the scheme has no free parameter")
@@ -149,7 +158,11 @@ def run_regularity(options: RegularityOptions, *, tick=None) -> RegularityResult
             raise InputError(f"{s.name} has the free parameter {s.param}: fix it with --set {s.param}=VALUE "
                              "or give --param-range LO,HI for a band")
         lo, hi = options.param_range
-        pieces = band(s, l, lo, hi, options.points, should_stop=should_stop, tick=tick)
+        if options.exact:
+            pieces, breaks, notes = exact_band(s, lo, hi, should_stop=should_stop,
+                                               log=None if tick is None else (lambda line: tick(1)))
+        else:
+            pieces = band(s, l, lo, hi, options.points, should_stop=should_stop, tick=tick)
         if not pieces:
             why = (time_limit_text(options.time_limit) if should_stop() else
                    f"the joint spectral radius of ΔD^{'l' if l is None else l}S may reach 1 there, or the search failed")
@@ -157,14 +170,15 @@ def run_regularity(options: RegularityOptions, *, tick=None) -> RegularityResult
     stopped = None
     if should_stop():
         stopped = (f"{time_limit_text(options.time_limit)}; " +
-                   (f"{len(pieces)} of {options.points} pieces certified, the rest left out" if s.param is not None
+                   (f"{len(pieces)} {'' if options.exact else f'of {options.points} '}pieces certified, the rest left out"
+                    if s.param is not None
                     else "the bracket is as narrow as the search got"))
     work = pieces_work(s, pieces)
     if work > MAX_POLYTOPE_WORK:
         raise InputError(f"the polytopes found for {s.name} cost the checker {work:.3g}, above "
                          f"MAX_POLYTOPE_WORK = {MAX_POLYTOPE_WORK:.3g} (prover/check/limits.py); nothing written")
     interp = interpolatory(s)
-    cert = regularity_certificate(spec, pieces, interp, options.param_range)
+    cert = regularity_certificate(spec, pieces, interp, options.param_range, breaks)
     l = cert["claim"]["smoothness"]
     check_certificate(cert)  # what is written and shown has been verified
     stem = file_stem(s.name, *[f"{k}={v.replace(' ', '')}" for k, v in spec.substitutions], "regularity",
@@ -175,8 +189,9 @@ def run_regularity(options: RegularityOptions, *, tick=None) -> RegularityResult
     lower = min(p.lower for p in pieces)
     uppers = [p.upper for p in pieces]
     upper = None if any(u is None for u in uppers) else max(uppers)
-    bnd = None if s.param is None else [BandPiece(Fraction(str(p.a)), Fraction(str(p.b)), p.smoothness, p.lower, p.upper)
-                                        for p in pieces]
+    bnd = None if s.param is None else [BandPiece(Fraction(str(c["lower_end"])), Fraction(str(c["upper_end"])),
+                                                  c["smoothness"], p.lower, p.upper, c.get("function"))
+                                        for p, c in zip(pieces, cert["claim"]["pieces"])]
     plot = None
     if options.plot:
         if bnd is None:
@@ -187,4 +202,4 @@ def run_regularity(options: RegularityOptions, *, tick=None) -> RegularityResult
         est = regularity_bracket(s, top, grid, max_steps=steps_for_arity(16, s.arity))
         plot = draw(options.plot, lambda: plot_regularity(options.plot, spec, top, bnd, grid, est.holder))
     why = pieces[0].why_not_exact if s.param is None and not pieces[0].exact and pieces[0].algebraic is None else None
-    return RegularityResult(spec, l, lower, upper, cert, path, bnd, plot, stopped, why)
+    return RegularityResult(spec, l, lower, upper, cert, path, bnd, plot, stopped, why, notes)
