@@ -28,7 +28,7 @@ from prover.render.scheme_view import file_scheme_line, scheme_view
 from prover.render.style import LATEX, MARKDOWN
 
 __all__ = ["regularity_markdown", "regularity_latex", "regularity_documents", "log_closed_form", "exact_form",
-           "missing_pieces", "function_form", "breakpoint_text"]
+           "missing_pieces", "function_form", "function_groups", "breakpoint_text"]
 
 
 def missing_pieces(cert: dict) -> list[tuple[Fraction, Fraction]]:
@@ -150,10 +150,13 @@ def function_form(cert: dict, k: int) -> tuple[str, str] | None:
     terms = (item.get("curve") or {}).get("terms") or []
     power_l = el if len(word) == 1 else f"{el}^{{{len(word)}}}"
     power_t = et if len(word) == 1 else f"{et}^{len(word)}"
-    latex = (f"{l} - \\log_{{{m}}} {el}({pl}),\\ {_curve_terms_text(terms, pl, el, True)} = 0,\\ "
-             f"{power_l} \\text{{ an eigenvalue of }} {_word(word)}({pl})")
-    text = (f"{l} - log_{m} {et}({pt}), {et}({pt}) the root of {_curve_terms_text(terms, pt, et, False)} = 0 "
-            f"in the boxes ({power_t} an eigenvalue of T_{word}({pt}))")
+    p_ = len(word)
+    frac_l = "" if p_ == 1 else f"\\tfrac{{1}}{{{p_}}}"
+    frac_t = "" if p_ == 1 else f"(1/{p_}) "
+    latex = (f"{l} - {frac_l}\\log_{{{m}}} \\rho({_word(word)}({pl})),\\ \\rho({_word(word)}({pl})) = {power_l}:\\ "
+             f"{_curve_terms_text(terms, pl, el, True)} = 0")
+    text = (f"{l} - {frac_t}log_{m} rho(T_{word}({pt})), rho(T_{word}({pt})) = {power_t}, "
+            f"{_curve_terms_text(terms, pt, et, False)} = 0")
     return latex, text
 
 
@@ -174,11 +177,83 @@ def _word(word: str) -> str:
     return " ".join(f"T_{{{c}}}" for c in word)
 
 
+def _end(q) -> str:
+    """A rational piece end as LaTeX: exact when short, else its decimal to 9 places (rounded; the end itself
+    is the checked rational in the JSON)."""
+    text = str(q)
+    if len(text) <= 12:
+        return rational_latex(text)
+    x = float(Fraction(text))
+    if x != 0 and abs(x) < 1e-4:
+        mant, exp = f"{x:.6e}".split("e")
+        return f"{mant} \\cdot 10^{{{int(exp)}}}"
+    return f"{x:.9f}".rstrip("0")
+
+
+def function_groups(cert: dict) -> list[list[int]]:
+    """The indices of the function pieces of a checked certificate, consecutive pieces with the same ``l``,
+    product and curve in one group (one formula on the union of their ranges, which meet)."""
+    pieces = cert["claim"]["pieces"]
+
+    def key(k):
+        return (pieces[k]["smoothness"], pieces[k]["function"]["product"],
+                str(_evidence(cert, k, "holder-curve").get("curve")))
+
+    groups: list[list[int]] = []
+    for k, p in enumerate(pieces):
+        if not p.get("function"):
+            continue
+        if groups and groups[-1][-1] == k - 1 and key(k - 1) == key(k) and pieces[k - 1]["upper_end"] == p["lower_end"]:
+            groups[-1].append(k)
+        else:
+            groups.append([k])
+    return groups
+
+
+def _functions(doc: Doc) -> list[dict]:
+    """The function pieces of a checked certificate, consecutive ones with the same curve, ``l`` and product
+    grouped: where, the formula (:func:`function_form`), the range of values, how many curve polytopes and boxes."""
+    st, cert = doc.st, doc.cert
+    var = doc.var or "x"
+    pieces = cert["claim"]["pieces"]
+    groups = function_groups(cert)
+    out = []
+    for g in groups:
+        first, last = pieces[g[0]], pieces[g[-1]]
+        latex, _ = function_form(cert, g[0])
+        out.append({
+            "where": st.m(f"{_end(first['lower_end'])} \\le {var} \\le {_end(last['upper_end'])}"),
+            "formula": st.m(latex),
+            "range": st.m("[" + min((bound_decimal(pieces[k]["lower"], "down", places=6) for k in g), key=float)
+                           + ", " + max((bound_decimal(pieces[k]["upper"], "up", places=6) for k in g), key=float)
+                           + "]"),
+            "polytopes": len(g),
+            "boxes": sum(len(_evidence(cert, k, "holder-curve").get("boxes") or []) for k in g),
+            "vertices": max(len(_evidence(cert, k, "holder-curve").get("vertices") or []) for k in g),
+            "l": first["smoothness"],
+        })
+    return out
+
+
+def _breakpoints(doc: Doc) -> list[str]:
+    st, out = doc.st, []
+    for bp in doc.cert["claim"].get("breakpoints") or []:
+        lo, hi = (fmpq(*map(int, x.split("/"))) for x in bp["at"]["isolating"])
+        x = RealAlgebraic(fmpz_poly(bp["at"]["minpoly"]), lo, hi)
+        value = st.m(f"{doc.var or 'x'} = {algebraic_latex(x)}" + ("" if x.is_rational() else f" \\approx {float(x):.9f}"))
+        why = (st.text("the order of the sum rules jumps there") if bp["why"] == "sum-rules"
+               else st.text("the curves of the two pieces meet there (the only root of their resultant between them)"))
+        out.append(f"{value}: {why}")
+    return out
+
+
 def _pieces(doc: Doc) -> list[dict]:
     st, cert, l, m = doc.st, doc.cert, doc.l, doc.arity
     var = doc.var or "x"
     out = []
     for k, p in enumerate(cert["claim"]["pieces"]):
+        if p.get("function"):
+            continue
         poly, prod = _evidence(cert, k, "holder-polytope"), _evidence(cert, k, "holder-product")
         lam = Fraction(poly["lambda"]) if poly.get("lambda") else None
         mu = Fraction(prod["mu"]) if prod.get("mu") else None
@@ -190,9 +265,13 @@ def _pieces(doc: Doc) -> list[dict]:
         up_form = log_closed_form(top, mu, m)[0] if (mu and upper is not None) else None
         exact = exact_form(cert, k)
         where = at = None
-        if p.get("lower_end") is not None:
-            where = st.m(f"{rational_latex(p['lower_end'])} \\le {var} \\le {rational_latex(p['upper_end'])}")
+        if p.get("lower_end") is not None and p["lower_end"] == p["upper_end"]:
+            where = st.m(f"{var} = {rational_latex(p['value'])}") + " " + st.text("(the order of the sum rules jumps)")
             at = st.m(f"{var} = {rational_latex(p['value'])}")
+        elif p.get("lower_end") is not None:
+            where = st.m(f"{_end(p['lower_end'])} \\le {var} \\le {_end(p['upper_end'])}")
+            rel = "=" if len(str(p["value"])) <= 12 else "\\approx"
+            at = st.m(f"{var} {rel} {_end(p['value'])}")
         out.append({
             "where": where, "at": at,
             "lower": st.m(lower), "upper": st.m(upper) if upper is not None else None,
@@ -235,6 +314,8 @@ def regularity_context(cert: dict, st, stem: str | None = None) -> dict:
         "interpolatory": bool(cl.get("interpolatory")),
         "parametric": doc.param is not None,
         "pieces": _pieces(doc),
+        "functions": _functions(doc),
+        "breakpoints": _breakpoints(doc),
         "missing": [st.m(f"{rational_latex(a)} \\le {doc.var or 'x'} \\le {rational_latex(b)}")
                     for a, b in missing_pieces(cert)],
         "format": st.text(f"{cert.get('format', '?')} version {cert.get('version', '?')}"),

@@ -29,7 +29,8 @@ from prover.methods import registry
 from prover.methods.explore.numeric import NOTE, product_length
 from prover.render.numbers import bound_decimal
 from prover.render.provenance import provenance_line
-from prover.render.regularity import breakpoint_text, exact_form, function_form, log_closed_form, missing_pieces
+from prover.render.regularity import (breakpoint_text, exact_form, function_form, function_groups, log_closed_form,
+                                     missing_pieces)
 from prover.render.show import rules_text, symbol_text
 
 __all__ = ["short_rationals", "not_c0_text", "interval_text", "region_text", "piece_text", "pieces_text", "proved_text", "refuted_pieces",
@@ -306,6 +307,11 @@ def _upper_form(cert: dict) -> str | None:
                            cert["scheme"].get("arity", 2))[1]
 
 
+def _short_end(q: str) -> str:
+    """A piece end: the rational when short, else its decimal to 9 significant digits (≈)."""
+    return q if len(q) <= 12 else f"≈{float(Fraction(q)):.9g}"
+
+
 def regularity_text(res) -> str:
     j = regularity_json(res)
     lines = [f"{j['scheme']}: Hölder regularity (certified; ΔD^{res.smoothness}S, polytope and product bounds)"]
@@ -320,19 +326,24 @@ def regularity_text(res) -> str:
                 lines.append(f"  no exact value (search): {j['why_not_exact']}")
     else:
         lines.append(f"  band over {len(j['band'])} pieces (lower end on the whole piece, upper end at its value):")
+        groups = {g[0]: g for g in function_groups(res.cert)}
         for k, p in enumerate(j["band"]):
-            fn = function_form(res.cert, k)
-            if fn is not None:
-                lines.append(f"    [{p['lower_end']}, {p['upper_end']}] exactly {fn[1]} (values in "
-                             f"[{p['lower']}, {p['upper']}])")
+            if k in groups:
+                g = [j["band"][i] for i in groups[k]]
+                lines.append(f"    [{_short_end(g[0]['lower_end'])}, {_short_end(g[-1]['upper_end'])}] exactly "
+                             f"{function_form(res.cert, k)[1]} (values in [{min(x['lower'] for x in g)}, "
+                             f"{max(x['upper'] for x in g)}]; {len(g)} curve polytope{'s' if len(g) > 1 else ''})")
+                continue
+            if p.get("function"):
                 continue
             if p["lower_end"] == p["upper_end"]:
                 lines.append(f"    at {p['value']} (the order of the sum rules jumps): in [{p['lower']}, "
                              f"{p['upper'] or 'inf'}]" + (f" (exactly {exact_form(res.cert, k)[1]})"
                                                           if exact_form(res.cert, k) else ""))
                 continue
-            lines.append(f"    [{p['lower_end']}, {p['upper_end']}] (ΔD^{p['smoothness']}S, so C^{p['smoothness']}): "
-                         f">= {p['lower']}" + (f", <= {p['upper']} at {p['value']}" if p["upper"] else ""))
+            lines.append(f"    [{_short_end(p['lower_end'])}, {_short_end(p['upper_end'])}] (ΔD^{p['smoothness']}S, so "
+                         f"C^{p['smoothness']}): >= {p['lower']}"
+                         + (f", <= {p['upper']} at {_short_end(p['value'])}" if p["upper"] else ""))
         if j["missing"]:
             lines.append("  not certified (no polytope closed): " + ", ".join(f"[{a}, {b}]" for a, b in j["missing"]))
         for bp in res.cert["claim"].get("breakpoints") or []:

@@ -160,7 +160,8 @@ def _rational_inside(x: RealAlgebraic, towards: fmpq, d: fmpq) -> fmpq:
     return rational_between(RealAlgebraic.from_rational(max(base - d, towards)), RealAlgebraic.from_rational(base))
 
 
-def exact_function(scheme: Scheme, lo: fmpq, hi: fmpq, should_stop=None, log=None) -> tuple[list[FunctionPiece], list[str]]:
+def exact_function(scheme: Scheme, lo: fmpq, hi: fmpq, should_stop=None, log=None,
+                   max_runs: int = MAX_RUNS) -> tuple[list[FunctionPiece], list[str]]:
     """Exact pieces inside ``[lo, hi]`` (sorted, disjoint) and notes on what was not closed.  Empty
     when the scheme is not interpolatory (no upper end, so no exact value)."""
     notes: list[str] = []
@@ -185,7 +186,7 @@ def exact_function(scheme: Scheme, lo: fmpq, hi: fmpq, should_stop=None, log=Non
     out: list[FunctionPiece] = []
     for a, b in stretches:
         todo, runs = [(a, b, (a + b) / 2)], 0
-        while todo and runs < MAX_RUNS:
+        while todo and runs < max_runs:
             if should_stop is not None and should_stop():
                 notes.append("stopped by the time limit")
                 break
@@ -270,13 +271,14 @@ def breakpoints_between(left: FunctionPiece, right: FunctionPiece, jumps: list) 
     return (roots[0], "curves") if len(roots) == 1 else None
 
 
-def exact_band(scheme: Scheme, lo: fmpq, hi: fmpq, should_stop=None, log=None) -> tuple[list, list, list[str]]:
+def exact_band(scheme: Scheme, lo: fmpq, hi: fmpq, should_stop=None, log=None,
+               max_runs: int = MAX_RUNS) -> tuple[list, list, list[str]]:
     """The pieces of ``prover regularity --param-range LO,HI --exact``: exact function pieces
     (:func:`exact_function`), brackets in the gaps (:func:`_gap_pieces`), sorted; the breakpoints
     ``(value, left index, right index, why)`` between consecutive function pieces whose curve or ``l``
     differ; and the notes (what was not closed, and why)."""
     lo, hi = as_rational(lo), as_rational(hi)
-    fpieces, notes = exact_function(scheme, lo, hi, should_stop, log)
+    fpieces, notes = exact_function(scheme, lo, hi, should_stop, log, max_runs)
     jumps = jump_points(scheme, lo, hi)
     pieces: list = []
     at = lo
