@@ -429,3 +429,9 @@ def default_smoothness(scheme: Scheme, top: int, value=None) -> int:
             return l
         return max(0, min(l, math.ceil(l - math.log(rho, m) - 1e-9) - 1))
     return 0
+
+
+round_outward = _round
+"""Public name of :func:`_round` (the outward rounding of a ball to ``DIGITS`` decimals)."""
+band_piece = _piece
+"""Public name of :func:`_piece` (the certified lower end on a piece, the upper end at its midpoint)."""

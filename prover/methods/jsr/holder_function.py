@@ -36,7 +36,7 @@ from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
 from prover.exact.branch import Curve, curve_context
 from prover.methods.jsr.curve_polytope import CurvePolytope, below_one, prove_curve
 from prover.methods.jsr.curve_search import bareiss_det, lift
-from prover.methods.jsr.holder import _piece, _round, bracket_at, default_smoothness, interpolatory
+from prover.methods.jsr.holder import band_piece, bracket_at, default_smoothness, interpolatory, round_outward
 from prover.methods.jsr.matrices import family, scheme_matrices, word_product
 from prover.methods.jsr.polytope_search import as_rational
 
@@ -104,7 +104,7 @@ def function_bounds(l: int, boxes, m: int) -> tuple[Fraction, Fraction]:
     with ctx.workprec(200):
         low = arb(l) - arb(hi_mu).log() / arb(m).log()
         up = arb(l) - arb(lo_mu).log() / arb(m).log()
-    return _round(low, up=False), _round(up, up=True)
+    return round_outward(low, up=False), round_outward(up, up=True)
 
 
 def _usable(boxes, m: int, sample: fmpq) -> list:
@@ -230,7 +230,7 @@ def _gap_pieces(scheme: Scheme, u: fmpq, v: fmpq, jumps: list, should_stop) -> l
         mid = (x + y) / 2
         first = default_smoothness(scheme, top, mid)
         for lk in [first] + ([first - 1] if first > 0 else []):
-            piece = _piece(scheme, lk, family(scheme.symbol, lk, scheme.arity), x, y, should_stop)
+            piece = band_piece(scheme, lk, family(scheme.symbol, lk, scheme.arity), x, y, should_stop)
             if piece is not None:
                 out.append(piece)
                 break
