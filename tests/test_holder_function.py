@@ -211,3 +211,36 @@ def test_rejects_a_moved_breakpoint(across):
     rejects(cert, "is not a value where the order of the sum rules jumps")
     bp["why"] = "curves"  # nor where the two curves meet (they meet at 1/16: mu = 1/2 on both)
     rejects(cert, "is not the only real root of Res_mu")
+
+
+# -- the command -----------------------------------------------------------------------------
+
+
+def test_exact_needs_a_range(tmp_path):
+    code, out, err = run_cli(["regularity", "four-point", "--set", "w=1/10", "--exact", "--out", str(tmp_path)])
+    assert code == 2 and "--exact needs --param-range" in err and not list(tmp_path.iterdir())
+
+
+@pytest.mark.slow
+def test_ternary_four_point_exact_function(tmp_path):
+    # HIDS02 (Hassan-Ivrissimtzis-Dodgson-Sabin, CAGD 19 (2002)): C^2 for 1/15 < mu < 1/9; issue 16 / README:
+    # regularity log_3 11 at mu = 1/11 and 2 + log_3(8/7) at mu = 1/12.  On (1/15, 1/11) rho_2 = rho(T_1) =
+    # 3/2 - 15 mu/2 (7/8 at 1/12), on (1/11, 1/9) rho_2 = rho(T_0) = 9 mu: the two lines meet at 1/11 (9/11)
+    png = tmp_path / "t.png"
+    code, out, err = run_cli(["regularity", "ternary-four-point", "--param-range", "1/15,1/9", "--exact", "--json",
+                              "--plot", str(png), "--out", str(tmp_path)])
+    assert code == 0, err
+    j = json.loads(out)
+    cert = json.loads(Path(j["certificate"]).read_text(encoding="utf-8"))
+    check_certificate(cert)
+    assert [f["product"] for f in j["functions"]] in (["1", "0"], ["1", "2"])
+    (bp,) = j["breakpoints"]
+    assert bp["why"] == "curves" and bp["at"]["isolating"] == ["1/11", "1/11"]
+    (pt,) = [p for p in cert["claim"]["pieces"] if p["lower_end"] == p["upper_end"]]
+    assert pt["value"] == "1/11" and pt["exact"] == {"smoothness": 2, "rho": "9/11"}
+    w = fmpq(1, 12)
+    k, p = next((k, p) for k, p in _function_pieces(cert) if fmpq(*map(int, p["lower_end"].split("/"))) <= w
+                <= fmpq(*map(int, p["upper_end"].split("/"))))
+    assert _F_at(_item(cert, k), w)(fmpq(7, 8)) == 0
+    assert float(p["lower"]) <= 2 + math.log(8 / 7, 3) <= float(p["upper"])
+    assert png.stat().st_size > 10_000

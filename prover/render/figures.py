@@ -222,27 +222,49 @@ def plot_refine(path: str, title: str, polys: list[np.ndarray], limit: np.ndarra
     return save_figure(fig, path)
 
 
-def plot_regularity(path: str, spec, l: int, band, grid: np.ndarray, holder) -> str:
+def plot_regularity(path: str, spec, l: int, band, grid: np.ndarray, holder, curves=None, breaks=None) -> str:
     """The certified band of the Hölder regularity against the parameter: on each piece a
     lower end valid for every parameter in it (a step), the certified upper end at its
     midpoint (a point, interpolatory schemes only), and the float bracket of ``prover
-    bracket`` between them (numerical, not a proof)."""
+    bracket`` between them (numerical, not a proof).  ``curves``: ``[(w, s)]`` arrays of the exact
+    function pieces (``s = l − log_m μ(w)`` sampled from the checked curves, drawn over the bracket);
+    ``breaks``: the exact breakpoints (floats), marked; a point piece (``a = b``) is drawn as its bracket."""
     fig, ax = new_figure(figsize=(7.5, 4.6))
     lo_h, hi_h = holder
     ax.fill_between(grid, np.clip(lo_h, -1, l + 3), np.clip(hi_h, -1, l + 3), color="tab:grey", alpha=0.25, lw=0,
                     label="float bracket (numerical, not a proof)")
+    for k, (ws, ss) in enumerate(curves or []):
+        ax.plot(ws, ss, color="black", lw=1.8, label="exact l − log_m μ(w) (checked curve polytopes)" if k == 0 else None)
+    for k, x in enumerate(breaks or []):
+        ax.axvline(x, color="tab:purple", lw=0.9, ls=":", label="exact breakpoint" if k == 0 else None)
+    seen: set = set()
+
+    def once(text):
+        if text in seen:
+            return None
+        seen.add(text)
+        return text
+
     for k, p in enumerate(band):
+        if getattr(p, "function", None):  # drawn as its exact curve
+            continue
         a, b, lower, upper = p.a, p.b, p.lower, p.upper
+        if a == b:  # a point piece: the bracket at the value
+            ax.plot([float(a)] * 2, [float(lower), float(upper if upper is not None else lower)], color="tab:red",
+                    lw=2.0, marker="_", ms=8, label=once("certified bracket at a value"))
+            continue
         ax.plot([float(a), float(b)], [float(lower)] * 2, color="tab:blue", lw=2.2,
-                label="certified lower end on the piece" if k == 0 else None)
+                label=once("certified lower end on the piece"))
         ax.plot([float(a), float(b)], [p.smoothness + 1] * 2, color="tab:blue", lw=0.8, ls="--",
-                label="ceiling l + 1 of the piece's ΔD^l S" if k == 0 else None)
+                label=once("ceiling l + 1 of the piece's ΔD^l S"))
         if upper is not None:
             ax.plot([(float(a) + float(b)) / 2], [float(upper)], "v", color="tab:red", ms=6,
-                    label="certified upper end at the midpoint" if k == 0 else None)
+                    label=once("certified upper end at the midpoint"))
     ax.set_xlabel(spec.scheme.param)
     ax.set_ylabel("Hölder regularity")
-    ax.set_title(f"{spec.scheme.name}: certified Hölder band (ΔD^l S, l per piece; float estimate with l = {l})")
+    ax.set_title(f"{spec.scheme.name}: exact Hölder regularity where proved, certified brackets elsewhere" if curves else
+                 f"{spec.scheme.name}: certified Hölder band (ΔD^l S, l per piece; float estimate with l = {l})",
+                 fontsize=10 if curves else None)
     ax.legend(fontsize=8, loc="best")
     fig.tight_layout()
     return save_figure(fig, path)

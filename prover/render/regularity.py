@@ -28,7 +28,7 @@ from prover.render.scheme_view import file_scheme_line, scheme_view
 from prover.render.style import LATEX, MARKDOWN
 
 __all__ = ["regularity_markdown", "regularity_latex", "regularity_documents", "log_closed_form", "exact_form",
-           "missing_pieces", "function_form", "function_groups", "breakpoint_text"]
+           "missing_pieces", "function_form", "function_groups", "breakpoint_text", "point_reason"]
 
 
 def missing_pieces(cert: dict) -> list[tuple[Fraction, Fraction]]:
@@ -131,10 +131,11 @@ def _names(cert: dict) -> tuple[str, str, str, str]:
     is itself called mu (the ternary 4-point scheme)."""
     from prover.render.doc import Doc
     from prover.render.style import MARKDOWN
-    var = Doc(cert, MARKDOWN).var or "x"
-    if var == "mu":
-        return var, "\\lambda", var, "lambda"
-    return var, "\\mu", var, "mu"
+    doc = Doc(cert, MARKDOWN)
+    raw, var = doc.param or "x", doc.var or "x"
+    if raw in ("mu", "μ"):
+        return var, "\\lambda", raw, "lambda"
+    return var, "\\mu", raw, "mu"
 
 
 def function_form(cert: dict, k: int) -> tuple[str, str] | None:
@@ -158,6 +159,16 @@ def function_form(cert: dict, k: int) -> tuple[str, str] | None:
     text = (f"{l} - {frac_t}log_{m} rho(T_{word}({pt})), rho(T_{word}({pt})) = {power_t}, "
             f"{_curve_terms_text(terms, pt, et, False)} = 0")
     return latex, text
+
+
+def point_reason(cert: dict, value: str) -> str:
+    """Why a point piece of a checked certificate stands on its own, from the checked breakpoints: the order
+    of the sum rules jumps there, or two exact pieces' curves meet there; else a value treated on its own."""
+    for bp in cert["claim"].get("breakpoints") or []:
+        if bp["at"]["isolating"] == [value, value]:
+            return ("the order of the sum rules jumps" if bp["why"] == "sum-rules"
+                    else "the curves of the exact pieces meet")
+    return "a value treated on its own"
 
 
 def breakpoint_text(bp: dict) -> str:
@@ -266,7 +277,7 @@ def _pieces(doc: Doc) -> list[dict]:
         exact = exact_form(cert, k)
         where = at = None
         if p.get("lower_end") is not None and p["lower_end"] == p["upper_end"]:
-            where = st.m(f"{var} = {rational_latex(p['value'])}") + " " + st.text("(the order of the sum rules jumps)")
+            where = st.m(f"{var} = {rational_latex(p['value'])}") + " " + st.text(f"({point_reason(cert, p['value'])})")
             at = st.m(f"{var} = {rational_latex(p['value'])}")
         elif p.get("lower_end") is not None:
             where = st.m(f"{_end(p['lower_end'])} \\le {var} \\le {_end(p['upper_end'])}")
@@ -315,6 +326,9 @@ def regularity_context(cert: dict, st, stem: str | None = None) -> dict:
         "parametric": doc.param is not None,
         "pieces": _pieces(doc),
         "functions": _functions(doc),
+        "ev": st.m(_names(cert)[1]),
+        "ev_power": st.m(f"{_names(cert)[1]}^p = \\rho(\\Pi)"),
+        "ev_range": st.m(f"1/m \\le {_names(cert)[1]} < 1"),
         "breakpoints": _breakpoints(doc),
         "missing": [st.m(f"{rational_latex(a)} \\le {doc.var or 'x'} \\le {rational_latex(b)}")
                     for a, b in missing_pieces(cert)],

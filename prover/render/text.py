@@ -30,7 +30,7 @@ from prover.methods.explore.numeric import NOTE, product_length
 from prover.render.numbers import bound_decimal
 from prover.render.provenance import provenance_line
 from prover.render.regularity import (breakpoint_text, exact_form, function_form, function_groups, log_closed_form,
-                                     missing_pieces)
+                                     missing_pieces, point_reason)
 from prover.render.show import rules_text, symbol_text
 
 __all__ = ["short_rationals", "not_c0_text", "interval_text", "region_text", "piece_text", "pieces_text", "proved_text", "refuted_pieces",
@@ -284,6 +284,13 @@ def regularity_json(res) -> dict:
             "interpolatory": res.cert["claim"]["interpolatory"],
             "band": None if res.band is None else d,
             "missing": [[str(a), str(b)] for a, b in missing_pieces(res.cert)],
+            "functions": [{"lower_end": d[g[0]]["lower_end"], "upper_end": d[g[-1]]["upper_end"],
+                           "smoothness": d[g[0]]["smoothness"], "product": d[g[0]]["function"]["product"],
+                           "formula": function_form(res.cert, g[0])[1], "pieces": g}
+                          for g in function_groups(res.cert)] if res.band is not None else [],
+            "breakpoints": [{"at": bp["at"], "why": bp["why"], "left": bp["left"], "right": bp["right"]}
+                            for bp in res.cert["claim"].get("breakpoints") or []],
+            "exact_notes": getattr(res, "notes", None) or [],
             "certificate": res.path, "plot": res.plot, "stopped": getattr(res, "stopped", None),
             "why_not_exact": getattr(res, "why_not_exact", None)}
 
@@ -337,7 +344,7 @@ def regularity_text(res) -> str:
             if p.get("function"):
                 continue
             if p["lower_end"] == p["upper_end"]:
-                lines.append(f"    at {p['value']} (the order of the sum rules jumps): in [{p['lower']}, "
+                lines.append(f"    at {p['value']} ({point_reason(res.cert, p['value'])}): in [{p['lower']}, "
                              f"{p['upper'] or 'inf'}]" + (f" (exactly {exact_form(res.cert, k)[1]})"
                                                           if exact_form(res.cert, k) else ""))
                 continue

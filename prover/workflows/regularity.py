@@ -32,6 +32,7 @@ from prover.methods.jsr.holder_function import FunctionPiece, exact_band
 from prover.methods.jsr.matrices import family
 from prover.render.figures import plot_regularity
 from prover.render.regularity import regularity_documents
+from prover.workflows.regularity_curves import breakpoint_values, function_curves
 from prover.workflows.common import at_most, check_plot_path, deadline, draw, time_limit_text
 
 __all__ = ["RegularityOptions", "RegularityResult", "BandPiece", "run_regularity"]
@@ -159,7 +160,7 @@ def run_regularity(options: RegularityOptions, *, tick=None) -> RegularityResult
                              "or give --param-range LO,HI for a band")
         lo, hi = options.param_range
         if options.exact:
-            pieces, breaks, notes = exact_band(s, lo, hi, should_stop=should_stop,
+            pieces, breaks, notes = exact_band(s, lo, hi, should_stop=should_stop, points=options.points,
                                                log=None if tick is None else (lambda line: tick(1)))
         else:
             pieces = band(s, l, lo, hi, options.points, should_stop=should_stop, tick=tick)
@@ -200,6 +201,7 @@ def run_regularity(options: RegularityOptions, *, tick=None) -> RegularityResult
         grid = np.linspace(float(lo), float(hi), 201)
         top = max(p.smoothness for p in pieces)  # the float estimate with the largest l used (capped at top + 1)
         est = regularity_bracket(s, top, grid, max_steps=steps_for_arity(16, s.arity))
-        plot = draw(options.plot, lambda: plot_regularity(options.plot, spec, top, bnd, grid, est.holder))
+        curves, marks = function_curves(cert), breakpoint_values(cert)  # from the checked certificate
+        plot = draw(options.plot, lambda: plot_regularity(options.plot, spec, top, bnd, grid, est.holder, curves, marks))
     why = pieces[0].why_not_exact if s.param is None and not pieces[0].exact and pieces[0].algebraic is None else None
     return RegularityResult(spec, l, lower, upper, cert, path, bnd, plot, stopped, why, notes)

@@ -214,12 +214,13 @@ def exact_function(scheme: Scheme, lo: fmpq, hi: fmpq, should_stop=None, log=Non
     return out, notes
 
 
-def _gap_pieces(scheme: Scheme, u: fmpq, v: fmpq, jumps: list, should_stop) -> list:
-    """Brackets on ``[u, v]`` (between exact pieces): a point piece at each rational value where the
-    order of the sum rules jumps (the bracket at that value, :func:`holder.bracket_at`) and band pieces
-    (:func:`holder._piece`) on the rest; the parts where no polytope closes are left out."""
+def _gap_pieces(scheme: Scheme, u: fmpq, v: fmpq, values: list, should_stop) -> list:
+    """Brackets on ``[u, v]`` (between exact pieces): a point piece at each rational of ``values`` in
+    ``[u, v]`` (values where the order of the sum rules jumps or the formula changes: the bracket, or the
+    exact value, at that value, :func:`holder.bracket_at`) and band pieces (:func:`holder.band_piece`) on
+    the rest; the parts where no polytope closes are left out."""
     top = one_plus_z_multiplicity(scheme) - 1
-    inside = sorted({j.rational() for j in jumps if j.is_rational() and u <= j.rational() <= v})
+    inside = sorted({q for q in values if u <= q <= v})
     cuts = sorted({u, v, *inside})
     out = []
     for x, y in zip(cuts, cuts[1:]):
@@ -237,6 +238,10 @@ def _gap_pieces(scheme: Scheme, u: fmpq, v: fmpq, jumps: list, should_stop) -> l
     if v in inside and v != u:
         out.append(_point_piece(scheme, top, v, should_stop))
     return [p for p in out if p is not None]
+
+
+def _is_point(p) -> bool:
+    return p is not None and not isinstance(p, FunctionPiece) and p.a is not None and p.a == p.b
 
 
 def _point_piece(scheme: Scheme, l: int, q: fmpq, should_stop):
@@ -272,31 +277,43 @@ def breakpoints_between(left: FunctionPiece, right: FunctionPiece, jumps: list) 
 
 
 def exact_band(scheme: Scheme, lo: fmpq, hi: fmpq, should_stop=None, log=None,
-               max_runs: int = MAX_RUNS) -> tuple[list, list, list[str]]:
+               max_runs: int = MAX_RUNS, points: int = 8) -> tuple[list, list, list[str]]:
     """The pieces of ``prover regularity --param-range LO,HI --exact``: exact function pieces
     (:func:`exact_function`), brackets in the gaps (:func:`_gap_pieces`), sorted; the breakpoints
     ``(value, left index, right index, why)`` between consecutive function pieces whose curve or ``l``
-    differ; and the notes (what was not closed, and why)."""
+    differ; and the notes (what was not closed, and why).  A gap wider than ``(hi − lo)/points`` is cut
+    into that many band pieces."""
     lo, hi = as_rational(lo), as_rational(hi)
     fpieces, notes = exact_function(scheme, lo, hi, should_stop, log, max_runs)
     jumps = jump_points(scheme, lo, hi)
+    values = [j.rational() for j in jumps if j.is_rational()]
+    found = {}
+    for left, right in zip(fpieces, fpieces[1:]):  # where the formula changes, between consecutive pieces
+        if left.polytope.F == right.polytope.F and left.smoothness == right.smoothness:
+            continue
+        bp = breakpoints_between(left, right, jumps)
+        if bp is not None:
+            found[id(left)] = bp
+            if bp[0].is_rational():
+                values.append(bp[0].rational())
     pieces: list = []
     at = lo
     for fp in fpieces + [None]:
         end = hi if fp is None else fp.a
-        if end > at:
-            pieces += _gap_pieces(scheme, at, end, jumps, should_stop)
+        if end > at:  # a gap: cut into pieces no wider than the window / points (a band piece is one polytope)
+            n = max(1, int(((end - at) * points / (hi - lo)).ceil()))
+            ends = [at + (end - at) * fmpq(k, n) for k in range(n + 1)]
+            for u, v in zip(ends, ends[1:]):
+                pieces += _gap_pieces(scheme, u, v, values, should_stop)
         if fp is not None:
             pieces.append(fp)
             at = fp.b
-    pieces = [p for p in pieces if p is not None]
+    pieces = [p for k, p in enumerate(pieces) if p is not None and not (  # one point piece per value
+        k and _is_point(p) and _is_point(pieces[k - 1]) and pieces[k - 1].a == p.a)]
     breaks = []
     idx = [k for k, p in enumerate(pieces) if isinstance(p, FunctionPiece)]
     for i, j in zip(idx, idx[1:]):
-        left, right = pieces[i], pieces[j]
-        if left.polytope.F == right.polytope.F and left.smoothness == right.smoothness:
-            continue
-        found = breakpoints_between(left, right, jumps)
-        if found is not None:
-            breaks.append((found[0], i, j, found[1]))
+        bp = found.get(id(pieces[i]))
+        if bp is not None:
+            breaks.append((bp[0], i, j, bp[1]))
     return pieces, breaks, notes
