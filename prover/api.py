@@ -523,13 +523,15 @@ def decide(scheme, smoothness: int, *, sets=(), param_range=None, gap=DEFAULT_GA
 
 
 def regularity(scheme, *, sets=(), smoothness: int | None = None, tolerance=DEFAULT_TOLERANCE, param_range=None,
-               points: int = 9, plot: bool | str = False, out=None, time_limit=None) -> Regularity:
+               points: int = 9, plot: bool | str = False, out=None, time_limit=None, exact: bool = False) -> Regularity:
     """``prover regularity``: a certified bracket of the Hölder regularity at a value (a
     scheme without free parameter, or fixed with ``sets``), narrowed to width ``tolerance``;
     with ``param_range`` a band over ``points`` pieces (the smoothness ``l`` chosen per piece
     unless ``smoothness`` is given); ``time_limit`` seconds bound the search.  ``plot``: True draws the band next
     to the float bracket (kept in memory, :attr:`Regularity.png`), a ``.png`` path also
-    writes it there (``--plot``).  Nothing certified raises :class:`~prover.errors.Undecided`."""
+    writes it there (``--plot``).  ``exact`` (with ``param_range``, ``--exact``): the exact regularity as a
+    function of the parameter on the pieces where a curve polytope closes, brackets elsewhere.  Nothing certified
+    raises :class:`~prover.errors.Undecided`."""
     from prover.workflows import regularity as wf
     from prover.workflows.common import check_plot_path
 
@@ -540,7 +542,7 @@ def regularity(scheme, *, sets=(), smoothness: int | None = None, tolerance=DEFA
     options = wf.RegularityOptions(_scheme(scheme), _sets(sets),
                                    None if smoothness is None else _integer("--smoothness", smoothness),
                                    _positive("--tolerance", tolerance), prange, _integer("--points", points, 1),
-                                   time_limit=_seconds(time_limit))
+                                   time_limit=_seconds(time_limit), exact=bool(exact))
     with _directory(out) as directory, tempfile.TemporaryDirectory(prefix="prover-plot-") as scratch:
         if plot and plot_path is None:
             plot_path = os.path.join(scratch, "regularity.png")

@@ -244,3 +244,16 @@ def test_ternary_four_point_exact_function(tmp_path):
     assert _F_at(_item(cert, k), w)(fmpq(7, 8)) == 0
     assert float(p["lower"]) <= 2 + math.log(8 / 7, 3) <= float(p["upper"])
     assert png.stat().st_size > 10_000
+
+
+def test_documents_show_the_checked_function(left):
+    from prover.render.regularity import regularity_documents
+
+    docs = regularity_documents(left[0], ("md", "tex"), "x")
+    # the curve of T_0 for w < 1/16 (see test_the_curves_of_the_four_point_scheme), from the checked item
+    assert "\\mu^{2} - \\mu + 4w = 0" in docs["md"] and "**exactly**" in docs["md"]
+    assert "1 - \\log_{2} \\rho(T_{0}(w))" in docs["md"] and "\\textbf{exactly}" in docs["tex"]
+    cert = copy.deepcopy(left[0])
+    _item(cert, _function_pieces(cert)[0][0])["curve"]["terms"][0][2] = "7"
+    with pytest.raises(Exception):  # a tampered curve is never shown
+        regularity_documents(cert, ("md",), "x")
