@@ -299,13 +299,13 @@ def grow_run(mats, fam: MatrixFamily, curve: Curve, cand, s: fmpq, lo: fmpq, hi:
 
 
 def prove_curve(symbol, l: int, a: fmpq, b: fmpq, *, arity: int = 2, sample: fmpq | None = None,
-                should_stop=None) -> tuple[list[CurvePolytope], str | None]:
+                should_stop=None, mats: tuple | None = None) -> tuple[list[CurvePolytope], str | None]:
     """A curve polytope inside ``[a, b]`` (rationals): the float proposal at ``sample`` (default: the
     midpoint), then boxes grown from it (:func:`grow_run`).  Returns the :class:`CurvePolytope`
     (a list of one, or empty) with its claimed intervals, and why the boxes stopped short of
     ``a`` or ``b`` (None if they cover ``[a, b]``)."""
-    fam = family(symbol, l, arity)
-    mats = scheme_matrices(symbol, l, arity)
+    fam = family(symbol, l, arity) if mats is None else MatrixFamily.of(mats)  # ``mats``: any family over Q[w]
+    mats = scheme_matrices(symbol, l, arity) if mats is None else mats
     w0 = sample if sample is not None else (a + b) / 2
     cand = propose(fam, mats, w0)
     if cand is None:

@@ -40,7 +40,7 @@ from prover.methods.jsr.holder import band_piece, bracket_at, default_smoothness
 from prover.methods.jsr.matrices import family, scheme_matrices, word_product
 from prover.methods.jsr.polytope_search import as_rational
 
-__all__ = ["FunctionPiece", "jump_points", "exact_function", "exact_band", "top_divides", "function_bounds"]
+__all__ = ["FunctionPiece", "cover", "jump_points", "exact_function", "exact_band", "top_divides", "function_bounds"]
 
 MAX_RUNS = 12
 """Curve polytopes tried per stretch of constant order (a heuristic budget)."""
@@ -160,6 +160,39 @@ def _rational_inside(x: RealAlgebraic, towards: fmpq, d: fmpq) -> fmpq:
     return rational_between(RealAlgebraic.from_rational(max(base - d, towards)), RealAlgebraic.from_rational(base))
 
 
+def cover(a: fmpq, b: fmpq, attempt, d: fmpq, notes: list, should_stop=None, log=None, max_runs: int = MAX_RUNS) -> list:
+    """Pieces inside ``[a, b]`` from ``attempt(x, y, sample) -> (piece with .a, .b, or None; why)``: first at the
+    midpoint, then on the leftovers on both sides, sampled next to the piece (so that the new piece meets it),
+    until ``max_runs`` attempts, a leftover shorter than ``d``, or a piece shorter than ``MIN_PROGRESS`` of its
+    target (the boxes shrink there); what is left is said in ``notes`` (a heuristic schedule)."""
+    out: list = []
+    todo, runs = [(a, b, (a + b) / 2)], 0
+    while todo and runs < max_runs:
+        if should_stop is not None and should_stop():
+            notes.append("stopped by the time limit")
+            break
+        x, y, s = todo.pop(0)
+        runs += 1
+        piece, why = attempt(x, y, s)
+        if log is not None:
+            log(f"exact piece on [{float(x):.9g}, {float(y):.9g}] from {float(s):.9g}: "
+                + (f"[{float(piece.a):.9g}, {float(piece.b):.9g}]" if piece else "nothing") + (f" ({why})" if why else ""))
+        if piece is None:
+            notes.append(f"[{float(x):.6g}, {float(y):.6g}]: {why}")
+            continue
+        out.append(piece)
+        small = (piece.b - piece.a) < (y - x) * MIN_PROGRESS  # the boxes shrink: not attacked again
+        for u, v, at in ((x, piece.a, piece.a - min((piece.a - x) / 2, (piece.b - piece.a) / 4)),
+                         (piece.b, y, piece.b + min((y - piece.b) / 2, (piece.b - piece.a) / 4))):
+            if v - u > d and not small:
+                todo.append((u, v, at))
+            elif v > u:
+                notes.append(f"[{float(u):.6g}, {float(v):.6g}]: left to a bracket ({why or 'the boxes shrink'})")
+    for x, y, _ in todo:
+        notes.append(f"[{float(x):.6g}, {float(y):.6g}]: not attacked (stopped after {runs} curve polytopes)")
+    return out
+
+
 def exact_function(scheme: Scheme, lo: fmpq, hi: fmpq, should_stop=None, log=None,
                    max_runs: int = MAX_RUNS) -> tuple[list[FunctionPiece], list[str]]:
     """Exact pieces inside ``[lo, hi]`` (sorted, disjoint) and notes on what was not closed.  Empty
@@ -185,31 +218,8 @@ def exact_function(scheme: Scheme, lo: fmpq, hi: fmpq, should_stop=None, log=Non
             stretches.append((a, b))
     out: list[FunctionPiece] = []
     for a, b in stretches:
-        todo, runs = [(a, b, (a + b) / 2)], 0
-        while todo and runs < max_runs:
-            if should_stop is not None and should_stop():
-                notes.append("stopped by the time limit")
-                break
-            x, y, s = todo.pop(0)
-            runs += 1
-            piece, why = _one_piece(scheme, top, x, y, s, should_stop)
-            if log is not None:
-                log(f"exact piece on [{float(x):.9g}, {float(y):.9g}] from {float(s):.9g}: "
-                    + (f"[{float(piece.a):.9g}, {float(piece.b):.9g}]" if piece else "nothing") + (f" ({why})" if why else ""))
-            if piece is None:
-                notes.append(f"[{float(x):.6g}, {float(y):.6g}]: {why}")
-                continue
-            out.append(piece)
-            small = (piece.b - piece.a) < (y - x) * MIN_PROGRESS  # the boxes shrink: not attacked again
-            # the leftovers on both sides: sampled next to the piece, so that the new piece meets it
-            for u, v, at in ((x, piece.a, piece.a - min((piece.a - x) / 2, (piece.b - piece.a) / 4)),
-                             (piece.b, y, piece.b + min((y - piece.b) / 2, (piece.b - piece.a) / 4))):
-                if v - u > d and not small:
-                    todo.append((u, v, at))
-                elif v > u:
-                    notes.append(f"[{float(u):.6g}, {float(v):.6g}]: left to a bracket ({why or 'the boxes shrink'})")
-        for x, y, _ in todo:
-            notes.append(f"[{float(x):.6g}, {float(y):.6g}]: not attacked (stopped after {runs} curve polytopes)")
+        out += cover(a, b, lambda x, y, s: _one_piece(scheme, top, x, y, s, should_stop), d, notes, should_stop,
+                     log, max_runs)
     out.sort(key=lambda p: p.a)
     return out, notes
 
