@@ -94,3 +94,7 @@ def jsr_certificate(family, mats, product: str, result) -> dict:
         "notes": [],
         "generator": generator_info(),
     }
+
+
+outward_decimal = _outward
+"""Public name of :func:`_outward` (a rational rounded outward to ``DIGITS`` decimals)."""

@@ -30,7 +30,8 @@ with its necessary condition ``spectral-product``):
 
 from typing import Callable, NamedTuple
 
-from prover.check import (contractivity, curve_polytope, fourier, fourier_range, isolated, jsr_family, necessary,
+from prover.check import (contractivity, curve_polytope, fourier, fourier_range, isolated, jsr_family, jsr_range,
+                          necessary,
                           polytope, products, properties, region, regularity, spectral, variety, walk)
 
 
@@ -88,5 +89,6 @@ FORMATS = {
     properties.FORMAT: Format(properties.VERSION, properties.check_properties, None),
     variety.FORMAT: Format(variety.VERSION, variety.check_variety, None, variety.RETIRED),
     jsr_family.FORMAT: Format(jsr_family.VERSION, jsr_family.check_jsr, None),
+    jsr_range.FORMAT: Format(jsr_range.VERSION, jsr_range.check_jsr_range, None),
     region.FORMAT: Format(region.VERSION, region.check_region, None),
 }

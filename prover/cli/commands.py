@@ -380,7 +380,12 @@ def cmd_jsr(args, interactive: bool) -> CommandRun:
     from prover.workflows.jsr import JsrOptions, run_jsr
     from prover.workflows.reproduce import CommandRun
 
-    res = run_jsr(JsrOptions(args.file, args.max_length, args.out, args.time_limit, _sets(args)))
+    res = run_jsr(JsrOptions(args.file, args.max_length, args.out, args.time_limit, _sets(args), args.param_range))
+    if args.param_range is not None:
+        from prover.render.jsr import jsr_range_json, jsr_range_text
+        if args.json:
+            return CommandRun("jsr", 0, json_text(jsr_range_json(res)), res)
+        return CommandRun("jsr", 0, jsr_range_text(res), res)
     if args.json:
         return CommandRun("jsr", 0, json_text(jsr_json(res)), res)
     return CommandRun("jsr", 0, jsr_text(res), res)

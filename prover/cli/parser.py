@@ -396,6 +396,9 @@ def build_parser() -> argparse.ArgumentParser:
                                      "prover jsr family.toml")
     jsr.add_argument("file", metavar="FILE.toml", help="the matrices (key 'matrices'; optional 'name', 'params')")
     _add_set(jsr)
+    jsr.add_argument("--param-range", type=_typed(_param_range), metavar="LO,HI",
+                     help="a family with one declared parameter left free: the exact JSR as a function of it on the "
+                          "pieces where a curve polytope closes (rho(P(t))^(1/p), the curve shown)")
     jsr.add_argument("--max-length", type=_int_in("--max-length", 1, 16, "MAX_SEARCH_LENGTH"), default=13, metavar="K",
                      help="products searched up to length K (binary budget m^k <= 2^K; default 13)")
     jsr.add_argument("--out", default="certificates", metavar="DIR",

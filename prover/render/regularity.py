@@ -105,7 +105,7 @@ def algebraic_log_form(l: int, rho: dict, m: int) -> tuple[str, str]:
             f"{l} - log_{m}(mu), mu = {algebraic_text(mu)}")
 
 
-def _curve_terms_text(terms: list, pvar: str, evar: str, latex: bool) -> str:
+def curve_terms_text(terms: list, pvar: str, evar: str, latex: bool) -> str:
     """``F(w, μ)`` from its checked ``[i, j, coefficient]`` terms (descending in the eigenvalue, then in the
     parameter), as LaTeX or plain text, with the parameter ``pvar`` and the eigenvalue ``evar``."""
     parts = []
@@ -129,8 +129,6 @@ def _curve_terms_text(terms: list, pvar: str, evar: str, latex: bool) -> str:
 def _names(cert: dict) -> tuple[str, str, str, str]:
     """(parameter, eigenvalue) names as (LaTeX, text): ``μ`` for the eigenvalue, ``λ`` when the parameter
     is itself called mu (the ternary 4-point scheme)."""
-    from prover.render.doc import Doc
-    from prover.render.style import MARKDOWN
     doc = Doc(cert, MARKDOWN)
     raw, var = doc.param or "x", doc.var or "x"
     if raw in ("mu", "μ"):
@@ -155,9 +153,9 @@ def function_form(cert: dict, k: int) -> tuple[str, str] | None:
     frac_l = "" if p_ == 1 else f"\\tfrac{{1}}{{{p_}}}"
     frac_t = "" if p_ == 1 else f"(1/{p_}) "
     latex = (f"{l} - {frac_l}\\log_{{{m}}} \\rho({_word(word)}({pl})),\\ \\rho({_word(word)}({pl})) = {power_l}:\\ "
-             f"{_curve_terms_text(terms, pl, el, True)} = 0")
+             f"{curve_terms_text(terms, pl, el, True)} = 0")
     text = (f"{l} - {frac_t}log_{m} rho(T_{word}({pt})), rho(T_{word}({pt})) = {power_t}, "
-            f"{_curve_terms_text(terms, pt, et, False)} = 0")
+            f"{curve_terms_text(terms, pt, et, False)} = 0")
     return latex, text
 
 
