@@ -152,10 +152,12 @@ def function_form(cert: dict, k: int) -> tuple[str, str] | None:
     p_ = len(word)
     frac_l = "" if p_ == 1 else f"\\tfrac{{1}}{{{p_}}}"
     frac_t = "" if p_ == 1 else f"(1/{p_}) "
-    latex = (f"{l} - {frac_l}\\log_{{{m}}} \\rho({_word(word)}({pl})),\\ \\rho({_word(word)}({pl})) = {power_l}:\\ "
-             f"{curve_terms_text(terms, pl, el, True)} = 0")
-    text = (f"{l} - {frac_t}log_{m} rho(T_{word}({pt})), rho(T_{word}({pt})) = {power_t}, "
-            f"{curve_terms_text(terms, pt, et, False)} = 0")
+    head_l, head_t = ("-" if l == 0 else f"{l} - "), ("-" if l == 0 else f"{l} - ")
+    of_l = "\\Delta S" if l == 0 else f"\\Delta D^{{{l}}} S"
+    latex = (f"{head_l}{frac_l}\\log_{{{m}}} \\rho({_word(word)}({pl})),\\ \\rho({_word(word)}({pl})) = {power_l}:\\ "
+             f"{curve_terms_text(terms, pl, el, True)} = 0\\ \\text{{(the matrices of }} {of_l}\\text{{)}}")
+    text = (f"{head_t}{frac_t}log_{m} rho(T_{word}({pt})), rho(T_{word}({pt})) = {power_t}, "
+            f"{curve_terms_text(terms, pt, et, False)} = 0 (the matrices of {'ΔS' if l == 0 else f'ΔD^{l}S'})")
     return latex, text
 
 
