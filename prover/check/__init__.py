@@ -30,6 +30,10 @@ Trust base — what a verdict of this package relies on, and nothing else:
   them and the identities of the cycle), ``arb`` / ``arb_poly`` / ``arb_mat`` balls (+, *, /, ``det`` of
   minors, ``solve``) for the boxes in (w, mu): the branch enclosure and every strict containment; a
   comparison a ball cannot decide rejects.
+  The same items prove the exact regularity function (``regularity`` version 4: F dividing the characteristic
+  polynomial of a product of the top difference scheme's matrices at the scaled eigenvalue, by the same Bareiss
+  and ``divmod``) and the exact JSR of a one-parameter family (``jsr_range``); a breakpoint where two curves meet
+  uses ``fmpq_mpoly.resultant`` in mu and an exact real-root count of the result.
 
 Nothing from the rest of ``prover`` is used except ``prover.errors``; every decision
 is exact (rationals, root counts by Descartes' rule with bisection, real algebraic numbers) or, in the Fourier
