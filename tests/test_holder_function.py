@@ -257,3 +257,21 @@ def test_documents_show_the_checked_function(left):
     _item(cert, _function_pieces(cert)[0][0])["curve"]["terms"][0][2] = "7"
     with pytest.raises(Exception):  # a tampered curve is never shown
         regularity_documents(cert, ("md",), "x")
+
+
+def test_versions(left):
+    cert = copy.deepcopy(left[0])
+    cert["version"] = 5
+    rejects(cert, "unsupported version 5")
+    cert["version"] = 2
+    rejects(cert, "no longer accepted")
+
+
+def test_a_plain_band_keeps_version_3(tmp_path):
+    # without --exact nothing of version 4 is used: the same bytes as before (committed artifacts unchanged)
+    code, out, err = run_cli(["regularity", "ternary-four-point", "--param-range", "1/12,1/10", "--points", "1",
+                              "--json", "--out", str(tmp_path)])
+    assert code == 0, err
+    cert = json.loads(Path(json.loads(out)["certificate"]).read_text(encoding="utf-8"))
+    assert cert["version"] == 3 and "breakpoints" not in cert["claim"]
+    check_certificate(cert)
