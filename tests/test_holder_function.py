@@ -275,3 +275,22 @@ def test_a_plain_band_keeps_version_3(tmp_path):
     cert = json.loads(Path(json.loads(out)["certificate"]).read_text(encoding="utf-8"))
     assert cert["version"] == 3 and "breakpoints" not in cert["claim"]
     check_certificate(cert)
+
+
+@pytest.mark.slow
+def test_negative_weights_give_the_same_function(tmp_path):
+    # on [-1/4, -1/8] the regularity is exactly -log2 mu, mu^2 - mu/2 + w = 0 (rho(T_0) of ΔS: l = 0, the top
+    # difference scheme ΔDS carries 2 mu), i.e. 2 - log2(1 + sqrt(1 - 16w)) as for 0 < w < 1/16; at w = -1/4 the
+    # one-value answer 2 - log2(1 + sqrt 5) (README; `prover regularity four-point --set w=-1/4`), mu = (1 + sqrt 5)/4
+    code, out, err = run_cli(["regularity", "four-point", "--param-range=-1/4,-1/8", "--exact", "--json",
+                              "--out", str(tmp_path)])
+    assert code == 0, err
+    cert = json.loads(Path(json.loads(out)["certificate"]).read_text(encoding="utf-8"))
+    check_certificate(cert)
+    k, p = _function_pieces(cert)[0]
+    assert p["lower_end"] == "-1/4" and p["smoothness"] == 0 and p["function"]["top_word"] in ("0", "1")
+    item = _item(cert, k)
+    assert _F_at(item, fmpq(-1, 4)) * 4 == fmpq_poly([-1, -2, 4])  # 4 mu^2 - 2 mu - 1
+    a, b, m1, m2 = _box_at(item, fmpq(-1, 4))
+    assert count_roots(fmpq_poly([-1, -2, 4]), m1, m2, True, True) == 1
+    assert float(p["lower"]) <= 2 - math.log2(1 + math.sqrt(5)) <= float(p["upper"])

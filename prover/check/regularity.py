@@ -34,8 +34,9 @@ Re-derives from ``scheme`` (arity m, ``scheme.arity``) the m matrices ``T_0, …
 * point pieces (version 4): ``lower_end = upper_end = value``, the bracket at that value (a value where the
   order of the sum rules jumps, e.g. the 4-point scheme at ω = 1/16);
 * ``claim.breakpoints`` (version 4): between two function pieces, a real algebraic number ``at`` where
-  either the sum-rule order jumps (its minimal polynomial divides the gcd of the remainders) or the two
-  curves ``F`` meet: ``at`` is the only real root of ``Res_μ(F_left, F_right)`` between the pieces.
+  either the sum-rule order jumps (its minimal polynomial divides the gcd of the remainders), or the two
+  curves ``F`` meet: ``at`` is the only real root of ``Res_μ(F_left, F_right)`` between the pieces, or (``l``
+  drops by one) the left curve meets ``μ = 1``: ``at`` is the only real root of ``F_left(w, 1)`` between them.
 
 Version 2 is retired: its upper end used the matrices of ``ΔD^l S`` at the claim's ``l``.  Version 3 (no
 function pieces, point pieces or breakpoints) is still read.
@@ -344,8 +345,19 @@ def _breakpoints(cl, pieces, curves, jumps, version):
             if g.is_zero() or not (g % x.poly).is_zero() or count_roots(g, lo, hi, True, True) != 1:
                 fail(f"{w}.at", "is not the only real root of Res_mu(F_left, F_right) between the pieces")
             lines.append(f"breakpoint {show(x)}: the curves of pieces {k1} and {k2} meet only there between them")
+        elif why == "smoothness":
+            if pieces[k1].get("smoothness") != pieces[k2].get("smoothness", -9) + 1:
+                fail(w, "the right piece's l must be the left piece's l - 1")
+            cs = {}
+            for (i, _), c in curves[k1].to_dict().items():
+                cs[int(i)] = cs.get(int(i), fmpq(0)) + fmpq(c)
+            g = fmpq_poly([cs.get(d, fmpq(0)) for d in range(max(cs) + 1)]) if cs else fmpq_poly([])
+            if g.is_zero() or not (g % x.poly).is_zero() or count_roots(g, lo, hi, True, True) != 1:
+                fail(f"{w}.at", "is not the only real root of F_left(w, 1) between the pieces")
+            lines.append(f"breakpoint {show(x)}: the curve of piece {k1} meets mu = 1 only there between the pieces "
+                         f"(rho_l reaches 1: the end of C^l)")
         else:
-            fail(f"{w}.why", "must be 'sum-rules' or 'curves'")
+            fail(f"{w}.why", "must be 'sum-rules', 'curves' or 'smoothness'")
     return lines
 
 

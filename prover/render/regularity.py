@@ -166,8 +166,8 @@ def point_reason(cert: dict, value: str) -> str:
     of the sum rules jumps there, or two exact pieces' curves meet there; else a value treated on its own."""
     for bp in cert["claim"].get("breakpoints") or []:
         if bp["at"]["isolating"] == [value, value]:
-            return ("the order of the sum rules jumps" if bp["why"] == "sum-rules"
-                    else "the curves of the exact pieces meet")
+            return {"sum-rules": "the order of the sum rules jumps", "curves": "the curves of the exact pieces meet",
+                    "smoothness": "the joint spectral radius of the left piece's ΔD^l S reaches 1"}[bp["why"]]
     return "a value treated on its own"
 
 
@@ -175,8 +175,9 @@ def breakpoint_text(bp: dict) -> str:
     """A checked breakpoint as text: its value (closed form from minpoly and isolating interval) and why."""
     lo, hi = (fmpq(*map(int, x.split("/"))) for x in bp["at"]["isolating"])
     x = RealAlgebraic(fmpz_poly(bp["at"]["minpoly"]), lo, hi)
-    why = ("the order of the sum rules jumps" if bp["why"] == "sum-rules"
-           else f"the curves of pieces {bp['left']} and {bp['right']} meet (the only root between them)")
+    why = {"sum-rules": "the order of the sum rules jumps",
+           "curves": f"the curves of pieces {bp['left']} and {bp['right']} meet (the only root between them)",
+           "smoothness": f"the curve of piece {bp['left']} meets mu = 1 (rho_l reaches 1: the end of C^l)"}[bp["why"]]
     return f"{algebraic_text(x)}: {why}"
 
 
@@ -252,8 +253,10 @@ def _breakpoints(doc: Doc) -> list[str]:
         lo, hi = (fmpq(*map(int, x.split("/"))) for x in bp["at"]["isolating"])
         x = RealAlgebraic(fmpz_poly(bp["at"]["minpoly"]), lo, hi)
         value = st.m(f"{doc.var or 'x'} = {algebraic_latex(x)}" + ("" if x.is_rational() else f" \\approx {float(x):.9f}"))
-        why = (st.text("the order of the sum rules jumps there") if bp["why"] == "sum-rules"
-               else st.text("the curves of the two pieces meet there (the only root of their resultant between them)"))
+        why = st.text({"sum-rules": "the order of the sum rules jumps there",
+                       "curves": "the curves of the two pieces meet there (the only root of their resultant between them)",
+                       "smoothness": "the left curve meets mu = 1 there (the joint spectral radius of its ΔD^l S "
+                                     "reaches 1: the end of C^l; l drops by one)"}[bp["why"]])
         out.append(f"{value}: {why}")
     return out
 

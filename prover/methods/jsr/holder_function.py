@@ -264,13 +264,20 @@ def _point_piece(scheme: Scheme, l: int, q: fmpq, should_stop):
 
 def breakpoints_between(left: FunctionPiece, right: FunctionPiece, jumps: list) -> tuple[RealAlgebraic, str] | None:
     """The exact value between two function pieces where the formula changes: a jump of the sum-rule
-    order in ``[left.b, right.a]``, else the only real root there of ``Res_μ(F_left, F_right)``; None if
-    neither is unique (exact)."""
+    order in ``[left.b, right.a]``; else, when ``l`` drops by one, the only real root there of
+    ``F_left(w, 1)`` (``ρ_l`` reaches 1); else the only real root there of ``Res_μ(F_left, F_right)``;
+    None if none is unique (exact)."""
     qa, qb = RealAlgebraic.from_rational(left.b), RealAlgebraic.from_rational(right.a)
     inside = [j for j in jumps if qa <= j <= qb]
     if len(inside) == 1:
         return inside[0], "sum-rules"
-    if inside or left.polytope.F == right.polytope.F:
+    if inside:
+        return None
+    if left.smoothness == right.smoothness + 1:  # rho_l reaches 1 (the end of C^l): a root of F_left(w, 1)
+        g = Curve(left.polytope.F).at_mu_one()
+        roots = [r for r in real_roots(g) if qa <= r <= qb] if not g.is_zero() else []
+        return (roots[0], "smoothness") if len(roots) == 1 else None
+    if left.polytope.F == right.polytope.F:
         return None
     R = left.polytope.F.resultant(right.polytope.F, "mu")
     d = R.to_dict()
