@@ -294,3 +294,20 @@ def test_negative_weights_give_the_same_function(tmp_path):
     a, b, m1, m2 = _box_at(item, fmpq(-1, 4))
     assert count_roots(fmpq_poly([-1, -2, 4]), m1, m2, True, True) == 1
     assert float(p["lower"]) <= 2 - math.log2(1 + math.sqrt(5)) <= float(p["upper"])
+
+
+@pytest.mark.slow
+def test_the_c1_end_is_an_exact_breakpoint():
+    # Hechler-Mößner-Reif (2009), JSR.md §2: the 4-point scheme is C^1 iff 0 < w < w*, 32 w*^3 + 4 w* - 1 = 0;
+    # the exact piece of ΔDS (T_0 T_1, l = 1) ends before w*, an exact piece of ΔS (l = 0) starts after it, and
+    # F_left(w, 1) = 1 - 4w - 32w^3 has w* as its only root between them
+    cert, pieces, breaks = _cert((9, 50), (1, 5), max_runs=2)
+    check_certificate(cert)
+    (bp,) = cert["claim"]["breakpoints"]
+    assert bp["why"] == "smoothness" and bp["at"]["minpoly"] == [-1, 4, 0, 32]
+    assert abs(float(bp["at"]["decimal"]) - 0.19272925) < 1e-8
+    bad = copy.deepcopy(cert)
+    q = fmpq(*map(int, bad["claim"]["pieces"][bp["left"]]["upper_end"].split("/")))
+    bad["claim"]["breakpoints"][0]["at"] = {"decimal": f"{float(q):.18f}", "minpoly": [-int(q.p), int(q.q)],
+                                            "isolating": [str(q), str(q)], "latex": f"\\frac{{{q.p}}}{{{q.q}}}"}
+    rejects(bad, "is not the only real root of F_left(w, 1)")
