@@ -282,7 +282,10 @@ def _pieces(doc: Doc) -> list[dict]:
         if p.get("lower_end") is not None and p["lower_end"] == p["upper_end"]:
             where = st.m(f"{var} = {rational_latex(p['value'])}") + " " + st.text(f"({point_reason(cert, p['value'])})")
             at = st.m(f"{var} = {rational_latex(p['value'])}")
-        elif p.get("lower_end") is not None:
+        elif p.get("lower_end") is not None and cert.get("version", 3) < 4:  # version 3: as it always was shown
+            where = st.m(f"{rational_latex(p['lower_end'])} \\le {var} \\le {rational_latex(p['upper_end'])}")
+            at = st.m(f"{var} = {rational_latex(p['value'])}")
+        elif p.get("lower_end") is not None:  # version 4: long box ends as decimals (exact in the JSON)
             where = st.m(f"{_end(p['lower_end'])} \\le {var} \\le {_end(p['upper_end'])}")
             rel = "=" if len(str(p["value"])) <= 12 else "\\approx"
             at = st.m(f"{var} {rel} {_end(p['value'])}")

@@ -348,9 +348,10 @@ def regularity_text(res) -> str:
                              f"{p['upper'] or 'inf'}]" + (f" (exactly {exact_form(res.cert, k)[1]})"
                                                           if exact_form(res.cert, k) else ""))
                 continue
-            lines.append(f"    [{_short_end(p['lower_end'])}, {_short_end(p['upper_end'])}] (ΔD^{p['smoothness']}S, so "
+            short = _short_end if res.cert.get("version", 3) >= 4 else str  # version 3: as it always was printed
+            lines.append(f"    [{short(p['lower_end'])}, {short(p['upper_end'])}] (ΔD^{p['smoothness']}S, so "
                          f"C^{p['smoothness']}): >= {p['lower']}"
-                         + (f", <= {p['upper']} at {_short_end(p['value'])}" if p["upper"] else ""))
+                         + (f", <= {p['upper']} at {short(p['value'])}" if p["upper"] else ""))
         if j["missing"]:
             lines.append("  not certified (no polytope closed): " + ", ".join(f"[{a}, {b}]" for a, b in j["missing"]))
         for bp in res.cert["claim"].get("breakpoints") or []:
