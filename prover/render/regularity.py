@@ -176,8 +176,9 @@ def breakpoint_text(bp: dict) -> str:
     lo, hi = (fmpq(*map(int, x.split("/"))) for x in bp["at"]["isolating"])
     x = RealAlgebraic(fmpz_poly(bp["at"]["minpoly"]), lo, hi)
     why = {"sum-rules": "the order of the sum rules jumps",
-           "curves": f"the curves of pieces {bp['left']} and {bp['right']} meet (the only root between them)",
-           "smoothness": f"the curve of piece {bp['left']} meets mu = 1 (rho_l reaches 1: the end of C^l)"}[bp["why"]]
+           "curves": "the curves of the exact pieces on both sides meet (the only root between them)",
+           "smoothness": "the curve of the exact piece on its left meets mu = 1 (rho_l reaches 1: the end of C^l; "
+                         "l drops by one)"}[bp["why"]]
     return f"{algebraic_text(x)}: {why}"
 
 
