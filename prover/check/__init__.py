@@ -31,6 +31,10 @@ Trust base — what a verdict of this package relies on, and nothing else:
   balls (+, *, /, Horner evaluation, ``inv`` (its midpoint only preconditions), ``solve``) for the boxes
   in (w, mu), sheared along the branch: the branch enclosure and every strict containment (mean-value
   forms); a comparison a ball cannot decide rejects.
+  The same items prove the exact regularity function (``regularity`` version 4: F dividing the characteristic
+  polynomial of a product of the top difference scheme's matrices at the scaled eigenvalue, by the same Bareiss
+  and ``divmod``) and the exact JSR of a one-parameter family (``jsr_range``); a breakpoint where two curves meet
+  uses ``fmpq_mpoly.resultant`` in mu and an exact real-root count of the result.
 
 Nothing from the rest of ``prover`` is used except ``prover.errors``; every decision
 is exact (rationals, root counts by Descartes' rule with bisection, real algebraic numbers) or, in the Fourier
@@ -135,7 +139,7 @@ def check_certificate(cert: dict) -> list[str]:
         version = field(cert, "version", "top level", int)
         if version in fmt.retired:
             fail("version", f"version {version} of {name} is no longer accepted: {fmt.retired[version]}")
-        if version != fmt.version:
+        if version != fmt.version and version not in fmt.older:
             fail("version", f"unsupported version {version} of {name} (this checker reads version {fmt.version})")
         return fmt.walker(cert, version, fmt.kinds)
     except CheckFailure:

@@ -154,8 +154,8 @@ def cmd_regularity(args, interactive: bool) -> CommandRun:
     from prover.workflows.reproduce import CommandRun
 
     opts = regularity.RegularityOptions(args.scheme, _sets(args), args.smoothness, args.tolerance, args.param_range,
-                                        args.points, args.out, args.plot, args.time_limit)
-    with _progress(args, args.points if args.param_range is not None else None,
+                                        args.points, args.out, args.plot, args.time_limit, args.exact)
+    with _progress(args, args.points if args.param_range is not None and not args.exact else None,
                    "pieces" if args.param_range is not None else "searching", interactive) as bar:
         res = regularity.run_regularity(opts, tick=bar.step)
     if args.json:
@@ -380,7 +380,12 @@ def cmd_jsr(args, interactive: bool) -> CommandRun:
     from prover.workflows.jsr import JsrOptions, run_jsr
     from prover.workflows.reproduce import CommandRun
 
-    res = run_jsr(JsrOptions(args.file, args.max_length, args.out, args.time_limit, _sets(args)))
+    res = run_jsr(JsrOptions(args.file, args.max_length, args.out, args.time_limit, _sets(args), args.param_range))
+    if args.param_range is not None:
+        from prover.render.jsr import jsr_range_json, jsr_range_text
+        if args.json:
+            return CommandRun("jsr", 0, json_text(jsr_range_json(res)), res)
+        return CommandRun("jsr", 0, jsr_range_text(res), res)
     if args.json:
         return CommandRun("jsr", 0, json_text(jsr_json(res)), res)
     return CommandRun("jsr", 0, jsr_text(res), res)

@@ -28,7 +28,7 @@ from prover.render.scheme_view import file_scheme_line, scheme_view
 from prover.render.style import LATEX, MARKDOWN
 
 __all__ = ["regularity_markdown", "regularity_latex", "regularity_documents", "log_closed_form", "exact_form",
-           "missing_pieces"]
+           "missing_pieces", "function_form", "function_groups", "breakpoint_text", "point_reason"]
 
 
 def missing_pieces(cert: dict) -> list[tuple[Fraction, Fraction]]:
@@ -105,6 +105,83 @@ def algebraic_log_form(l: int, rho: dict, m: int) -> tuple[str, str]:
             f"{l} - log_{m}(mu), mu = {algebraic_text(mu)}")
 
 
+def curve_terms_text(terms: list, pvar: str, evar: str, latex: bool) -> str:
+    """``F(w, μ)`` from its checked ``[i, j, coefficient]`` terms (descending in the eigenvalue, then in the
+    parameter), as LaTeX or plain text, with the parameter ``pvar`` and the eigenvalue ``evar``."""
+    parts = []
+    for i, j, c in sorted(terms, key=lambda t: (-t[1], -t[0])):
+        q = Fraction(c)
+        if latex:
+            mono = "".join(x for x in ((f"{pvar}^{{{i}}}" if i > 1 else pvar if i == 1 else ""),
+                                       (f"{evar}^{{{j}}}" if j > 1 else evar if j == 1 else "")))
+        else:
+            mono = "*".join(x for x in ((f"{pvar}^{i}" if i > 1 else pvar if i == 1 else ""),
+                                        (f"{evar}^{j}" if j > 1 else evar if j == 1 else "")) if x)
+        mag = abs(q)
+        coef = ((f"\\tfrac{{{mag.numerator}}}{{{mag.denominator}}}" if latex else str(mag))
+                if mag.denominator != 1 else str(mag.numerator))
+        body = mono if mono and mag == 1 else (coef + ("" if latex or not mono else "*") + mono)
+        parts.append(("-" if q < 0 else "+") + " " + body)
+    text = " ".join(parts) if parts else "0"
+    return text[2:] if text.startswith("+ ") else "-" + text[2:]
+
+
+def _names(cert: dict) -> tuple[str, str, str, str]:
+    """(parameter, eigenvalue) names as (LaTeX, text): ``μ`` for the eigenvalue, ``λ`` when the parameter
+    is itself called mu (the ternary 4-point scheme)."""
+    doc = Doc(cert, MARKDOWN)
+    raw, var = doc.param or "x", doc.var or "x"
+    if raw in ("mu", "μ"):
+        return var, "\\lambda", raw, "lambda"
+    return var, "\\mu", raw, "mu"
+
+
+def function_form(cert: dict, k: int) -> tuple[str, str] | None:
+    """The exact function ``l − log_m μ(w)`` of function piece ``k`` of a checked certificate, as (LaTeX,
+    text), with ``F`` and the product ``Π`` (``μ^p`` an eigenvalue of ``Π(w)``), from the checked
+    ``holder-curve`` item; None for another piece."""
+    pieces = cert["claim"]["pieces"]
+    if k >= len(pieces) or not pieces[k].get("function"):
+        return None
+    p, item = pieces[k], _evidence(cert, k, "holder-curve")
+    l, m, word = p["smoothness"], cert["scheme"].get("arity", 2), p["function"]["product"]
+    pl, el, pt, et = _names(cert)
+    terms = (item.get("curve") or {}).get("terms") or []
+    power_l = el if len(word) == 1 else f"{el}^{{{len(word)}}}"
+    power_t = et if len(word) == 1 else f"{et}^{len(word)}"
+    p_ = len(word)
+    frac_l = "" if p_ == 1 else f"\\tfrac{{1}}{{{p_}}}"
+    frac_t = "" if p_ == 1 else f"(1/{p_}) "
+    head_l, head_t = ("-" if l == 0 else f"{l} - "), ("-" if l == 0 else f"{l} - ")
+    of_l = "\\Delta S" if l == 0 else f"\\Delta D^{{{l}}} S"
+    latex = (f"{head_l}{frac_l}\\log_{{{m}}} \\rho({_word(word)}({pl})),\\ \\rho({_word(word)}({pl})) = {power_l}:\\ "
+             f"{curve_terms_text(terms, pl, el, True)} = 0\\ \\text{{(the matrices of }} {of_l}\\text{{)}}")
+    text = (f"{head_t}{frac_t}log_{m} rho(T_{word}({pt})), rho(T_{word}({pt})) = {power_t}, "
+            f"{curve_terms_text(terms, pt, et, False)} = 0 (the matrices of {'ΔS' if l == 0 else f'ΔD^{l}S'})")
+    return latex, text
+
+
+def point_reason(cert: dict, value: str) -> str:
+    """Why a point piece of a checked certificate stands on its own, from the checked breakpoints: the order
+    of the sum rules jumps there, or two exact pieces' curves meet there; else a value treated on its own."""
+    for bp in cert["claim"].get("breakpoints") or []:
+        if bp["at"]["isolating"] == [value, value]:
+            return {"sum-rules": "the order of the sum rules jumps", "curves": "the curves of the exact pieces meet",
+                    "smoothness": "the joint spectral radius of the left piece's ΔD^l S reaches 1"}[bp["why"]]
+    return "a value treated on its own"
+
+
+def breakpoint_text(bp: dict) -> str:
+    """A checked breakpoint as text: its value (closed form from minpoly and isolating interval) and why."""
+    lo, hi = (fmpq(*map(int, x.split("/"))) for x in bp["at"]["isolating"])
+    x = RealAlgebraic(fmpz_poly(bp["at"]["minpoly"]), lo, hi)
+    why = {"sum-rules": "the order of the sum rules jumps",
+           "curves": "the curves of the exact pieces on both sides meet (the only root between them)",
+           "smoothness": "the curve of the exact piece on its left meets mu = 1 (rho_l reaches 1: the end of C^l; "
+                         "l drops by one)"}[bp["why"]]
+    return f"{algebraic_text(x)}: {why}"
+
+
 def _evidence(cert: dict, k: int, kind: str) -> dict:
     return next((e for e in cert.get("evidence") or [] if e.get("kind") == kind and e.get("piece") == k), {})
 
@@ -113,11 +190,85 @@ def _word(word: str) -> str:
     return " ".join(f"T_{{{c}}}" for c in word)
 
 
+def _end(q) -> str:
+    """A rational piece end as LaTeX: exact when short, else its decimal to 9 places (rounded; the end itself
+    is the checked rational in the JSON)."""
+    text = str(q)
+    if len(text) <= 12:
+        return rational_latex(text)
+    x = float(Fraction(text))
+    if x != 0 and abs(x) < 1e-4:
+        mant, exp = f"{x:.6e}".split("e")
+        return f"{mant} \\cdot 10^{{{int(exp)}}}"
+    return f"{x:.9f}".rstrip("0")
+
+
+def function_groups(cert: dict) -> list[list[int]]:
+    """The indices of the function pieces of a checked certificate, consecutive pieces with the same ``l``,
+    product and curve in one group (one formula on the union of their ranges, which meet)."""
+    pieces = cert["claim"]["pieces"]
+
+    def key(k):
+        return (pieces[k]["smoothness"], pieces[k]["function"]["product"],
+                str(_evidence(cert, k, "holder-curve").get("curve")))
+
+    groups: list[list[int]] = []
+    for k, p in enumerate(pieces):
+        if not p.get("function"):
+            continue
+        if groups and groups[-1][-1] == k - 1 and key(k - 1) == key(k) and pieces[k - 1]["upper_end"] == p["lower_end"]:
+            groups[-1].append(k)
+        else:
+            groups.append([k])
+    return groups
+
+
+def _functions(doc: Doc) -> list[dict]:
+    """The function pieces of a checked certificate, consecutive ones with the same curve, ``l`` and product
+    grouped: where, the formula (:func:`function_form`), the range of values, how many curve polytopes and boxes."""
+    st, cert = doc.st, doc.cert
+    var = doc.var or "x"
+    pieces = cert["claim"]["pieces"]
+    groups = function_groups(cert)
+    out = []
+    for g in groups:
+        first, last = pieces[g[0]], pieces[g[-1]]
+        latex, _ = function_form(cert, g[0])
+        out.append({
+            "where": st.m(f"{_end(first['lower_end'])} \\le {var} \\le {_end(last['upper_end'])}"),
+            "formula": st.m(latex),
+            "range": st.m("[" + min((bound_decimal(pieces[k]["lower"], "down", places=6) for k in g), key=float)
+                           + ", " + max((bound_decimal(pieces[k]["upper"], "up", places=6) for k in g), key=float)
+                           + "]"),
+            "polytopes": len(g),
+            "boxes": sum(len(_evidence(cert, k, "holder-curve").get("boxes") or []) for k in g),
+            "vertices": max(len(_evidence(cert, k, "holder-curve").get("vertices") or []) for k in g),
+            "l": first["smoothness"],
+        })
+    return out
+
+
+def _breakpoints(doc: Doc) -> list[str]:
+    st, out = doc.st, []
+    for bp in doc.cert["claim"].get("breakpoints") or []:
+        lo, hi = (fmpq(*map(int, x.split("/"))) for x in bp["at"]["isolating"])
+        x = RealAlgebraic(fmpz_poly(bp["at"]["minpoly"]), lo, hi)
+        value = st.m(f"{doc.var or 'x'} = {algebraic_latex(x)}" + ("" if x.is_rational() else f" \\approx {float(x):.9f}"))
+        why = st.text({"sum-rules": "the order of the sum rules jumps there",
+                       "curves": "the curves of the two pieces meet there (the only root of their resultant between them)",
+                       "smoothness": "the left curve meets mu = 1 there (the joint spectral radius of its ΔD^l S "
+                                     "reaches 1: the end of C^l; l drops by one)"}[bp["why"]])
+        out.append(f"{value}: {why}")
+    return out
+
+
 def _pieces(doc: Doc) -> list[dict]:
     st, cert, l, m = doc.st, doc.cert, doc.l, doc.arity
     var = doc.var or "x"
     out = []
     for k, p in enumerate(cert["claim"]["pieces"]):
+        if p.get("function"):
+            continue
         poly, prod = _evidence(cert, k, "holder-polytope"), _evidence(cert, k, "holder-product")
         lam = Fraction(poly["lambda"]) if poly.get("lambda") else None
         mu = Fraction(prod["mu"]) if prod.get("mu") else None
@@ -129,9 +280,16 @@ def _pieces(doc: Doc) -> list[dict]:
         up_form = log_closed_form(top, mu, m)[0] if (mu and upper is not None) else None
         exact = exact_form(cert, k)
         where = at = None
-        if p.get("lower_end") is not None:
+        if p.get("lower_end") is not None and p["lower_end"] == p["upper_end"]:
+            where = st.m(f"{var} = {rational_latex(p['value'])}") + " " + st.text(f"({point_reason(cert, p['value'])})")
+            at = st.m(f"{var} = {rational_latex(p['value'])}")
+        elif p.get("lower_end") is not None and cert.get("version", 3) < 4:  # version 3: as it always was shown
             where = st.m(f"{rational_latex(p['lower_end'])} \\le {var} \\le {rational_latex(p['upper_end'])}")
             at = st.m(f"{var} = {rational_latex(p['value'])}")
+        elif p.get("lower_end") is not None:  # version 4: long box ends as decimals (exact in the JSON)
+            where = st.m(f"{_end(p['lower_end'])} \\le {var} \\le {_end(p['upper_end'])}")
+            rel = "=" if len(str(p["value"])) <= 12 else "\\approx"
+            at = st.m(f"{var} {rel} {_end(p['value'])}")
         out.append({
             "where": where, "at": at,
             "lower": st.m(lower), "upper": st.m(upper) if upper is not None else None,
@@ -174,6 +332,11 @@ def regularity_context(cert: dict, st, stem: str | None = None) -> dict:
         "interpolatory": bool(cl.get("interpolatory")),
         "parametric": doc.param is not None,
         "pieces": _pieces(doc),
+        "functions": _functions(doc),
+        "ev": st.m(_names(cert)[1]),
+        "ev_power": st.m(f"{_names(cert)[1]}^p = \\rho(\\Pi)"),
+        "ev_range": st.m(f"1/m \\le {_names(cert)[1]} < 1"),
+        "breakpoints": _breakpoints(doc),
         "missing": [st.m(f"{rational_latex(a)} \\le {doc.var or 'x'} \\le {rational_latex(b)}")
                     for a, b in missing_pieces(cert)],
         "format": st.text(f"{cert.get('format', '?')} version {cert.get('version', '?')}"),

@@ -29,7 +29,8 @@ from prover.methods import registry
 from prover.methods.explore.numeric import NOTE, product_length
 from prover.render.numbers import bound_decimal
 from prover.render.provenance import provenance_line
-from prover.render.regularity import exact_form, log_closed_form, missing_pieces
+from prover.render.regularity import (breakpoint_text, exact_form, function_form, function_groups, log_closed_form,
+                                     missing_pieces, point_reason)
 from prover.render.show import rules_text, symbol_text
 
 __all__ = ["short_rationals", "not_c0_text", "interval_text", "region_text", "piece_text", "pieces_text", "proved_text", "refuted_pieces",
@@ -283,6 +284,13 @@ def regularity_json(res) -> dict:
             "interpolatory": res.cert["claim"]["interpolatory"],
             "band": None if res.band is None else d,
             "missing": [[str(a), str(b)] for a, b in missing_pieces(res.cert)],
+            "functions": [{"lower_end": d[g[0]]["lower_end"], "upper_end": d[g[-1]]["upper_end"],
+                           "smoothness": d[g[0]]["smoothness"], "product": d[g[0]]["function"]["product"],
+                           "formula": function_form(res.cert, g[0])[1], "pieces": g}
+                          for g in function_groups(res.cert)] if res.band is not None else [],
+            "breakpoints": [{"at": bp["at"], "why": bp["why"], "left": bp["left"], "right": bp["right"]}
+                            for bp in res.cert["claim"].get("breakpoints") or []],
+            "exact_notes": getattr(res, "notes", None) or [],
             "certificate": res.path, "plot": res.plot, "stopped": getattr(res, "stopped", None),
             "why_not_exact": getattr(res, "why_not_exact", None)}
 
@@ -306,6 +314,11 @@ def _upper_form(cert: dict) -> str | None:
                            cert["scheme"].get("arity", 2))[1]
 
 
+def _short_end(q: str) -> str:
+    """A piece end: the rational when short, else its decimal to 9 significant digits (≈)."""
+    return q if len(q) <= 12 else f"≈{float(Fraction(q)):.9g}"
+
+
 def regularity_text(res) -> str:
     j = regularity_json(res)
     lines = [f"{j['scheme']}: Hölder regularity (certified; ΔD^{res.smoothness}S, polytope and product bounds)"]
@@ -320,11 +333,31 @@ def regularity_text(res) -> str:
                 lines.append(f"  no exact value (search): {j['why_not_exact']}")
     else:
         lines.append(f"  band over {len(j['band'])} pieces (lower end on the whole piece, upper end at its value):")
-        for p in j["band"]:
-            lines.append(f"    [{p['lower_end']}, {p['upper_end']}] (ΔD^{p['smoothness']}S, so C^{p['smoothness']}): "
-                         f">= {p['lower']}" + (f", <= {p['upper']} at {p['value']}" if p["upper"] else ""))
+        groups = {g[0]: g for g in function_groups(res.cert)}
+        for k, p in enumerate(j["band"]):
+            if k in groups:
+                g = [j["band"][i] for i in groups[k]]
+                lines.append(f"    [{_short_end(g[0]['lower_end'])}, {_short_end(g[-1]['upper_end'])}] exactly "
+                             f"{function_form(res.cert, k)[1]} (values in [{min(x['lower'] for x in g)}, "
+                             f"{max(x['upper'] for x in g)}]; {len(g)} curve polytope{'s' if len(g) > 1 else ''})")
+                continue
+            if p.get("function"):
+                continue
+            if p["lower_end"] == p["upper_end"]:
+                lines.append(f"    at {p['value']} ({point_reason(res.cert, p['value'])}): in [{p['lower']}, "
+                             f"{p['upper'] or 'inf'}]" + (f" (exactly {exact_form(res.cert, k)[1]})"
+                                                          if exact_form(res.cert, k) else ""))
+                continue
+            short = _short_end if res.cert.get("version", 3) >= 4 else str  # version 3: as it always was printed
+            lines.append(f"    [{short(p['lower_end'])}, {short(p['upper_end'])}] (ΔD^{p['smoothness']}S, so "
+                         f"C^{p['smoothness']}): >= {p['lower']}"
+                         + (f", <= {p['upper']} at {short(p['value'])}" if p["upper"] else ""))
         if j["missing"]:
             lines.append("  not certified (no polytope closed): " + ", ".join(f"[{a}, {b}]" for a, b in j["missing"]))
+        for bp in res.cert["claim"].get("breakpoints") or []:
+            lines.append(f"  breakpoint {breakpoint_text(bp)}")
+        for n in getattr(res, "notes", None) or []:
+            lines.append(f"  exact search: {n}")
     if getattr(res, "stopped", None):
         lines.append(f"  stopped: {res.stopped}")
     if res.plot:
