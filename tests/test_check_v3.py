@@ -119,7 +119,7 @@ def test_non_string_format_rejected_in_one_line(demo, tmp_path, capsys, fmt, sho
     assert err.strip().splitlines() == [f"prover: error: {path} is not a certificate of a known format "
                                         "(prover-certificate, prover-fourier-certificate, prover-fourier-range-certificate, "
                                         "prover-regularity-certificate, prover-properties-certificate, "
-                                        "prover-variety-certificate, prover-jsr-certificate, "
+                                        "prover-variety-certificate, prover-jsr-certificate, prover-jsr-range-certificate, "
                                         "prover-region-certificate); "
                                         f"format is {shown}"]
     with pytest.raises(CheckFailure, match="format"):

@@ -3,6 +3,7 @@ prover/methods/jsr/holder_function.py, the function and point pieces and breakpo
 certificate (version 4, prover/certificates/regularity.py) and their checker (prover/check/regularity.py)."""
 
 import copy
+from decimal import Decimal
 import json
 import math
 from pathlib import Path
@@ -59,10 +60,12 @@ def _F_at(item, w):
 
 
 def _box_at(item, w):
-    for a, b, m1, m2 in item["boxes"]:
-        q = [fmpq(*map(int, x.split("/"))) if "/" in x else fmpq(int(x)) for x in (a, b, m1, m2)]
-        if q[0] <= w <= q[1]:
-            return q
+    """``[a, b, lo, hi]``: the box holding ``w`` and its μ range at ``w`` (``[m1, m2] + s(w − c)``, sheared)."""
+    for box in item["boxes"]:
+        a, b, m1, m2, s = [fmpq(*map(int, x.split("/"))) if "/" in x else fmpq(int(x)) for x in box + ["0"] * (5 - len(box))]
+        if a <= w <= b:
+            shift = s * (w - (a + b) / 2)
+            return [a, b, m1 + shift, m2 + shift]
     return None
 
 
@@ -206,7 +209,7 @@ def test_rejects_a_moved_breakpoint(across):
     bp = cert["claim"]["breakpoints"][0]
     lo = fmpq(*map(int, cert["claim"]["pieces"][bp["left"]]["upper_end"].split("/")))
     q = (lo + fmpq(1, 16)) / 2  # inside the gap, but not where the order jumps
-    bp["at"] = {"decimal": f"{float(q):.18f}", "minpoly": [-int(q.p), int(q.q)], "isolating": [str(q), str(q)],
+    bp["at"] = {"decimal": f"{Decimal(int(q.p)) / Decimal(int(q.q)):.18f}", "minpoly": [-int(q.p), int(q.q)], "isolating": [str(q), str(q)],
                 "latex": f"\\frac{{{q.p}}}{{{q.q}}}"}
     rejects(cert, "is not a value where the order of the sum rules jumps")
     bp["why"] = "curves"  # nor where the two curves meet (they meet at 1/16: mu = 1/2 on both)
@@ -308,6 +311,6 @@ def test_the_c1_end_is_an_exact_breakpoint():
     assert abs(float(bp["at"]["decimal"]) - 0.19272925) < 1e-8
     bad = copy.deepcopy(cert)
     q = fmpq(*map(int, bad["claim"]["pieces"][bp["left"]]["upper_end"].split("/")))
-    bad["claim"]["breakpoints"][0]["at"] = {"decimal": f"{float(q):.18f}", "minpoly": [-int(q.p), int(q.q)],
+    bad["claim"]["breakpoints"][0]["at"] = {"decimal": f"{Decimal(int(q.p)) / Decimal(int(q.q)):.18f}", "minpoly": [-int(q.p), int(q.q)],
                                             "isolating": [str(q), str(q)], "latex": f"\\frac{{{q.p}}}{{{q.q}}}"}
     rejects(bad, "is not the only real root of F_left(w, 1)")

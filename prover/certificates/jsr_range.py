@@ -14,6 +14,7 @@ from fractions import Fraction
 from prover.certificates.common import generator_info
 from prover.certificates.jsr import outward_decimal as _outward
 from prover.methods.jsr.curve_polytope import CurvePolytopeEvidence
+from prover.exact.branch import box_mu_range
 
 __all__ = ["FORMAT", "VERSION", "THEOREM", "jsr_range_certificate"]
 
@@ -31,8 +32,9 @@ def jsr_range_certificate(family, scale, pieces, param_range) -> dict:
     claim_pieces, evidence = [], []
     for k, p in enumerate(pieces):
         boxes = p.polytope.boxes
-        lo = min(Fraction(int(bx[2].p), int(bx[2].q)) for bx in boxes) * c
-        hi = max(Fraction(int(bx[3].p), int(bx[3].q)) for bx in boxes) * c
+        mus = [box_mu_range(*bx) for bx in boxes]
+        lo = min(Fraction(int(u.p), int(u.q)) for u, _ in mus) * c
+        hi = max(Fraction(int(v.p), int(v.q)) for _, v in mus) * c
         claim_pieces.append({"lower_end": str(p.a), "upper_end": str(p.b), "product": p.word,
                              "lower": _outward(lo, up=False), "upper": _outward(hi, up=True)})
         item = CurvePolytopeEvidence(p.polytope).json()

@@ -222,6 +222,14 @@ def _mid_inverse(M):
     return arb_mat([[inv[r, k].mid() for k in range(n)] for r in range(n)])
 
 
+def mu_range(box) -> tuple:
+    """The μ range ``[m1 − |s|h/2, m2 + |s|h/2]`` of a box ``[a, b, m1, m2]`` or ``[a, b, m1, m2, s]``
+    (sheared, ``h = b − a``; exact)."""
+    a, b, m1, m2 = box[:4]
+    t = abs(box[4]) * (b - a) / 2 if len(box) > 4 else 0
+    return m1 - t, m2 + t
+
+
 def check_box(where, terms, dw, dmu, polys, basis_pairs, a, b, m1, m2, s):
     """The box ``{a <= w <= b, m1 <= mu - s (w - c) <= m2}`` (module docstring, 3.): the enclosure of the
     branch (with ``G(w, d) = F(w, d + s (w - c))``: ``G(w, m1)``, ``G(w, m2)`` of strict opposite signs

@@ -107,9 +107,9 @@ def check_jsr_range(cert, version=VERSION, kinds=None):
         if field(pc, "product", w, str) != word:
             fail(f"{w}.product", f"is not the first start product {word!r} of the curve polytope")
         low, up = _dec(field(pc, "lower", w, str), f"{w}.lower"), _dec(field(pc, "upper", w, str), f"{w}.upper")
-        if not low <= c * min(bx[2] for bx in boxes):
+        if not low <= c * min(C.mu_range(bx)[0] for bx in boxes):
             fail(f"{w}.lower", f"{pc['lower']} is not below {c} mu(t) on the piece")
-        if not up >= c * max(bx[3] for bx in boxes):
+        if not up >= c * max(C.mu_range(bx)[1] for bx in boxes):
             fail(f"{w}.upper", f"{pc['upper']} is not above {c} mu(t) on the piece")
         lines.append(f"JSR on {param} in [{a}, {b}]: exactly {c} mu({param}) = rho(A_{word}({param}))^(1/{len(word)}), "
                      f"in [{pc['lower']}, {pc['upper']}] ({line})")

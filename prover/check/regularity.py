@@ -274,9 +274,10 @@ def _function_piece(pc, w, item, item_where, l, T, Ttop, top, m, a, b, interp, j
     boxes = [[rational(x, f"{item_where}.boxes") for x in bx] for bx in item["boxes"]]
     if boxes[0][0] != a or boxes[-1][1] != b:
         fail(w, f"the piece [{a}, {b}] is not the range [{boxes[0][0]}, {boxes[-1][1]}] of its boxes")
-    for k, (_, _, m1, m2) in enumerate(boxes):
-        if not (m1 >= fmpq(1, m) and m2 < 1):
-            fail(f"{item_where}.boxes[{k}]", f"mu is not proved in [1/{m}, 1) on the box (m1 = {m1}, m2 = {m2})")
+    mus = [C.mu_range(bx) for bx in boxes]
+    for k, (lo, hi) in enumerate(mus):
+        if not (lo >= fmpq(1, m) and hi < 1):
+            fail(f"{item_where}.boxes[{k}]", f"mu is not proved in [1/{m}, 1) on the box (mu in [{lo}, {hi}])")
     word = field(item["starts"][0], "word", f"{item_where}.starts[0]", str)
     if field(fn, "product", f"{w}.function", str) != word:
         fail(f"{w}.function.product", f"is not the first start product {word!r} of the curve polytope")
@@ -292,9 +293,9 @@ def _function_piece(pc, w, item, item_where, l, T, Ttop, top, m, a, b, interp, j
         fail(f"{w}.upper", "a function piece states the largest value of its function")
     upper = _decimal(pc["upper"], f"{w}.upper")
     with ctx.workprec(200):
-        if not arb(lower) <= _log_q(l, max(bx[3] for bx in boxes), m):
+        if not arb(lower) <= _log_q(l, max(hi for _, hi in mus), m):
             fail(f"{w}.lower", f"{pc['lower']} is not certainly below {l} - log_{m}(mu) on the piece")
-        if not arb(upper) >= _log_q(l, min(bx[2] for bx in boxes), m):
+        if not arb(upper) >= _log_q(l, min(lo for lo, _ in mus), m):
             fail(f"{w}.upper", f"{pc['upper']} is not certainly above {l} - log_{m}(mu) on the piece")
     if upper < lower:
         fail(f"{w}.upper", "below the lower end")

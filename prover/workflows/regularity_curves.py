@@ -2,7 +2,7 @@
 pictures only: the claims are the certificate's).
 
 For each function piece (``function`` in ``claim.pieces``, its ``holder-curve`` item): on ``samples`` values
-``w`` of the piece, ``μ(w)`` = the real root of ``F(w, ·)`` inside the ``[m1, m2]`` of the box holding ``w``
+``w`` of the piece, ``μ(w)`` = the real root of ``F(w, ·)`` inside the μ range of the box holding ``w`` (``[m1, m2]`` shifted by ``s(w − c)`` in a sheared box)
 (numpy roots; the box holds exactly one, as the checker proved), and ``s(w) = l − log_m μ(w)``.  The
 breakpoints are the floats of the checked algebraic numbers.
 """
@@ -45,7 +45,9 @@ def function_curves(cert: dict, samples: int = 60) -> list[tuple[np.ndarray, np.
         edges = np.array([bx[0] for bx in boxes] + [boxes[-1][1]])
         for w in np.linspace(_q(p["lower_end"]), _q(p["upper_end"]), samples):
             j = min(max(int(np.searchsorted(edges, w, side="right")) - 1, 0), len(boxes) - 1)
-            mu = _branch(terms, float(w), boxes[j][2], boxes[j][3])
+            a, b, m1, m2 = boxes[j][:4]
+            shift = (boxes[j][4] if len(boxes[j]) > 4 else 0) * (w - (a + b) / 2)  # a sheared box
+            mu = _branch(terms, float(w), m1 + shift, m2 + shift)
             if mu is not None and mu > 0:
                 ws.append(float(w))
                 ss.append(p["smoothness"] - np.log(mu) / np.log(m))

@@ -33,7 +33,7 @@ from flint import arb, ctx, fmpq, fmpq_mpoly, fmpq_poly
 from prover.algebra.derive import divisibility, one_plus_z_multiplicity
 from prover.algebra.scheme import Scheme
 from prover.exact.algebraic import RealAlgebraic, rational_between, real_roots
-from prover.exact.branch import Curve, curve_context
+from prover.exact.branch import Curve, box_mu_range, curve_context
 from prover.methods.jsr.curve_polytope import CurvePolytope, below_one, prove_curve
 from prover.methods.jsr.curve_search import bareiss_det, lift
 from prover.methods.jsr.holder import band_piece, bracket_at, default_smoothness, interpolatory, round_outward
@@ -99,8 +99,8 @@ def top_divides(F: fmpq_mpoly, symbol, top: int, l: int, word: str, arity: int) 
 def function_bounds(l: int, boxes, m: int) -> tuple[Fraction, Fraction]:
     """``l − log_m m2`` (max over the boxes of ``m2``) rounded down and ``l − log_m m1`` (min ``m1``)
     rounded up: the function's range on the boxes (rigorous, arb)."""
-    hi_mu = max(bx[3] for bx in boxes)
-    lo_mu = min(bx[2] for bx in boxes)
+    hi_mu = max(box_mu_range(*bx)[1] for bx in boxes)
+    lo_mu = min(box_mu_range(*bx)[0] for bx in boxes)
     with ctx.workprec(200):
         low = arb(l) - arb(hi_mu).log() / arb(m).log()
         up = arb(l) - arb(lo_mu).log() / arb(m).log()
@@ -109,7 +109,7 @@ def function_bounds(l: int, boxes, m: int) -> tuple[Fraction, Fraction]:
 
 def _usable(boxes, m: int, sample: fmpq) -> list:
     """The longest contiguous run of boxes containing ``sample`` with ``1/m ≤ m1`` and ``m2 < 1``."""
-    ok = [bx[2] >= fmpq(1, m) and bx[3] < 1 for bx in boxes]
+    ok = [box_mu_range(*bx)[0] >= fmpq(1, m) and box_mu_range(*bx)[1] < 1 for bx in boxes]
     k = next((i for i, bx in enumerate(boxes) if bx[0] <= sample <= bx[1]), None)
     if k is None or not ok[k]:
         return []
