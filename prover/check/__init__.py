@@ -71,6 +71,7 @@ Module map:
 * ``regularity``      ``prover-regularity-certificate`` (certified Hölder brackets)
 * ``properties``      ``prover-properties-certificate`` (support, generation, reproduction, stencils)
 * ``variety``         ``prover-variety-certificate`` (C^l of a two-parameter scheme only on a curve f = 0)
+* ``accepted``        ``accept(cert)``: a checked copy handed on to renderers, so it is not checked again
 
     check_certificate(cert) -> list of lines verified, or raises CheckFailure
     check_file(path)        -> the same for a JSON file (InputError if unreadable)

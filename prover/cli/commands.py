@@ -125,7 +125,7 @@ def cmd_decide(args, interactive: bool) -> CommandRun:
         plot = None
         if args.plot:
             from prover.workflows.region_figure import write_region_picture
-            plot = write_region_picture(res.cert, args.plot)
+            plot = write_region_picture(res.checked, args.plot)
         if args.json:
             return CommandRun("decide", 0, json_text({**region_json(res), **({"plot": plot} if plot else {})}), res)
         text = region_text(res).rstrip("\n") + (f"\n  picture: {plot}" if plot else "")

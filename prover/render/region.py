@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections import Counter
 from fractions import Fraction
 
-from prover.check import check_certificate
+from prover.check.accepted import accepted
 
 __all__ = ["region_markdown", "region_text", "region_json", "set_equation"]
 
@@ -40,8 +40,10 @@ def _summary(cert):
     return cl, names, (a0, a1, b0, b1), sets, used
 
 
-def region_markdown(cert: dict) -> str:
-    check_certificate(cert)
+def region_markdown(cert) -> str:
+    """The Markdown of a region certificate: an :class:`~prover.check.accepted.Accepted` one as it
+    is, a dict after the checker accepted it."""
+    cert = accepted(cert).cert
     cl, (p, q), (a0, a1, b0, b1), sets, used = _summary(cert)
     ar, boxes = cl["areas"], cert["boxes"]
     l = cl["smoothness"]

@@ -18,7 +18,7 @@ from flint import fmpq
 from prover.certificates.common import dumps
 from prover.certificates.files import file_stem, write_certificate_files
 from prover.certificates.region import build_region_certificate
-from prover.check import check_certificate
+from prover.check.accepted import Accepted, accept
 from prover.errors import InputError
 from prover.input.spec import PlaneSpec
 from prover.methods.plane.family import PlaneFamily, plane_family
@@ -37,6 +37,7 @@ class RegionResult:
     path: str
     seconds: float
     stopped: str | None
+    checked: Accepted | None = None   # the certificate as the checker accepted it (checked once)
 
 
 def parse_windows(texts, params) -> tuple[fmpq, fmpq, fmpq, fmpq] | None:
@@ -125,8 +126,8 @@ def run_decide_region(spec: PlaneSpec, smoothness: int, windows, *, area_gap: Fr
     search = RegionSearch(fam, window, area_gap, max_steps=max_steps, max_length=max_length, time_limit=time_limit)
     search.run()
     cert = build_region_certificate(spec, smoothness, window, search, area_gap, search.stopped)
-    check_certificate(cert)
-    md = region_markdown(cert)
+    checked = accept(cert)
+    md = region_markdown(checked)
     name = spec.source.removeprefix("catalog:") if spec.source.startswith("catalog:") else spec.name
     path = write_certificate_files(out, file_stem(name, f"C{smoothness}", "region"), {".json": dumps(cert), ".md": md})
-    return RegionResult(spec, cert, path, time.monotonic() - t0, search.stopped)
+    return RegionResult(spec, checked.cert, path, time.monotonic() - t0, search.stopped, checked)

@@ -7,7 +7,9 @@ its region picture, :mod:`prover.workflows.region_figure`); otherwise the exact 
 sum rules and the one-parameter decision on its curve or at its point
 (:func:`prover.workflows.decide_curve.run_decide_on_curve`: a ``prover-variety-certificate`` and
 a ``prover-certificate``), or nowhere.  Every certificate is then checked from its file by the
-independent checker (:func:`prover.workflows.check.check_files`); one not accepted stops the
+independent checker (:func:`prover.workflows.check.check_files`; a region certificate, seconds to
+check, is checked once: its file is read back and must equal the certificate the checker accepted in
+memory, :func:`prover.check.accepted.accept`); one not accepted stops the
 report (CheckFailure, exit 1) before anything is written, and the report
 (:func:`prover.render.plane_report.plane_report_markdown`) is laid out from the checked files
 only.  Built in a temporary directory and moved into ``--out`` at the end (nothing half-written).
@@ -79,13 +81,15 @@ def run_plane_report(options: PlaneReportOptions, spec: PlaneSpec) -> PlaneRepor
     try:
         t0 = time.monotonic()
         runs = []  # (l, kind, [certificate paths], picture or None)
+        in_memory = {}  # region certificate path -> the Accepted certificate written there
         for l in range(options.max_smoothness + 1):
             budget = _share(end, options.max_smoothness + 1 - l)
             if holds_identically(spec, l):
                 res = run_decide_region(spec, l, list(options.windows) or None, area_gap=options.area_gap,
                                         out=staging, time_limit=budget)
                 picture = os.path.join(staging, os.path.basename(res.path)[:-len(".json")] + ".png")
-                write_region_picture(res.cert, picture)
+                write_region_picture(res.checked, picture)
+                in_memory[res.path] = res.checked
                 runs.append((l, "region", [res.path], picture))
             else:
                 opts = DecideOptions(options.scheme, l, gap=options.gap, max_length=options.max_length,
@@ -97,12 +101,12 @@ def run_plane_report(options: PlaneReportOptions, spec: PlaneSpec) -> PlaneRepor
 
         t0 = time.monotonic()
         paths = [p for _, _, ps, _ in runs for p in ps]
-        verdicts = check_files(paths)
-        bad = [v for v in verdicts if v.verdict != ACCEPTED]
+        checked = {p: read_certificate(p) for p in paths}
+        again = [p for p in paths if p not in in_memory or checked[p] != in_memory[p].cert]
+        bad = [v for v in check_files(again) if v.verdict != ACCEPTED]
         if bad:
             v = bad[0]
             raise CheckFailure(f"{os.path.basename(v.path)} is {v.verdict}: {v.message}; the report is not written")
-        checked = dict(zip(paths, (read_certificate(p) for p in paths)))
         seconds["check"] = time.monotonic() - t0
 
         sections = [PlaneSection(l, kind, [checked[p] for p in ps], [os.path.basename(p) for p in ps],

@@ -1,7 +1,8 @@
 """The region picture of a checked ``prover-region-certificate`` (issue 19 item 6): its plain data.
 
-:func:`region_picture_data` checks the certificate (:func:`prover.check.check_certificate`) and
-turns it into the data :func:`prover.render.region_plot.plot_region` draws:
+:func:`region_picture_data` takes the certificate as the checker accepted it
+(:class:`prover.check.accepted.Accepted`, handed on by ``decide``: checked once) or checks a plain
+dict (:func:`prover.check.accepted.accept`), and turns it into the data :func:`prover.render.region_plot.plot_region` draws:
 
 * the proved, refuted and undecided leaves as exact rational boxes
   (:func:`prover.certificates.region.box_corners` of their paths);
@@ -27,7 +28,7 @@ from flint import fmpq_poly
 
 from prover.algebra.variety import sum_rule_variety
 from prover.certificates.region import box_corners
-from prover.check import check_certificate
+from prover.check.accepted import accepted
 from prover.errors import InputError
 from prover.input.grammar import Poly, parse_expression
 from prover.input.spec import PlaneSpec, load_scheme
@@ -119,10 +120,10 @@ def _plane_spec_of(cert: dict) -> PlaneSpec | None:
     return None
 
 
-def region_picture_data(cert: dict, resolution: int = 200) -> dict:
-    """The :func:`prover.render.region_plot.plot_region` data of a region certificate, after
-    :func:`prover.check.check_certificate` accepted it (a rejected one raises CheckFailure)."""
-    check_certificate(cert)
+def region_picture_data(cert, resolution: int = 200) -> dict:
+    """The :func:`prover.render.region_plot.plot_region` data of a region certificate: an
+    ``Accepted`` one as it is, a dict after the checker accepted it (a rejected one raises CheckFailure)."""
+    cert = accepted(cert).cert
     cl = cert["claim"]
     (p, a0, a1), (q, b0, b1) = cl["window"]
     window = tuple(Fraction(v) for v in (a0, a1, b0, b1))
@@ -164,7 +165,7 @@ def check_picture_path(path: str) -> None:
         raise InputError(f"--plot {path!r}: the directory {parent!r} does not exist")
 
 
-def write_region_picture(cert: dict, path: str) -> str:
-    """Check ``cert``, draw its region picture to the PNG ``path``; returns the path."""
+def write_region_picture(cert, path: str) -> str:
+    """Draw the checked ``cert`` (``Accepted``, or a dict checked here) its region picture to the PNG ``path``; returns the path."""
     plot_region(region_picture_data(cert), path)
     return path
