@@ -9,9 +9,17 @@ not C^2.
 from __future__ import annotations
 
 import json
+import os
+import re
+import shutil
+import subprocess
+
+import pytest
 
 from cli_helpers import run_cli
 from prover.check import check_certificate
+from prover.render.plane_report import PlaneSection
+from prover.render.plane_report_latex import plane_report_latex, poly2_latex
 
 ARGS = ["report", "corner-cutting", "--max-smoothness", "2", "--window", "a=0,1", "--window", "b=-1/2,1/2",
         "--area-gap", "1/4"]
@@ -41,9 +49,52 @@ def test_corner_cutting_report(tmp_path):
     for name in files:
         if name.endswith(".json"):
             check_certificate(json.loads(files[name]))
+    tex = files["corner-cutting-report.tex"].decode("ascii")  # pure ASCII for pdflatex
+    assert ("\\textbf{$C^{1}$ only on the line $a - b - \\frac{1}{2} = 0$, and there exactly for "
+            "$b \\in (0, \\frac{1}{2})$.}") in tex  # DGL88 (5.7)-(5.9), from the two checked certificates
+    assert "\\textbf{$C^{2}$ only at $a = \\frac{3}{4}$, $b = \\frac{1}{4}$, and there refuted.}" in tex
+    assert f"proved $C^{{0}}$ & {len(region['boxes']['proved'])} &" in tex
+    assert "$f = a b - a - b^{2} + 1$" in tex and "\\includegraphics[width=0.8\\linewidth]{corner-cutting-C0-region.png}" in tex
     code, text, err = run_cli(ARGS + ["--out", tmp_path / "two"])
     assert code == 0, err
     assert _files(tmp_path / "two") == files  # deterministic: every file byte-identical
+    _compile(tmp_path / "one", "corner-cutting-report")
+
+
+def _compile(directory, stem) -> None:
+    """pdflatex in ``directory`` (skipped without pdflatex unless PROVER_REQUIRE_PDFLATEX=1): it compiles,
+    and nothing runs into the margin."""
+    exe = shutil.which("pdflatex")
+    if exe is None:
+        if os.environ.get("PROVER_REQUIRE_PDFLATEX") == "1":
+            pytest.fail("pdflatex is required (PROVER_REQUIRE_PDFLATEX=1) but not installed")
+        pytest.skip("pdflatex is not installed (Debian: texlive-latex-base)")
+    p = subprocess.run([exe, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", f"{stem}.tex"],
+                       cwd=directory, stdin=subprocess.DEVNULL, capture_output=True, text=True, errors="replace",
+                       timeout=300)
+    assert p.returncode == 0, p.stdout[-3000:]
+    log = (directory / f"{stem}.log").read_text(errors="replace")
+    assert re.search(r"Output written on .*\(\d+ pages?", log)
+    assert "Overfull \\hbox" not in log, log[-3000:]
+
+
+def test_long_polynomials_wrap_inside_the_margin(tmp_path):
+    """A refuted set's polynomial of the size the six-point family gives (det(I - T_0 T_1) of its C^1
+    matrices has ~70 terms) and huge coefficients: typeset as inline math with a break after each sign
+    and break points in long integers, so that pdflatex keeps it inside the margin (layout only: the
+    renderer is handed certificate data)."""
+    code, text, err = run_cli(["decide", "corner-cutting", "--smoothness", "0", "--window", "a=0,1", "--window",
+                               "b=-1/2,1/2", "--area-gap", "1/4", "--out", tmp_path, "--json"])
+    assert code == 0, err
+    cert = json.loads(open(json.loads(text)["certificate"]).read())
+    terms = [[i, j, str((-1) ** (i + j) * (7 ** (i + 3 * j) + 1))] for i in range(9) for j in range(9) if i + j <= 10]
+    terms.append([0, 0, "-" + "1234567890" * 5 + "/3"])
+    cert["refuted_sets"] = [{"word": "0110", "test": "eigenvalue <= -1", "polynomial": terms}] + cert["refuted_sets"]
+    assert poly2_latex([[2, 1, "-3/4"], [0, 1, "1"], [0, 0, "-2"]], ("a", "b")) == "-\\frac{3}{4}\\, a^{2} b + b - 2"
+    tex = plane_report_latex([PlaneSection(0, "region", [cert], ["corner-cutting-C0-region.json"], None)])
+    assert "$f = \\det(I + P)$" in tex  # the test eigenvalue <= -1 is f = det(I + P) (prover.check.region)
+    (tmp_path / "long.tex").write_text(tex, encoding="ascii")
+    _compile(tmp_path, "long")
 
 
 def test_plane_report_bad_input(tmp_path):

@@ -171,7 +171,7 @@ def plane_report_text(res) -> str:
     """The terminal lines of a two-parameter ``prover report`` (``res``: a PlaneReportResult)."""
     lines = [f"{res.spec.name}: report on the ({', '.join(res.spec.params)}) plane, C^0..C^{len(res.kinds) - 1}: "
              + ", ".join(f"C^{l} {k}" for l, k in enumerate(res.kinds)),
-             f"  report: {res.report}"]
+             f"  report: {res.report} (+ .tex)"]
     lines += [f"  picture: {p}" for p in res.plots]
     lines.append(f"  certificates: {len(res.certificates)} (all accepted by prover check)")
     return "\n".join(lines) + "\n"

@@ -11,8 +11,8 @@ independent checker (:func:`prover.workflows.check.check_files`; a region certif
 check, is checked once: its file is read back and must equal the certificate the checker accepted in
 memory, :func:`prover.check.accepted.accept`); one not accepted stops the
 report (CheckFailure, exit 1) before anything is written, and the report
-(:func:`prover.render.plane_report.plane_report_markdown`) is laid out from the checked files
-only.  Built in a temporary directory and moved into ``--out`` at the end (nothing half-written).
+(:func:`prover.render.plane_report.plane_report_markdown`, and its LaTeX
+:func:`prover.render.plane_report_latex.plane_report_latex`) is laid out from the checked files only.  Built in a temporary directory and moved into ``--out`` at the end (nothing half-written).
 """
 
 from __future__ import annotations
@@ -29,6 +29,7 @@ from prover.check.limits import MAX_SMOOTHNESS
 from prover.errors import CheckFailure, InputError
 from prover.input.spec import PlaneSpec
 from prover.render.plane_report import PlaneSection, plane_report_markdown, plane_report_stem
+from prover.render.plane_report_latex import plane_report_latex
 from prover.workflows.check import ACCEPTED, check_files
 from prover.workflows.common import at_most
 from prover.workflows.decide import DEFAULT_GAP, DecideOptions
@@ -57,7 +58,7 @@ class PlaneReportOptions:
 @dataclass
 class PlaneReportResult:
     spec: PlaneSpec
-    report: str                        # the .md file
+    report: str                        # the .md file (the .tex beside it)
     certificates: list[str]            # every certificate .json in ``out``, in the report's order
     plots: list[str]
     kinds: list[str]                   # per smoothness: "region", "curve", "point" or "nowhere"
@@ -114,6 +115,8 @@ def run_plane_report(options: PlaneReportOptions, spec: PlaneSpec) -> PlaneRepor
         stem = plane_report_stem(checked[paths[0]])
         with open(os.path.join(staging, stem + ".md"), "w", encoding="utf-8") as fh:
             fh.write(plane_report_markdown(sections))
+        with open(os.path.join(staging, stem + ".tex"), "w", encoding="utf-8") as fh:
+            fh.write(plane_report_latex(sections))
 
         os.makedirs(options.out, exist_ok=True)
         for name in sorted(os.listdir(staging)):
