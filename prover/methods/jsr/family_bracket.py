@@ -22,8 +22,8 @@ from flint import fmpq, fmpq_mat, fmpq_poly
 
 from prover.methods.dgl.spectral import all_roots_in_unit_disk
 from prover.methods.jsr.matrices import word_product_at, word_product_float
-from prover.methods.jsr.polytope_search import (ExactBases, canonical_start, canonical_vertices, estimate_jsr,
-                                                invariant_polytope, leading_vectors, lp_support, round_vertices)
+from prover.methods.jsr.polytope_search import (ExactBases, canonical_orbit, canonical_start, estimate_jsr,
+                                                leading_vectors, lp_support)
 
 __all__ = ["FamilyBracket", "family_bracket", "product_bound"]
 
@@ -79,10 +79,11 @@ def family_bracket(mats: tuple[fmpq_mat, ...], *, max_length: int = 10, should_s
         lam_f = est.rho * (1 + delta)
         start = canonical_start([leading_vectors(word_product_float(floats, w), lam_f ** len(w))
                                  for w in est.ties or (est.word,)])
-        poly = invariant_polytope(floats, start, lam_f, max_vertices=300, should_stop=should_stop)
+        poly, V, _ = canonical_orbit(floats, tuple(mats), start, lam_f, lam_f - est.rho, 30, max_vertices=300,
+                                     products=[word_product_at(mats, w) for w in est.ties or (est.word,)],
+                                     should_stop=should_stop)
         if not poly.closed:
             continue
-        V = canonical_vertices(round_vertices(poly.vertices, 30))
         if not V or fmpq_mat(N, len(V), [v[r] for r in range(N) for v in V]).rank() != N:
             continue
         eb = ExactBases(V)

@@ -57,7 +57,8 @@ from flint import fmpq, fmpq_mat, fmpz, fmpz_mat
 
 from prover.algebra.scheme import Laurent
 
-from prover.methods.jsr.matrices import MatrixFamily, alphabet, family, float_matrix, word_product_float
+from prover.methods.jsr.matrices import (MatrixFamily, alphabet, family, float_matrix, word_product_at,
+                                        word_product_float)
 from prover.methods.jsr.polytope import BasisCache, Representation, column
 from prover.methods.jsr.products import lyndon_words
 
@@ -216,11 +217,11 @@ def _jordan_chain(m: np.ndarray, vals: np.ndarray, top: float, target: float,
     return out
 
 
-def _in_span(vectors: list[np.ndarray], x: np.ndarray) -> bool:
+def _in_span(vectors: list[np.ndarray], x: np.ndarray, tol: float = 1e-9) -> bool:
     if not vectors:
         return False
     A = np.array(vectors).T
-    return np.linalg.matrix_rank(np.column_stack([A, x]), tol=1e-9) == np.linalg.matrix_rank(A, tol=1e-9)
+    return np.linalg.matrix_rank(np.column_stack([A, x]), tol=tol) == np.linalg.matrix_rank(A, tol=tol)
 
 
 @dataclass
@@ -233,6 +234,7 @@ class FloatPolytope:
     closed: bool
     steps: int
     lps: int = 0
+    origin: list = field(default_factory=list)  # per vertex: ("start", s) | ("image", parent, i) | ("unit", k, scale)
 
 
 class Gauge:
@@ -283,32 +285,43 @@ class Gauge:
 
 
 def invariant_polytope(mats: tuple[np.ndarray, ...], start: list[np.ndarray], lam: float,
-                       max_vertices: int = 300, small: float = 1e-3, should_stop=None) -> FloatPolytope:
+                       max_vertices: int = 300, small: float = 1e-3, should_stop=None,
+                       rank_tol: float = 1e-10) -> FloatPolytope:
     """Guglielmi–Protasov: a symmetric polytope ``absco(V)`` with
     ``T absco(V) ⊆ λ absco(V)`` for every matrix ``T`` of ``mats``, in floats
     (module docstring).  ``should_stop()`` is asked before every LP: yes ends the search
-    with a polytope that is not closed."""
+    with a polytope that is not closed.  ``rank_tol``: singular values below it (relative to the
+    largest coordinate) count as zero when the orbit is asked whether it spans — rounded start
+    vectors leave a common invariant subspace by about their grid, which is not a direction the
+    polytope has."""
     n = mats[0].shape[0]
     V: list[np.ndarray] = [np.asarray(v, dtype=float) for v in start]
+    origin: list = [("start", s) for s in range(len(V))]
     gauge = Gauge(V)
-    new = list(V)
+    new = list(range(len(V)))  # indices of the vertices whose images are next
     steps = 0
     closed = False
     while len(V) <= max_vertices:
         if should_stop is not None and should_stop():
             break
         if not new:
-            rank = np.linalg.matrix_rank(np.array(V).T, tol=1e-10) if V else 0
+            top = max([float(np.max(np.abs(v))) for v in V] + [1e-300])
+            tol = max(1e-10, rank_tol * top)
+            rank = np.linalg.matrix_rank(np.array(V).T, tol=tol) if V else 0
             if rank == n:
                 closed = True
                 break
-            new = _completion(V, n, small)  # unit vectors, scaled small, up to full rank
-            V.extend(new)
+            units = _completion(V, n, small, tol)  # unit vectors, scaled small, up to full rank
+            if not units:
+                break  # nothing completes the rank at this tolerance: not closed
+            new = list(range(len(V), len(V) + len(units)))
+            origin += [("unit", int(np.argmax(np.abs(e))), float(np.max(np.abs(e)))) for e in units]
+            V.extend(units)
             continue
         steps += 1
-        images = [m @ x / lam for x in new for m in mats]
+        images = [(j, i, m @ V[j] / lam) for j in new for i, m in enumerate(mats)]
         new = []
-        for y in images:
+        for j, i, y in images:
             if should_stop is not None and should_stop():
                 new = []
                 break
@@ -316,19 +329,128 @@ def invariant_polytope(mats: tuple[np.ndarray, ...], start: list[np.ndarray], la
                 continue
             if not gauge.at_most(y, 1 + INSIDE_TOL):
                 V.append(y)
-                new.append(y)
-    return FloatPolytope(np.array(V), lam, closed, steps, gauge.lps)
+                origin.append(("image", j, i))
+                new.append(len(V) - 1)
+    return FloatPolytope(np.array(V), lam, closed, steps, gauge.lps, origin)
 
 
-def _completion(V: list[np.ndarray], n: int, small: float) -> list[np.ndarray]:
+def _completion(V: list[np.ndarray], n: int, small: float, tol: float = 1e-9) -> list[np.ndarray]:
     scale = small * max([np.max(np.abs(v)) for v in V] + [1.0])
+    scale = math.ldexp(1.0, math.floor(math.log2(scale)))  # a power of two: the exact replay uses the same
     out: list[np.ndarray] = []
     for k in range(n):
         e = np.zeros(n)
         e[k] = scale
-        if not _in_span(V + out, e):
+        if not _in_span(V + out, e, max(tol, 1e-9)):
             out.append(e)
     return out
+
+
+# -- 2b. the canonical orbit: what the float search found, recomputed exactly -----------------
+
+def coarse_bits(margin: float, bits: int) -> int:
+    """The grid ``2^-c`` of the start vectors and of ``λ``: 8 bits finer than the margin (at least 16
+    bits, at most ``bits``), coarse enough that float noise far below it rarely reaches a rounding
+    boundary (the chance is about noise × 2^c per number)."""
+    c = int(math.ceil(-math.log2(margin))) + 8 if margin > 0 else 16
+    return min(max(16, c), bits)
+
+
+def _round_relative(v: np.ndarray, dc: int) -> list[fmpq]:
+    """``v`` rounded to the grid ``2^(e-c)``, ``2^e`` the least power of two ``>= max|v|`` (a Jordan
+    chain's vectors are scaled small on purpose: the grid follows their size)."""
+    top = float(np.max(np.abs(v))) if v.size else 0.0
+    if top == 0:
+        return [fmpq(0)] * len(v)
+    e = int(math.ceil(math.log2(top)))
+    unit = fmpq(2) ** e
+    return [fmpq(int(round(math.ldexp(float(x), -e) * dc)), dc) * unit for x in v]
+
+
+def _normalised(y: list[fmpq], d: int) -> list[fmpq]:
+    """``y`` divided by its first coordinate of largest modulus, each coordinate to the nearest multiple
+    of ``1/d`` (exact)."""
+    top = max(abs(x) for x in y)
+    k = next(i for i, x in enumerate(y) if abs(x) == top)
+    return [_nearest(x / y[k], d) for x in y]
+
+
+def refined_eigenvector(P: fmpq_mat, x: np.ndarray, c: int, bits: int, steps: int = 3) -> list[fmpq] | None:
+    """The start vector ``x`` recomputed exactly when it is (in floats) a real eigenvector of the exact
+    product ``P``: ``μ`` from the float Rayleigh quotient rounded to ``2^-c`` relative, then ``steps``
+    steps of exact inverse iteration ``v ← (P − μI)⁻¹ v`` from ``x`` rounded to ``2^-c`` relative, each
+    normalised (:func:`_normalised`, grid ``2^-bits``).  Float noise reaches the result only through
+    the two coarse roundings.  None when ``x`` is not such an eigenvector (a real or imaginary part of
+    a complex one, a Jordan chain vector)."""
+    Pf = float_matrix(P)
+    n = P.nrows()
+    y = Pf @ x
+    mu = float(x @ y) / float(x @ x)
+    if mu == 0 or not np.max(np.abs(y - mu * x)) <= 1e-7 * abs(mu) * np.max(np.abs(x)):
+        return None
+    e = int(math.ceil(math.log2(abs(mu))))
+    dc = 2**c
+    mu_q = fmpq(int(round(math.ldexp(mu, -e) * dc)), dc) * fmpq(2) ** e
+    v = _normalised(_round_relative(x, dc), 2**bits)
+    eye = fmpq_mat(n, n, [fmpq(int(i == j)) for i in range(n) for j in range(n)])
+    for shift in (fmpq(0), fmpq(2) ** (e - c - 2)):  # μ may be an eigenvalue exactly: then a shifted one
+        try:
+            A = P - (mu_q + shift) * eye
+            for _ in range(steps):
+                s = A.solve(fmpq_mat(n, 1, v))
+                v = _normalised([s[r, 0] for r in range(n)], 2**bits)
+            return v
+        except ZeroDivisionError:
+            continue
+    return None
+
+
+def _nearest(x: fmpq, d: int) -> fmpq:
+    """The multiple of ``1/d`` nearest to the rational ``x`` (halves up), exactly."""
+    return fmpq(int((x * d + fmpq(1, 2)).floor()), d)
+
+
+def canonical_orbit(float_mats: tuple[np.ndarray, ...], exact_mats: tuple[fmpq_mat, ...], start: list[np.ndarray],
+                    lam: float, margin: float, bits: int, *, products: list[fmpq_mat] = (), max_vertices: int = 300,
+                    small: float = 1e-3, should_stop=None) -> tuple[FloatPolytope, list[list[fmpq]], fmpq]:
+    """The search of :func:`invariant_polytope`, with every number that reaches a certificate fixed
+    by an exact rule: a start vector that is a real eigenvector of one of the exact ``products`` is
+    recomputed exactly (:func:`refined_eigenvector`); ``λ`` and the other start vectors are rounded to the grid ``2^-c``
+    (:func:`coarse_bits`) before the float search runs on them; the search only chooses *which*
+    images are vertices (its ``origin``: a start vector, ``T_i / λ`` of an earlier vertex, or a unit
+    vector scaled by a power of two); the vertices are then recomputed from those choices in exact
+    arithmetic, each image rounded to the nearest multiple of ``2^-bits`` of the exact
+    ``T_i v / λ`` (``exact_mats`` in the order of ``float_mats``), and put in canonical form
+    (:func:`canonical_vertices`).  So the last bits of BLAS/LAPACK reach the output only if they
+    move a number across a rounding boundary of the coarse grid or flip a keep/drop decision of
+    the orbit (an LP value within the noise of ``1 + INSIDE_TOL``).  Returns the float polytope,
+    the canonical vertices and the exact ``λ``."""
+    c = coarse_bits(margin, bits)
+    dc, d = 2**c, 2**bits
+    lam_q = fmpq(int(round(lam * dc)), dc)
+    start_q, grid = [], bits
+    for v in start:
+        v = np.asarray(v, dtype=float)
+        refined = next((r for P in products if (r := refined_eigenvector(P, v, c, bits)) is not None), None)
+        if refined is None:
+            refined, grid = _round_relative(v, dc), c
+        start_q.append(refined)
+    start_q = [v for v in start_q if any(x != 0 for x in v)]
+    fp = invariant_polytope(float_mats, [np.array([float(x) for x in v]) for v in start_q], float(lam_q),
+                            max_vertices, small, should_stop, rank_tol=16.0 * 2.0**-grid)
+    N = exact_mats[0].nrows()
+    scaled = [m / lam_q for m in exact_mats]
+    exact: list[list[fmpq]] = []
+    for o in fp.origin:
+        if o[0] == "start":
+            exact.append(start_q[o[1]])
+        elif o[0] == "unit":
+            scale = fmpq(2) ** int(math.floor(math.log2(o[2]))) if o[2] > 0 else fmpq(0)
+            exact.append([scale if r == o[1] else fmpq(0) for r in range(N)])
+        else:
+            y = scaled[o[2]] * fmpq_mat(N, 1, exact[o[1]])
+            exact.append([_nearest(y[r, 0], d) for r in range(N)])
+    return fp, canonical_vertices(exact), lam_q
 
 
 # -- 3. rounding and bases -----------------------------------------------------------
@@ -599,18 +721,22 @@ def search_polytope(symbol: Laurent, l: int, value=None, *, interval=None, eta: 
         return CandidatePolytope(built_at, lam, est, [], {}, False, {"skipped": True, "vertices": 0})
     start = canonical_start([leading_vectors(word_product_float(mats, w), lam ** len(w))
                              for mats, e in zip(probes, estimates) for w in e.ties or (e.word,)])
-    fp = invariant_polytope(tuple(m for ms in controls for m in ms), start, lam, max_vertices,
-                            should_stop=should_stop)
-    if not fp.closed and should_stop is not None and should_stop():  # stopped: no bases, it proves nothing
-        return CandidatePolytope(built_at, lam, est, [], {}, False, {"stopped": True, "vertices": len(fp.vertices)})
+    margins = [x for x in (1 - lam, lam - est.rho) if x > 0]
     if bits is None:
-        margins = [x for x in (1 - lam, lam - est.rho) if x > 0]
         bits = max(32, int(math.ceil(-math.log2(min(margins)))) + 24) if margins else 32
-    verts = canonical_vertices(round_vertices(fp.vertices, bits))
     if bern is not None:
         exact_controls = [tuple(exact[e][m] for e in range(fam.count)) for m in range(fam.degree + 1)]
+        exact_probes = exact_controls + [fam.at((a + b) / 2)]
     else:
-        exact_controls = [fam.at(fmpq(0) if v is None else v)]
+        exact_controls = exact_probes = [fam.at(fmpq(0) if v is None else v)]
+    products = [word_product_at(mats, w) for mats, e in zip(exact_probes, estimates) for w in e.ties or (e.word,)]
+    fp, verts, lam_q = canonical_orbit(tuple(m for ms in controls for m in ms),
+                                       tuple(m for ms in exact_controls for m in ms), start, lam,
+                                       min(margins) if margins else 2.0**-8, bits, products=products,
+                                       max_vertices=max_vertices, should_stop=should_stop)
+    lam = float(lam_q)
+    if not fp.closed and should_stop is not None and should_stop():  # stopped: no bases, it proves nothing
+        return CandidatePolytope(built_at, lam, est, [], {}, False, {"stopped": True, "vertices": len(fp.vertices)})
     bases = choose_bases(verts, exact_controls, dyadic_above(lam * (1 + INSIDE_TOL)), bern, should_stop) \
         if verts else {}
     if bases is None:  # stopped: it proves nothing

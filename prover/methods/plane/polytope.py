@@ -18,11 +18,10 @@ from dataclasses import dataclass
 from flint import fmpq, fmpq_mat
 
 from prover.algebra.bernstein2 import bernstein_rows, dense_rows
-from prover.methods.jsr.matrices import float_matrix, word_product_float
+from prover.methods.jsr.matrices import float_matrix, word_product_at, word_product_float
 from prover.methods.jsr.polytope import BasisCache, column
-from prover.methods.jsr.polytope_search import (INSIDE_TOL, canonical_start, canonical_vertices, choose_bases,
-                                                dyadic_above, estimate_jsr, exact_sum, invariant_polytope,
-                                                leading_vectors, round_vertices)
+from prover.methods.jsr.polytope_search import (INSIDE_TOL, canonical_orbit, canonical_start, choose_bases,
+                                                dyadic_above, estimate_jsr, exact_sum, leading_vectors)
 from prover.methods.plane.family import PlaneFamily
 
 __all__ = ["BoxPolytope", "control_matrices", "box_polytope", "fit_polytope", "reuse_polytope"]
@@ -58,14 +57,14 @@ def box_polytope(fam: PlaneFamily, box, centre_mats, *, max_vertices: int = 60, 
     lam = rho + eta * (1 - rho)
     start = canonical_start([leading_vectors(word_product_float(m, w), lam ** len(w))
                              for m, e in zip(probes, estimates) for w in (e.ties or (e.word,))])
-    fp = invariant_polytope(tuple(m for tup in floats for m in tup), start, lam, max_vertices)
-    if not fp.closed:
+    margin = min(1 - lam, lam - rho)
+    bits = max(32, int(math.ceil(-math.log2(margin))) + 24)
+    products = [word_product_at(m, w) for m, e in zip(controls, estimates) for w in (e.ties or (e.word,))]
+    fp, verts, lam_q = canonical_orbit(tuple(m for tup in floats for m in tup), tuple(m for tup in controls for m in tup),
+                                       start, lam, margin, bits, products=products, max_vertices=max_vertices)
+    if not fp.closed or not verts:
         return None
-    bits = max(32, int(math.ceil(-math.log2(min(1 - lam, lam - rho)))) + 24)
-    verts = canonical_vertices(round_vertices(fp.vertices, bits))
-    if not verts:
-        return None
-    return fit_polytope(verts, controls, dyadic_above(lam * (1 + INSIDE_TOL)))
+    return fit_polytope(verts, controls, dyadic_above(float(lam_q) * (1 + INSIDE_TOL)))
 
 
 def fit_polytope(verts, controls, bound) -> BoxPolytope | None:
