@@ -43,8 +43,10 @@ vertices: the LP (fed the correctly rounded floats of exact images) only
 proposes a support; its independence, the completion to ``N`` vertices
 (largest exact distance to the span so far, ties to the lowest index) and the
 acceptance of a cached basis (``Σ|c| ≤ bound`` exactly) are decided in exact
-arithmetic.  What is left to floats is the orbit itself, far above the
-rounding grid.
+arithmetic.  No float of the orbit itself is rounded into the output either
+(:func:`canonical_orbit`): λ and the start vectors are fixed on a coarse grid (start
+eigenvectors by exact inverse iteration) before the float search, which only chooses which
+images become vertices; the vertices are recomputed exactly from those choices.
 """
 
 from __future__ import annotations
