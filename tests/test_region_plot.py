@@ -71,3 +71,37 @@ def test_poly_terms_reads_the_variety_polynomials():
     assert sorted(poly_terms([((1, 0), F(1)), ((0, 1), F(3)), ((0, 0), F(1, 16))])) == sorted(poly_terms(f))
     (line,) = curve_polylines(f, ((F(-1, 4), F(0)), (F(-1, 10), F(1, 10))), 80)
     assert all(abs(x + 3 * y + 1 / 16) < 1e-12 for x, y in line)
+
+
+def _overlap(p, q) -> bool:
+    return p[0] < q[2] and q[0] < p[2] and p[1] < q[3] and q[1] < p[3]
+
+
+def test_labels_do_not_collide_and_the_legend_stays_off_the_data():
+    # fourteen lines through one point with long labels (the corner-cutting C^0 picture has six curves,
+    # four of them crossing near a = 1.2, b = -0.2): every label lies inside the axes and overlaps no
+    # other; those that do not fit are the curve's letter, named in the legend beside the axes
+    from prover.render.region_plot import region_figure
+
+    window = [[F(0), F(1)], [F(0), F(1)]]
+    curves = []
+    for k in range(14):
+        slope = F(k - 7, 4) if k != 7 else F(1, 100)
+        terms = [(1, 0, slope), (0, 1, -1), (0, 0, F(1, 2) - slope / 2)]  # y - 1/2 = slope (x - 1/2)
+        curves.append({"label": f"a long label for the line number {k} of this crowded picture, longer than most",
+                       "polylines": curve_polylines(terms, window, 60)})
+    data = {**_data(), "curves": curves}
+    fig, layout = region_figure(data)
+    ax_box, legend = layout["axes"], layout["legend"]
+    assert legend[0] >= ax_box[2]  # the legend is to the right of the axes: it covers no data
+    boxes = [c["bbox"] for c in layout["curves"]]
+    assert all(b is not None for b in boxes)  # every curve is labelled, at least by its letter
+    assert [c["tag"] for c in layout["curves"]] == list("ABCDEFGHIJKLMN")
+    for i, b in enumerate(boxes):
+        assert ax_box[0] <= b[0] and b[2] <= ax_box[2] and ax_box[1] <= b[1] and b[3] <= ax_box[3]
+        assert not any(_overlap(b, c) for c in boxes[i + 1:])
+    shown = [c["shown"] for c in layout["curves"]]
+    assert any(s == c["tag"] for s, c in zip(shown, layout["curves"]))   # some fell back to the letter ...
+    assert any(s.startswith(c["tag"] + ": a long label") for s, c in zip(shown, layout["curves"]))  # ... not all
+    legend_texts = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert any(t.startswith("N: a long label for the line number 13") for t in legend_texts)
