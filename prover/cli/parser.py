@@ -276,7 +276,8 @@ def build_parser() -> argparse.ArgumentParser:
                           "default: the bounded set left by rho(T_e) < 1 where the matrices are triangular")
     dec.add_argument("--area-gap", type=_positive_rational("--area-gap"), default=None, metavar="G",
                      help="two free parameters: refine boxes until the undecided area is at most G of the window "
-                          "(default 1/100)")
+                          "(default 1/100); reproducible: the same certificate bytes on every machine, while a run "
+                          "stopped by --time-limit depends on the machine's speed")
     dec.add_argument("--plot", metavar="PNG",
                      help="two free parameters, sum rules on the whole plane: draw the region picture of the checked "
                           "certificate (proved, refuted, undecided boxes; refuted sets' boundaries; known lines)")
@@ -336,7 +337,7 @@ def build_parser() -> argparse.ArgumentParser:
                           "plane (as for decide; default: decide's)")
     rpt.add_argument("--area-gap", type=_positive_rational("--area-gap"), default=None, metavar="G",
                      help="two free parameters: refine each region until the undecided area is at most G of the "
-                          "window (default 1/100)")
+                          "window (default 1/100; reproducible, unlike a region stopped by --time-limit)")
     rpt.add_argument("--out", default="report", metavar="DIR",
                      help="directory for the report, its plots and its certificates (default: report)")
     _add_time(rpt, " (a budget for the whole run, shared between the C^k decisions)")
