@@ -3,8 +3,9 @@
 BLAS and LAPACK may differ in the last bits from machine to machine (blocking, FMA, SIMD): the
 eigen-solver, the spectral radii that set λ and the float orbit of the polytope search.  Here
 they get relative noise of 1e-12 (far above those last bits, far below every rounding grid of
-the canonical rules): the eigenpairs, the eigenvalues, and the gauge values of the linear
-programs that decide which images of the orbit are kept.  The certificates must be the same bytes.
+the canonical rules): the eigenpairs, the eigenvalues, the determinants (which rank a region
+box's refuting candidates), and the inputs and gauge values of the linear programs (which
+decide which images of the orbit are kept, and propose bases).  The certificates must be the same bytes.
 """
 
 from __future__ import annotations
@@ -16,8 +17,8 @@ from prover.methods.jsr import polytope_search
 from tests.cli_helpers import run_cli
 
 NOISE = 1e-12
-_EIG, _EIGVALS, _LP_NORM, _LP_SUPPORT = (np.linalg.eig, np.linalg.eigvals, polytope_search.lp_norm,
-                                         polytope_search.lp_support)
+_EIG, _EIGVALS, _DET, _LP_NORM, _LP_SUPPORT = (np.linalg.eig, np.linalg.eigvals, np.linalg.det,
+                                               polytope_search.lp_norm, polytope_search.lp_support)
 
 
 def _noise(rng, x):
@@ -41,6 +42,7 @@ def perturb(monkeypatch, seed: int):
 
     monkeypatch.setattr(np.linalg, "eig", eig)
     monkeypatch.setattr(np.linalg, "eigvals", lambda m: _noise(rng, _EIGVALS(m)))
+    monkeypatch.setattr(np.linalg, "det", lambda m: _noise(rng, _DET(m)))  # the region's refuting candidates
     monkeypatch.setattr(polytope_search, "lp_norm", lp_norm)
     monkeypatch.setattr(polytope_search, "lp_support", lambda A, x: _LP_SUPPORT(A, _noise(rng, x)))
 

@@ -189,7 +189,8 @@ class RegionSearch:
             for t in TESTS:
                 if vals[t] <= 1e-9:
                     out.append((vals[t], w, t))
-        out.sort(key=lambda e: (e[0], len(e[1]), e[1], TESTS.index(e[2])))
+        # by the value on a 2^-20 grid (float noise does not reorder exact ties), then by the word and the test
+        out.sort(key=lambda e: (round(e[0] * 2**20), len(e[1]), e[1], TESTS.index(e[2])))
         return [(w, t) for _, w, t in out[:4]]
 
     # -- the search -------------------------------------------------------------
