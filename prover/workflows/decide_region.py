@@ -130,4 +130,4 @@ def run_decide_region(spec: PlaneSpec, smoothness: int, windows, *, area_gap: Fr
     md = region_markdown(checked)
     name = spec.source.removeprefix("catalog:") if spec.source.startswith("catalog:") else spec.name
     path = write_certificate_files(out, file_stem(name, f"C{smoothness}", "region"), {".json": dumps(cert), ".md": md})
-    return RegionResult(spec, checked.cert, path, time.monotonic() - t0, search.stopped, checked)
+    return RegionResult(spec, cert, path, time.monotonic() - t0, search.stopped, checked)
