@@ -106,3 +106,28 @@ def test_plane_report_bad_input(tmp_path):
     code, text, err = run_cli(ARGS[:2] + ["--window", "a=0,1", "--out", tmp_path / "x"])
     assert code == 2 and "missing b" in err
     assert not (tmp_path / "x").exists()
+
+
+def test_irrational_ends_are_defined_numbers(tmp_path):
+    """Ends without a closed form appear as rho_k, defined under "Numbers" by the minimal polynomial and
+    the isolating interval the checker verified (layout only: a corner-cutting curve section handed the
+    4-point C^1 decision, whose refuted end is w* = the real root of 32w^3 + 4w - 1, Hechler-Mößner-Reif
+    2009, and whose proved end at --gap 1/10 is a quartic root)."""
+    code, text, err = run_cli(["decide", "corner-cutting", "--smoothness", "1", "--out", tmp_path, "--json"])
+    assert code == 0, err
+    variety = json.loads((tmp_path / "corner-cutting-C1-variety.json").read_text())
+    code, text, err = run_cli(["decide", "four-point", "--smoothness", "1", "--gap", "1/10", "--out", tmp_path,
+                               "--json"])
+    assert code == 0, err
+    one = json.loads((tmp_path / "four-point-C1-decide.json").read_text())
+    for cert in (variety, one):
+        check_certificate(cert)
+    tex = plane_report_latex([PlaneSection(1, "curve", [variety, one], ["v.json", "d.json"])])
+    assert "\\section*{Numbers}" in tex
+    assert "the real root of $32x^{3} + 4x - 1$ in $[0, 1]$" in tex
+    assert "$\\rho_{2}$: the real root of $32x^{3} + 4x - 1$" in tex  # numbered as they first appear
+    # refuted: w <= 0 (spectral) and w >= w* (a product from w*, the spectral condition from 1/4: one set)
+    assert "\\item refuted: $w \\in (-\\infty, 0]$ $\\cup$ $w \\in [\\rho_{2}, \\infty)$" in tex
+    assert "\\item undecided: $w \\in [\\rho_{1}, \\rho_{2})$" in tex
+    (tmp_path / "numbers.tex").write_text(tex, encoding="ascii")
+    _compile(tmp_path, "numbers")
