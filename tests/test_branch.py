@@ -1,8 +1,8 @@
 """A branch of F(w, mu) = 0 over a box, in ball arithmetic (prover/exact/branch.py)."""
 
-from flint import arb, arb_mat, fmpq
+from flint import arb, fmpq
 
-from prover.exact.branch import (Curve, Powers, PolyVector, adjugate_column, adjugate_column_pair, below_one_at,
+from prover.exact.branch import (Curve, Powers, PolyVector, below_one_at,
                                  box_mu_range, centred_vector, curve_context, encloses_branch)
 
 Q = fmpq
@@ -29,17 +29,6 @@ def test_below_one_is_decided_exactly():
     assert not below_one_at(c, Q(3, 2), Q(1, 2), Q(3, 2))   # sqrt(3/2) > 1
     assert not below_one_at(c, Q(1), Q(1, 2), Q(3, 2))      # sqrt(1) = 1 is not < 1
     assert c.at_mu_one().coeffs() == [1, -1]                # F(w, 1) = 1 - w: the end w = 1
-
-
-def test_adjugate_column_and_its_derivative():
-    # A(t) = [[2 + t, 1], [3t, 4]]: adj(A) column 0 = (4, -3t), d/dt = (0, -3)
-    t = arb(Q(1, 3))
-    A = arb_mat([[2 + t, 1], [3 * t, 4]])
-    dA = arb_mat([[1, 0], [3, 0]])
-    col = adjugate_column(A, 0)
-    v, (dv,) = adjugate_column_pair(A, [dA], 0)
-    assert col[0, 0].contains(4) and col[1, 0].contains(-1) and v[1, 0].contains(-1)
-    assert dv[0, 0].contains(0) and dv[1, 0].contains(-3)
 
 
 def test_a_sheared_box_follows_the_branch():

@@ -72,10 +72,6 @@ class Curve:
             cs[i] += c
         return fmpq_poly(cs)
 
-    def mean_value(self, a: fmpq, b: fmpq, mu: arb) -> arb:
-        W, c = ball(a, b), arb((fmpq(a) + fmpq(b)) / 2)
-        return eval_terms(self.terms, c, mu) + eval_terms(self.dw, W, mu) * (W - c)
-
 
 def box_mu_range(a: fmpq, b: fmpq, m1: fmpq, m2: fmpq, slope: fmpq = fmpq(0)) -> tuple[fmpq, fmpq]:
     """The μ range ``[m1 − |s|h/2, m2 + |s|h/2]`` of the sheared box (``h = b − a``; exact)."""
@@ -137,80 +133,6 @@ class _precision:
 def precision():
     """A context manager: ball arithmetic at :data:`PRECISION` bits at least."""
     return _precision()
-
-
-def poly_ball(p: fmpq_poly, w: arb) -> arb:
-    """``p(w)`` at a ball (Horner, an enclosure)."""
-    if p.is_zero():
-        return arb(0)
-    return arb_poly([arb(fmpq(c)) for c in p.coeffs()])(w)
-
-
-def matrix_ball(M: list[list[fmpq_poly]], w: arb) -> arb_mat:
-    return arb_mat([[poly_ball(e, w) for e in row] for row in M])
-
-
-def adjugate_column(A: arb_mat, c: int) -> arb_mat:
-    """Column ``c`` of ``adj(A)`` (cofactors, ball arithmetic): ``adj(A)_{r,c} = (−1)^{r+c} M_{c,r}``."""
-    n = A.nrows()
-    col = []
-    for r in range(n):
-        rows = [i for i in range(n) if i != c]
-        cols = [j for j in range(n) if j != r]
-        minor = arb_mat([[A[i, j] for j in cols] for i in rows]).det() if n > 1 else arb(1)
-        col.append(minor * (-1) ** (r + c))
-    return arb_mat([[x] for x in col])
-
-
-# -- first-order (mean-value) enclosures ----------------------------------------------------
-#
-# A vector-valued function of (w, μ) is carried as ``(x, x_w, x_μ)``: balls of its value and of
-# its partial derivatives on a box.  On a box B with centre (c_w, c_μ) every smooth f has
-# f(B) ⊂ f(c) + f_w(B)(W − c_w) + f_μ(B)(M − c_μ) (mean value theorem on the convex box):
-# far tighter than the value ball of f(B) when the box is small.
-
-
-def poly_derivative_ball(p: fmpq_poly, w: arb) -> arb:
-    return poly_ball(p.derivative(), w) if p.degree() >= 1 else arb(0)
-
-
-def matrix_pair(M: list[list[fmpq_poly]], w: arb) -> tuple[arb_mat, arb_mat]:
-    """``(T(w), T'(w))`` as balls."""
-    return (arb_mat([[poly_ball(e, w) for e in row] for row in M]),
-            arb_mat([[poly_derivative_ball(e, w) for e in row] for row in M]))
-
-
-def det_with_derivatives(A: arb_mat, dA: list[arb_mat]) -> tuple[arb, list[arb]]:
-    """``det A`` and ``d det A`` along each ``dA`` (row replacement: Σ_k det(A with row k of dA))."""
-    n = A.nrows()
-    if n == 0:
-        return arb(1), [arb(0) for _ in dA]
-    d = A.det()
-    out = []
-    for D in dA:
-        s = arb(0)
-        for k in range(n):
-            rows = [[(D if r == k else A)[r, c] for c in range(n)] for r in range(n)]
-            s += arb_mat(rows).det()
-        out.append(s)
-    return d, out
-
-
-def adjugate_column_pair(A: arb_mat, dA: list[arb_mat], c: int) -> tuple[arb_mat, list[arb_mat]]:
-    """Column ``c`` of ``adj(A)`` and its derivatives along ``dA``."""
-    n = A.nrows()
-    col, dcols = [], [[] for _ in dA]
-    for r in range(n):
-        rows = [i for i in range(n) if i != c]
-        cols = [j for j in range(n) if j != r]
-        sub = arb_mat([[A[i, j] for j in cols] for i in rows]) if n > 1 else arb_mat(0, 0)
-        dsub = [arb_mat([[D[i, j] for j in cols] for i in rows]) if n > 1 else arb_mat(0, 0) for D in dA]
-        d, dd = det_with_derivatives(sub, dsub) if n > 1 else (arb(1), [arb(0) for _ in dA])
-        sign = (-1) ** (r + c)
-        col.append(d * sign)
-        for k, x in enumerate(dd):
-            dcols[k].append(x * sign)
-    return arb_mat([[x] for x in col]), [arb_mat([[x] for x in dc]) for dc in dcols]
 
 
 # -- centred forms of exact polynomials in (w, μ) ---------------------------------------------
