@@ -1,17 +1,20 @@
 """A branch of an algebraic curve ``F(w, μ) = 0`` over a box, in rigorous ball arithmetic.
 
-For a box ``[a, b] × [m1, m2]`` (rationals) :func:`encloses_branch` proves, with ``arb`` balls
-(every comparison a ball cannot decide is answered *no*):
+For a box ``{a ≤ w ≤ b, m1 ≤ μ − s(w − c) ≤ m2}`` (rationals, ``c = (a + b)/2``; ``s = 0`` the
+rectangle ``[a, b] × [m1, m2]``, a slope ``s`` shears it along the branch) :func:`encloses_branch`
+proves, with ``arb`` balls (every comparison a ball cannot decide is answered *no*), with
+``G(w, δ) = F(w, δ + s(w − c))``:
 
-* ``F(w, m1)`` and ``F(w, m2)`` are nonzero of opposite signs for every ``w ∈ [a, b]``
-  (mean-value form in ``w``: ``F(w, m) ∈ F(c, m) + F_w([a, b], m)([a, b] − c)``);
+* ``G(w, m1)`` and ``G(w, m2)`` are nonzero of opposite signs for every ``w ∈ [a, b]``
+  (mean-value form in ``w``, ``G_w = F_w + s F_μ``);
 * ``∂F/∂μ ≠ 0`` on the whole box.
 
-Then for every ``w ∈ [a, b]`` the polynomial ``F(w, ·)`` has exactly one root ``μ(w)`` in
-``[m1, m2]`` (intermediate values and strict monotonicity), and ``w ↦ μ(w)`` is continuous
-(implicit function theorem).  Whether ``μ(w) < 1`` at a rational ``q`` of a box with
-``m1 < 1 ≤ m2`` is decided exactly (:func:`below_one_at`): iff ``F(q, m1)`` and ``F(q, 1)``
-have opposite signs.  Everything here is a proof; no floats.
+Then for every ``w ∈ [a, b]`` the polynomial ``F(w, ·)`` has exactly one root ``μ(w)`` with
+``μ(w) − s(w − c) ∈ [m1, m2]`` (intermediate values and strict monotonicity), and ``w ↦ μ(w)`` is
+continuous (implicit function theorem).  Whether ``μ(w) < 1`` at a rational ``q`` of a box is
+decided exactly (:func:`below_one_at`) by the signs of ``F(q, ·)`` at the ends of the box's μ range at
+``q`` and at 1.  The centred forms (:func:`nested`, :func:`centred_vector`) enclose exact
+polynomials in ``(w, μ)`` on a box.  Everything here is a proof; no floats.
 """
 
 from __future__ import annotations
