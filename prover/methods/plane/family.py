@@ -115,6 +115,17 @@ class FloatGuide:
             out.append(a)
         return out
 
+    def at_many(self, xs, ys) -> np.ndarray:
+        """The matrices at the points ``(xs[k], ys[k])``: an array ``(m, points, n, n)``."""
+        xs, ys = np.asarray(xs, float), np.asarray(ys, float)
+        out = np.zeros((len(self._mats), len(xs), self.fam.size, self.fam.size))
+        for e, m in enumerate(self._mats):
+            for i, row in enumerate(m):
+                for j, entry in enumerate(row):
+                    for (p, q), v in entry.items():
+                        out[e, :, i, j] += v * xs ** p * ys ** q
+        return out
+
     @staticmethod
     def norms(mats: list[np.ndarray], max_steps: int) -> list[float]:
         """``max ‖T_w‖₁`` over the words of length L = 1..max_steps (the L-step norms)."""

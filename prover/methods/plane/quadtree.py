@@ -29,17 +29,17 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 import numpy as np
-from flint import fmpq
+from flint import fmpq, fmpq_mpoly_ctx
 
 from prover.check.limits import MAX_REGION_WORK
 from prover.algebra.bernstein2 import bernstein_float, bernstein_integers, bernstein_rows, dense_rows
 from prover.methods.plane.family import FloatGuide, PlaneFamily
 from prover.methods.plane.refute import TESTS, Condition, condition_polynomial
-from prover.methods.jsr.polytope_search import estimate_jsr
 from prover.methods.jsr.products import lyndon_words
-from prover.methods.plane.polytope import box_polytope, control_matrices, reuse_polytope
+from prover.methods.plane.polytope import (BoxPolytope, box_polytope, box_polytope_small, control_matrices, fit_small,
+                                           reuse_polytope, small_order)
 
-__all__ = ["Leaf", "RegionSearch", "box_of", "search_region"]
+__all__ = ["Hints", "Leaf", "Outcome", "RegionSearch", "box_of", "classify_boxes", "search_region"]
 
 
 def exact_rows_bound(dense, degrees, rows, box) -> bool:
@@ -59,6 +59,15 @@ def exact_rows_bound(dense, degrees, rows, box) -> bool:
         if best + loose >= q:
             return False
     return True
+
+
+def spectral_radii(P: np.ndarray, det: np.ndarray) -> np.ndarray:
+    """``ρ`` of each matrix of the stack ``P`` (floats; 2 × 2 in closed form)."""
+    if P.shape[-1] == 2:
+        half = (P[:, 0, 0] + P[:, 1, 1]) / 2
+        disc = half * half - det
+        return np.where(disc >= 0, np.abs(half) + np.sqrt(np.abs(disc)), np.sqrt(np.abs(det)))
+    return np.abs(np.linalg.eigvals(P)).max(axis=1)
 
 
 def box_of(window, path: str):
@@ -83,11 +92,44 @@ class Leaf:
 
 
 @dataclass
+class Outcome:
+    """What :meth:`RegionSearch.classify` found for one box (plain data, picklable): ``status`` ``"proved"``,
+    ``"refuted"`` or ``"split"`` (nothing proved: refine), with the L, the polytope (``BoxPolytope``) or the
+    refuting ``(word, test)``; ``tried`` is a rational vertex set the search built for a split box (a hint
+    for its children)."""
+
+    path: str
+    status: str
+    steps: int | None = None
+    polytope: object = None
+    key: tuple[str, str] | None = None
+    tried: list | None = None
+
+
+@dataclass(frozen=True)
+class Hints:
+    """What a box may reuse, fixed before its block runs (so the result does not depend on the order or
+    the number of workers): the polytopes of the nearest proved boxes, and the parent's tried vertices."""
+
+    near: tuple = ()
+    parent: list | None = None
+
+
+@dataclass
 class _Rows:
     degrees: tuple[int, int]
     dense: object
     rows: list[list[int]]
     dense_float: object = None
+
+
+BLOCK = 64
+"""Boxes per block: the boxes of a block are classified independently (in parallel with an executor) with
+the hints of the blocks before it, then taken in path order."""
+CHUNK = 4
+"""Boxes per task sent to an executor."""
+NEAR = 3
+"""Polytopes of nearby proved boxes tried before a new search."""
 
 
 @dataclass
@@ -103,10 +145,12 @@ class RegionSearch:
     time_limit: float | None = None
     polytopes: bool = True
     max_vertices: int = 24
+    max_boxes: int | None = None
     conditions: list[Condition] = field(default_factory=list)
     leaves: list[Leaf] = field(default_factory=list)
     stopped: str | None = None
     work: int = 0
+    boxes: int = 0
 
     def __post_init__(self):
         self.guide = FloatGuide(self.fam)
@@ -114,8 +158,8 @@ class RegionSearch:
         self._cond_index: dict[tuple[str, str], int] = {}
         self._cond_cache: dict[tuple[str, str], object] = {}
         self._cond_dense: dict[tuple[str, str], tuple] = {}
-        self._recent: list = []
         self.words = lyndon_words(self.max_length, "0123456789"[:self.fam.arity])
+        self._small = small_order(self.max_vertices, self.fam.size)
 
     # -- proofs ---------------------------------------------------------------
 
@@ -174,66 +218,83 @@ class RegionSearch:
         degs, dense = self._cond_dense[key]
         return all(c <= 0 for c in bernstein_rows(dense, degs, box)[0])
 
-    def candidates(self, x: float, y: float, mats) -> list[tuple[str, str]]:
-        """Conditions whose float value at the centre is ≤ a small margin, most negative first."""
-        out = []
-        n = mats[0].shape[0]
+    def float_tests(self, points) -> tuple[np.ndarray, np.ndarray]:
+        """At each point (floats): the value of every (word, test) of :meth:`keys` (``f``; ≤ 0 refutes) and
+        the largest ``ρ(P)^{1/k}`` over the words (search only)."""
+        mats = self.guide.at_many([p[0] for p in points], [p[1] for p in points])  # (m, points, n, n)
+        n = mats.shape[-1]
         eye = np.eye(n)
-        for w in self.words:
-            p = mats[int(w[0])]
-            for c in w[1:]:
-                p = p @ mats[int(c)]
-            d = np.linalg.det(p)
-            vals = {"eigenvalue >= 1": np.linalg.det(eye - p), "eigenvalue <= -1": np.linalg.det(eye + p),
-                    "det >= 1": 1 - d, "det <= -1": 1 + d}
-            for t in TESTS:
-                if vals[t] <= 1e-9:
-                    out.append((vals[t], w, t))
-        out.sort(key=lambda e: (e[0], len(e[1]), e[1], TESTS.index(e[2])))
-        return [(w, t) for _, w, t in out[:4]]
+        vals = np.empty((len(points), len(self.words) * len(TESTS)))
+        rho = np.zeros(len(points))
+        prods: dict[str, np.ndarray] = {}
 
-    # -- the search -------------------------------------------------------------
+        def prod(w: str) -> np.ndarray:
+            if w not in prods:
+                prods[w] = mats[int(w)] if len(w) == 1 else prod(w[:-1]) @ mats[int(w[-1])]
+            return prods[w]
+        for k, w in enumerate(self.words):
+            P = prod(w)
+            d = np.linalg.det(P)
+            vals[:, 4 * k:4 * k + 4] = np.stack([np.linalg.det(eye - P), np.linalg.det(eye + P), 1 - d, 1 + d], axis=1)
+            rho = np.maximum(rho, spectral_radii(P, d) ** (1 / len(w)))
+        return vals, rho
 
-    def classify(self, path: str) -> Leaf | None:
+    def keys(self) -> list[tuple[str, str]]:
+        return [(w, t) for w in self.words for t in TESTS]
+
+    # -- one box --------------------------------------------------------------------
+
+    def classify(self, path: str, hints: Hints = Hints()) -> Outcome:
+        """The box of ``path``: refuted, proved or split; a function of ``path`` and ``hints`` only."""
         box = box_of(self.window, path)
+        xs, ys = (float(box[0]), float(box[1])), (float(box[2]), float(box[3]))
         x, y = float((box[0] + box[1]) / 2), float((box[2] + box[3]) / 2)
+        points = [(x, y)] + [(u, v) for u in xs for v in ys]
+        vals, rho = self.float_tests(points)
+        low = vals <= 1e-9
+        if low.any():
+            # a point of the closed box where a product looks refuting: no proof is possible; a refutation
+            # needs one condition at every corner (f <= 0 on the whole box)
+            common = np.nonzero(low.all(axis=0))[0]
+            keys = self.keys()
+            for k in sorted(common, key=lambda k: (vals[:, k].max(), k))[:4]:
+                if self.refutes(box, keys[k]):
+                    return Outcome(path, "refuted", key=keys[k])
+            return Outcome(path, "split")
+        if rho.max() >= 1 - 1e-12:
+            return Outcome(path, "split")
         mats = self.guide.at(x, y)
-        for key in self.candidates(x, y, mats):
-            if self.refutes(box, key):
-                if key not in self._cond_index:
-                    self._cond_index[key] = len(self.conditions)
-                    self.conditions.append(Condition(key[0], key[1], self.condition(*key)))
-                return Leaf(path, "refuted", condition=self._cond_index[key])
         norms = FloatGuide.norms(mats, self.max_steps)
         small = [L for L, nv in enumerate(norms, start=1) if nv < 1]
         for L in [L for L in small if L <= 4][:2]:  # short L-step rows first (cheap to check)
             if self.proves(box, L):
-                return Leaf(path, "proved", steps=L)
-        poly = self.polytope(path, box, mats)  # then a polytope (a few hundred bases) before long rows
+                return Outcome(path, "proved", steps=L)
+        poly, tried = self.polytope(path, box, mats, hints)  # then a polytope before long rows
         if poly is not None:
-            return Leaf(path, "proved", polytope=poly)
+            return Outcome(path, "proved", polytope=poly)
         for L in [L for L in small if L > 4][:2]:
             if self.proves(box, L):
-                return Leaf(path, "proved", steps=L)
-        return None
+                return Outcome(path, "proved", steps=L)
+        return Outcome(path, "split", tried=tried)
 
-    def polytope(self, path, box, mats):
-        """A polytope of an earlier box (its own bases) or a new one, if the float JSR estimate is < 1."""
+    def polytope(self, path, box, mats, hints: Hints):
+        """``(polytope or None, vertices tried)``: a nearby box's polytope with its own bases (no search), the
+        nearby and the parent's vertex sets with new bases, then a new search, if the float JSR estimate of
+        the centre is < 1."""
         if not self.polytopes or len(path) < 3:
-            return None
-        if estimate_jsr(tuple(mats), 6).rho >= 1 - 1e-6:
-            return None
-        controls = None
-        for k, prev in enumerate(self._recent):  # a polytope that proved a box before, often a neighbour
-            controls = controls or control_matrices(self.fam, box)
+            return None, None
+        controls = control_matrices(self.fam, box)
+        for prev in hints.near:
             poly = reuse_polytope(prev, controls)
             if poly is not None:
-                self._recent.insert(0, self._recent.pop(k))
-                return poly
-        poly = box_polytope(self.fam, box, mats, max_vertices=self.max_vertices)
-        if poly is not None:
-            self._recent = [poly] + self._recent[:3]
-        return poly
+                return poly, None
+        if self._small:
+            for verts in [p.vertices for p in hints.near] + ([hints.parent] if hints.parent else []):
+                poly = fit_small(verts, controls)
+                if poly is not None:
+                    return poly, None
+            return box_polytope_small(self.fam, box, mats, controls, max_vertices=max(self.max_vertices, 40))
+        return box_polytope(self.fam, box, mats, max_vertices=self.max_vertices), None
 
     def leaf_work(self, leaf: Leaf) -> int:
         """The checker's work count of a leaf (prover/check/limits.py MAX_REGION_WORK)."""
@@ -249,50 +310,177 @@ class RegionSearch:
             return (fx + 1) * (fy + 1)
         return 0
 
-    def run(self) -> list[Leaf]:
+    # -- the search ---------------------------------------------------------------
+
+    def _leaf(self, out: Outcome) -> Leaf:
+        if out.status == "refuted":
+            if out.key not in self._cond_index:
+                self._cond_index[out.key] = len(self.conditions)
+                self.conditions.append(Condition(out.key[0], out.key[1], self.condition(*out.key)))
+            return Leaf(out.path, "refuted", condition=self._cond_index[out.key])
+        return Leaf(out.path, "proved", steps=out.steps, polytope=out.polytope)
+
+    def _centre(self, path: str) -> tuple[float, float]:
+        b = box_of(self.window, path)
+        return float((b[0] + b[1]) / 2), float((b[2] + b[3]) / 2)
+
+    def _hints(self, path: str, proved: list, tried: dict) -> Hints:
+        """The polytopes of the ``NEAR`` proved boxes nearest to the box's centre (ties: the earlier), and the
+        parent's tried vertices."""
+        near = ()
+        if proved:
+            x, y = self._centre(path)
+            pts = np.array([c for c, _ in proved[-512:]])
+            d = (pts[:, 0] - x) ** 2 + (pts[:, 1] - y) ** 2
+            order = np.argsort(d, kind="stable")[:NEAR]
+            near = tuple(proved[-512:][int(k)][1] for k in order)
+        return Hints(near, tried.get(path[:-1]))
+
+    def _classify_block(self, items: list[tuple[str, Hints]], executor) -> list[Outcome]:
+        if executor is None:
+            return [self.classify(p, h) for p, h in items]
+        spec = self.plain()
+        chunks = [items[k:k + CHUNK] for k in range(0, len(items), CHUNK)]
+        out: list[Outcome] = []
+        for part in executor.map(classify_boxes, [spec] * len(chunks), [plain_items(c) for c in chunks]):
+            out += [outcome_from_plain(o) for o in part]
+        return out
+
+    def plain(self) -> dict:
+        """The search's settings as plain data (workers rebuild it: flint polynomials do not pickle)."""
+        return {"params": list(self.fam.params), "arity": self.fam.arity, "l": self.fam.l,
+                "g": [[[int(i), int(j), int(c.p), int(c.q)] for (i, j), c in sorted(e.to_dict().items())]
+                      for e in self.fam.g],
+                "window": [[int(v.p), int(v.q)] for v in self.window],
+                "max_steps": self.max_steps, "max_length": self.max_length, "polytopes": self.polytopes,
+                "max_vertices": self.max_vertices}
+
+    def run(self, executor=None) -> list[Leaf]:
+        """Breadth first, each level in path order, in blocks of :data:`BLOCK` boxes (in parallel with an
+        ``executor``; the leaves are the same for every executor); stops when the undecided area is at most
+        ``gap`` of the window, at ``max_boxes`` boxes classified, at the time limit or the depth limit."""
         t0 = time.monotonic()
-        total = Fraction(1)
         undecided = Fraction(1)  # as a fraction of the window
         level = [""]
         depth = 0
         leaves: list[Leaf] = []
+        proved: list = []      # (centre, polytope) of the polytope boxes, in order
+        tried: dict = {}       # path -> the vertex set its search tried (hints for the children)
         while level:
             nxt: list[str] = []
-            for k, path in enumerate(level):
+            new_tried: dict = {}
+            stop = None
+            k = 0
+            while k < len(level) and stop is None:
                 if undecided <= self.gap:
-                    leaves += [Leaf(p, "undecided") for p in level[k:] + nxt]
-                    self.stopped = None
-                    level, nxt = [], []
+                    stop = "gap"
                     break
                 if self.time_limit is not None and time.monotonic() - t0 > self.time_limit:
-                    leaves += [Leaf(p, "undecided") for p in level[k:]] + [Leaf(p, "undecided") for p in nxt]
-                    self.stopped = "time limit"
-                    level, nxt = [], []
+                    stop = "time limit"
                     break
-                leaf = self.classify(path)
-                if leaf is not None:
-                    self.work += self.leaf_work(leaf)
-                    if self.work > MAX_REGION_WORK * 9 // 10:  # the checker's limit, with room for the products
-                        leaves += [Leaf(p, "undecided") for p in [path] + level[k + 1:] + nxt]
-                        self.stopped = "work limit"
-                        level, nxt = [], []
+                if self.max_boxes is not None and self.boxes >= self.max_boxes:
+                    stop = "box limit"
+                    break
+                size = BLOCK if self.max_boxes is None else min(BLOCK, self.max_boxes - self.boxes)
+                block = level[k:k + size]
+                results = self._classify_block([(p, self._hints(p, proved, tried)) for p in block], executor)
+                for out in results:  # in path order: the first box past the gap stops, as one by one
+                    if undecided <= self.gap:
+                        stop = "gap"
                         break
+                    self.boxes += 1
+                    k += 1
+                    if out.status == "split":
+                        if depth < self.max_depth:
+                            nxt += [out.path + d for d in "0123"]
+                            if out.tried:
+                                new_tried[out.path] = out.tried
+                        else:
+                            leaves.append(Leaf(out.path, "undecided"))
+                        continue
+                    leaf = self._leaf(out)
+                    work = self.leaf_work(leaf)
+                    if self.work + work > MAX_REGION_WORK * 9 // 10:  # the checker's limit, with room for products
+                        stop = "work limit"
+                        k -= 1
+                        self.boxes -= 1
+                        break
+                    self.work += work
                     leaves.append(leaf)
-                    undecided -= total / 4 ** depth
-                elif depth < self.max_depth:
-                    nxt += [path + d for d in "0123"]
-                else:
-                    leaves.append(Leaf(path, "undecided"))
-            else:
-                if not nxt and level and undecided > self.gap and depth >= self.max_depth:
-                    self.stopped = "depth limit"
+                    undecided -= Fraction(1, 4 ** depth)
+                    if leaf.polytope is not None:
+                        proved.append((self._centre(out.path), leaf.polytope))
+            if stop is not None:
+                leaves += [Leaf(p, "undecided") for p in level[k:] + nxt]
+                self.stopped = None if stop == "gap" else stop
+                break
+            if not nxt and undecided > self.gap and depth >= self.max_depth:
+                self.stopped = "depth limit"
+            tried = new_tried
             level, depth = nxt, depth + 1
         leaves.sort(key=lambda lf: lf.path)
         self.leaves = leaves
         return leaves
 
 
-def search_region(fam: PlaneFamily, window, gap: Fraction, **kw) -> RegionSearch:
+# -- workers (an executor's processes, or dask's machines) ---------------------------------------------------
+
+_SEARCHES: dict = {}
+
+
+def search_from_plain(spec: dict) -> RegionSearch:
+    """The :class:`RegionSearch` of :meth:`RegionSearch.plain` (memoised per process)."""
+    import json
+    key = json.dumps(spec, sort_keys=True)
+    s = _SEARCHES.get(key)
+    if s is None:
+        ctx = fmpq_mpoly_ctx.get(tuple(spec["params"]), "lex")
+        g = [ctx.from_dict({(i, j): fmpq(p, q) for i, j, p, q in e}) for e in spec["g"]]
+        fam = PlaneFamily(tuple(spec["params"]), spec["arity"], spec["l"], g)
+        window = tuple(fmpq(p, q) for p, q in spec["window"])
+        s = RegionSearch(fam, window, Fraction(1, 2), max_steps=spec["max_steps"], max_length=spec["max_length"],
+                         polytopes=spec["polytopes"], max_vertices=spec["max_vertices"])
+        _SEARCHES.clear()
+        _SEARCHES[key] = s
+    return s
+
+
+def _plain_poly(p):
+    return None if p is None else ([[(int(x.p), int(x.q)) for x in v] for v in p.vertices], [list(b) for b in p.bases])
+
+
+def _poly_from_plain(p):
+    return None if p is None else BoxPolytope([[fmpq(a, b) for a, b in v] for v in p[0]], [tuple(b) for b in p[1]])
+
+
+def _plain_verts(vs):
+    return None if vs is None else [[(int(x.p), int(x.q)) for x in v] for v in vs]
+
+
+def _verts_from_plain(vs):
+    return None if vs is None else [[fmpq(a, b) for a, b in v] for v in vs]
+
+
+def plain_items(items: list[tuple[str, Hints]]) -> list:
+    return [(p, [_plain_poly(q) for q in h.near], _plain_verts(h.parent)) for p, h in items]
+
+
+def outcome_from_plain(o) -> Outcome:
+    path, status, steps, poly, key, tried = o
+    return Outcome(path, status, steps, _poly_from_plain(poly), None if key is None else tuple(key), _verts_from_plain(tried))
+
+
+def classify_boxes(spec: dict, items: list) -> list:
+    """A worker's task: :meth:`RegionSearch.classify` of each ``(path, near, parent)`` (plain data in and out)."""
+    s = search_from_plain(spec)
+    out = []
+    for path, near, parent in items:
+        o = s.classify(path, Hints(tuple(_poly_from_plain(q) for q in near), _verts_from_plain(parent)))
+        out.append((o.path, o.status, o.steps, _plain_poly(o.polytope), o.key, _plain_verts(o.tried)))
+    return out
+
+
+def search_region(fam: PlaneFamily, window, gap: Fraction, executor=None, **kw) -> RegionSearch:
     s = RegionSearch(fam, tuple(fmpq(v) if not isinstance(v, fmpq) else v for v in window), gap, **kw)
-    s.run()
+    s.run(executor)
     return s
