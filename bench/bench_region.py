@@ -8,11 +8,16 @@ certificate size.
 
     .venv/bin/python bench/bench_region.py                    # prints the table
     .venv/bin/python bench/bench_region.py --gaps 1/10,1/20 --time-limit 300
+    .venv/bin/python bench/bench_region.py --gaps 1/100 --jobs 2       # boxes in two worker processes
+
+With ``--jobs N`` the CPU column adds the workers' time (they are children of the child); the certificate is
+the same bytes for every N (the table prints its SHA-256 prefix).
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import os
 import resource
@@ -46,14 +51,18 @@ def main() -> None:
     ap.add_argument("--scheme", default="corner-cutting")
     ap.add_argument("--smoothness", default="0")
     ap.add_argument("--window", action="append", default=[])
+    ap.add_argument("--jobs", default="1")
+    ap.add_argument("--max-boxes", default=None)
     a = ap.parse_args()
-    print("| area gap | proved | polytope | refuted | undecided | undecided fraction | decide CPU s (wall) "
-          "| check CPU s (wall) | certificate KB | stopped |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| area gap | jobs | proved | polytope | refuted | undecided | undecided fraction | decide CPU s (wall) "
+          "| check CPU s (wall) | run + check CPU s | certificate KB | sha256 | stopped |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for gap in a.gaps.split(","):
         with tempfile.TemporaryDirectory() as out:
             args = ["decide", a.scheme, "--smoothness", a.smoothness, "--area-gap", gap, "--out", out,
-                    "--time-limit", a.time_limit, "--json"] + [x for w in a.window for x in ("--window", w)]
+                    "--time-limit", a.time_limit, "--json", "--jobs", a.jobs] + [x for w in a.window for x in ("--window", w)]
+            if a.max_boxes:
+                args += ["--max-boxes", a.max_boxes]
             cpu, wall = run(args)
             path = next(Path(out).glob("*-region.json"))
             cert = json.loads(path.read_text())
@@ -61,9 +70,10 @@ def main() -> None:
             b = cert["boxes"]
             poly = sum(1 for _, e in b["proved"] if isinstance(e, dict))
             und = Fraction(cert["claim"]["areas"]["undecided_fraction"])
-            print(f"| {gap} | {len(b['proved'])} | {poly} | {len(b['refuted'])} | {len(b['undecided'])} | "
-                  f"{float(und):.4f} | {cpu:.1f} ({wall:.1f}) | {ccpu:.1f} ({cwall:.1f}) | "
-                  f"{path.stat().st_size / 1024:.0f} | {cert['generator'].get('stopped', '')} |", flush=True)
+            digest = hashlib.sha256(path.read_bytes()).hexdigest()[:12]
+            print(f"| {gap} | {a.jobs} | {len(b['proved'])} | {poly} | {len(b['refuted'])} | {len(b['undecided'])} | "
+                  f"{float(und):.4f} | {cpu:.1f} ({wall:.1f}) | {ccpu:.1f} ({cwall:.1f}) | {cpu + ccpu:.1f} | "
+                  f"{path.stat().st_size / 1024:.0f} | {digest} | {cert['generator'].get('stopped', '')} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -469,7 +469,8 @@ def certify(scheme, smoothness: int, steps: int, *, max_steps: bool = False, dif
 
 
 def decide(scheme, smoothness: int, *, sets=(), param_range=None, gap=DEFAULT_GAP, max_length: int | None = None,
-           steps: int = 4, window=None, area_gap=None, out=None, time_limit=None, executor=None) -> Certificate:
+           steps: int = 4, window=None, area_gap=None, out=None, time_limit=None, executor=None,
+           max_boxes: int | None = None) -> Certificate:
     """``prover decide``: the two-sided Cˡ answer, L-step norms (L = 1..``steps``), spectral
     radii of products of length <= ``max_length`` (default 6; m-ary: the largest K with
     m^K <= 2^6) that refute, invariant polytopes that prove, until every undecided piece is
@@ -498,7 +499,7 @@ def decide(scheme, smoothness: int, *, sets=(), param_range=None, gap=DEFAULT_GA
     keep = out is not None
     plane = decide_curve.plane_spec(options)
     region = plane is not None and decide_curve.holds_identically(plane, options.smoothness)
-    if (window is not None or area_gap is not None) and not region:
+    if (window is not None or area_gap is not None or max_boxes is not None) and not region:
         raise InputError("--window and --area-gap are for two free parameters where the sum rules hold on the "
                          "whole plane (e.g. prover decide corner-cutting --smoothness 0)")
     with _directory(out) as directory:
@@ -509,7 +510,8 @@ def decide(scheme, smoothness: int, *, sets=(), param_range=None, gap=DEFAULT_GA
             res = decide_region.run_decide_region(
                 plane, options.smoothness, windows,
                 area_gap=decide_region.DEFAULT_AREA_GAP if area_gap is None else _positive("--area-gap", area_gap),
-                out=directory, time_limit=options.time_limit)
+                out=directory, time_limit=options.time_limit,
+                max_boxes=None if max_boxes is None else _integer("--max-boxes", max_boxes, 1), executor=executor)
             return _certificate(res.cert, res.path, keep, res.stopped)
         if plane is not None:
             res = decide_curve.run_decide_on_curve(dataclasses.replace(options, out=directory), plane,

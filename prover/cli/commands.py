@@ -120,8 +120,11 @@ def cmd_decide(args, interactive: bool) -> CommandRun:
         if args.plot:
             from prover.workflows.region_figure import check_picture_path
             check_picture_path(args.plot)
-        res = decide_region.run_decide_region(plane, opts.smoothness, args.window, area_gap=args.area_gap or decide_region.DEFAULT_AREA_GAP,
-                                              out=args.out, time_limit=args.time_limit)
+        with _executor(args.jobs) as executor:
+            res = decide_region.run_decide_region(plane, opts.smoothness, args.window,
+                                                  area_gap=args.area_gap or decide_region.DEFAULT_AREA_GAP,
+                                                  out=args.out, time_limit=args.time_limit,
+                                                  max_boxes=args.max_boxes, executor=executor)
         plot = None
         if args.plot:
             from prover.workflows.region_figure import write_region_picture
@@ -130,9 +133,9 @@ def cmd_decide(args, interactive: bool) -> CommandRun:
             return CommandRun("decide", 0, json_text({**region_json(res), **({"plot": plot} if plot else {})}), res)
         text = region_text(res).rstrip("\n") + (f"\n  picture: {plot}" if plot else "")
         return CommandRun("decide", 0, text + "\n", res)
-    if args.window or args.area_gap is not None or args.plot:
+    if args.window or args.area_gap is not None or args.plot or args.max_boxes is not None:
         from prover.errors import InputError
-        raise InputError("--window, --area-gap and --plot are for two free parameters where the sum rules hold on "
+        raise InputError("--window, --area-gap, --max-boxes and --plot are for two free parameters where the sum rules hold on "
                          "the whole plane (e.g. prover decide corner-cutting --smoothness 0)")
     if plane is not None:  # two free parameters: the curve of the sum rules, then decide on it
         from prover.render.variety import curve_json, curve_text

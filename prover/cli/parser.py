@@ -269,7 +269,8 @@ def build_parser() -> argparse.ArgumentParser:
                      help="L-step norms for L = 1..L first (default 4)")
     dec.add_argument("--out", default="certificates", metavar="DIR",
                      help="directory for the .json, .md and .tex certificate (default: certificates)")
-    dec.add_argument("--jobs", type=_jobs, default=1, metavar="N", help=JOBS_HELP)
+    dec.add_argument("--jobs", type=_jobs, default=1, metavar="N",
+                     help=JOBS_HELP + "; two free parameters: worker processes for the boxes")
     dec.add_argument("--window", action="append", metavar="NAME=LO,HI",
                      help="two free parameters, sum rules on the whole plane: the window of one parameter; give it "
                           "twice (--window a=0,2 --window b=-1,1) or once for both (--window a=0,2,b=-1,1); "
@@ -277,6 +278,9 @@ def build_parser() -> argparse.ArgumentParser:
     dec.add_argument("--area-gap", type=_positive_rational("--area-gap"), default=None, metavar="G",
                      help="two free parameters: refine boxes until the undecided area is at most G of the window "
                           "(default 1/100)")
+    dec.add_argument("--max-boxes", type=_positive_int("--max-boxes"), default=None, metavar="N",
+                     help="two free parameters: stop after N boxes are classified (a deterministic budget: the "
+                          "same certificate on every run and for every --jobs, unlike --time-limit)")
     dec.add_argument("--plot", metavar="PNG",
                      help="two free parameters, sum rules on the whole plane: draw the region picture of the checked "
                           "certificate (proved, refuted, undecided boxes; refuted sets' boundaries; known lines)")

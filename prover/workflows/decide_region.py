@@ -110,8 +110,11 @@ def default_window(fam: PlaneFamily):
 
 def run_decide_region(spec: PlaneSpec, smoothness: int, windows, *, area_gap: Fraction = DEFAULT_AREA_GAP,
                       out: str = "certificates", time_limit: float | None = None, max_steps: int = 8,
-                      max_length: int = 6) -> RegionResult:
-    """Cover the window, build and check the certificate, write .json and .md."""
+                      max_length: int = 6, max_boxes: int | None = None, executor=None) -> RegionResult:
+    """Cover the window, build and check the certificate, write .json and .md.  ``executor`` (a
+    :class:`concurrent.futures.Executor`, e.g. a process pool or a dask client's ``get_executor()``) classifies
+    the boxes of a block in parallel: the certificate is the same for every executor; ``max_boxes`` is a
+    deterministic budget (``time_limit`` is not)."""
     if not 0 < area_gap < 1:
         raise InputError(f"--area-gap must lie strictly between 0 and 1, got {area_gap}")
     fam = plane_family(spec, smoothness)
@@ -122,8 +125,11 @@ def run_decide_region(spec: PlaneSpec, smoothness: int, windows, *, area_gap: Fr
             raise InputError(f"scheme {spec.name!r}: give the window of both parameters, e.g. --window "
                              f"{spec.params[0]}=LO,HI --window {spec.params[1]}=LO,HI (no bounded default)")
     t0 = time.monotonic()
-    search = RegionSearch(fam, window, area_gap, max_steps=max_steps, max_length=max_length, time_limit=time_limit)
-    search.run()
+    if max_boxes is not None and max_boxes < 1:
+        raise InputError(f"--max-boxes must be at least 1, got {max_boxes}")
+    search = RegionSearch(fam, window, area_gap, max_steps=max_steps, max_length=max_length, time_limit=time_limit,
+                          max_boxes=max_boxes)
+    search.run(executor)
     cert = build_region_certificate(spec, smoothness, window, search, area_gap, search.stopped)
     check_certificate(cert)
     md = region_markdown(cert)
