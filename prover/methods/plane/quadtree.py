@@ -24,6 +24,7 @@ conditions to try; every claim is exact.
 
 from __future__ import annotations
 
+import json
 import time
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -430,7 +431,6 @@ _SEARCHES: dict = {}
 
 def search_from_plain(spec: dict) -> RegionSearch:
     """The :class:`RegionSearch` of :meth:`RegionSearch.plain` (memoised per process)."""
-    import json
     key = json.dumps(spec, sort_keys=True)
     s = _SEARCHES.get(key)
     if s is None:
