@@ -35,6 +35,7 @@ from flint import fmpq, fmpq_mpoly_ctx
 from prover.check.limits import MAX_REGION_WORK
 from prover.algebra.bernstein2 import bernstein_float, bernstein_integers, bernstein_rows, dense_rows
 from prover.methods.plane.family import FloatGuide, PlaneFamily
+from prover.methods.plane import refute
 from prover.methods.plane.refute import TESTS, Condition, condition_polynomial
 from prover.methods.jsr.products import lyndon_words
 from prover.methods.plane.polytope import (BoxPolytope, box_polytope, box_polytope_small, control_matrices, fit_small,
@@ -60,6 +61,26 @@ def exact_rows_bound(dense, degrees, rows, box) -> bool:
         if best + loose >= q:
             return False
     return True
+
+
+FLOAT_TESTS = {
+    "eigenvalue >= 1": lambda P, det, eye: np.linalg.det(eye - P),
+    "eigenvalue <= -1": lambda P, det, eye: np.linalg.det(eye + P),
+    "det >= 1": lambda P, det, eye: 1 - det,
+    "det <= -1": lambda P, det, eye: 1 + det,
+}
+"""The float value of each test's ``f`` on a stack of products (search only: which conditions to try).  A
+test of :data:`prover.methods.plane.refute.TESTS` not listed here is tried when the refute module offers
+``float_values(test, P)`` (an array, one value per product; ``f <= 0`` refutes), else never."""
+
+
+def _float_test(test: str):
+    if test in FLOAT_TESTS:
+        return FLOAT_TESTS[test]
+    hook = getattr(refute, "float_values", None)
+    if hook is None:
+        return None
+    return lambda P, det, eye: hook(test, P)
 
 
 def spectral_radii(P: np.ndarray, det: np.ndarray) -> np.ndarray:
@@ -225,7 +246,8 @@ class RegionSearch:
         mats = self.guide.at_many([p[0] for p in points], [p[1] for p in points])  # (m, points, n, n)
         n = mats.shape[-1]
         eye = np.eye(n)
-        vals = np.empty((len(points), len(self.words) * len(TESTS)))
+        tests = [(t, _float_test(t)) for t in TESTS]
+        vals = np.full((len(points), len(self.words) * len(tests)), np.inf)
         rho = np.zeros(len(points))
         prods: dict[str, np.ndarray] = {}
 
@@ -236,7 +258,9 @@ class RegionSearch:
         for k, w in enumerate(self.words):
             P = prod(w)
             d = np.linalg.det(P)
-            vals[:, 4 * k:4 * k + 4] = np.stack([np.linalg.det(eye - P), np.linalg.det(eye + P), 1 - d, 1 + d], axis=1)
+            for j, (_, fn) in enumerate(tests):
+                if fn is not None:
+                    vals[:, len(tests) * k + j] = fn(P, d, eye)
             rho = np.maximum(rho, spectral_radii(P, d) ** (1 / len(w)))
         return vals, rho
 
