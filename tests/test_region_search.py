@@ -211,3 +211,14 @@ def test_jobs_cli(tmp_path):
     code, two, err = run_cli(args + ["--jobs", "2", "--out", tmp_path / "two"])
     assert code == 0, err
     assert Path(json.loads(one)["certificate"]).read_bytes() == Path(json.loads(two)["certificate"]).read_bytes()
+
+
+def test_time_limit_inside_a_block(tmp_path):
+    """--time-limit is checked between boxes, also inside a block (a block of slow boxes must not overrun it):
+    the boxes classified by then stay, the rest is undecided, and the certificate is accepted."""
+    spec = load_scheme("corner-cutting", plane=True)
+    res = run_decide_region(spec, 0, [], area_gap=Fraction(1, 1000), out=str(tmp_path), time_limit=1.0)
+    assert res.stopped == "time limit"
+    check_certificate(res.cert)
+    b = res.cert["boxes"]
+    assert b["proved"] and b["undecided"]

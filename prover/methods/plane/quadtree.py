@@ -361,14 +361,26 @@ class RegionSearch:
             near = tuple(proved[-512:][int(k)][1] for k in order)
         return Hints(near, tried.get(path[:-1]))
 
-    def _classify_block(self, items: list[tuple[str, Hints]], executor) -> list[Outcome]:
+    def _classify_block(self, items: list[tuple[str, Hints]], executor, deadline: float | None) -> list[Outcome]:
+        """The outcomes of the block's boxes in path order; at the deadline (a time limit) only the first ones."""
+        def late() -> bool:
+            return deadline is not None and time.monotonic() > deadline
+        out: list[Outcome] = []
         if executor is None:
-            return [self.classify(p, h) for p, h in items]
+            for p, h in items:
+                if out and late():
+                    break
+                out.append(self.classify(p, h))
+            return out
         spec = self.plain()
         chunks = [items[k:k + CHUNK] for k in range(0, len(items), CHUNK)]
-        out: list[Outcome] = []
-        for part in executor.map(classify_boxes, [spec] * len(chunks), [plain_items(c) for c in chunks]):
-            out += [outcome_from_plain(o) for o in part]
+        futures = [executor.submit(classify_boxes, spec, plain_items(c)) for c in chunks]
+        for k, fut in enumerate(futures):
+            if out and late():
+                for f in futures[k:]:
+                    f.cancel()
+                break
+            out += [outcome_from_plain(o) for o in fut.result()]
         return out
 
     def plain(self) -> dict:
@@ -408,7 +420,8 @@ class RegionSearch:
                     break
                 size = BLOCK if self.max_boxes is None else min(BLOCK, self.max_boxes - self.boxes)
                 block = level[k:k + size]
-                results = self._classify_block([(p, self._hints(p, proved, tried)) for p in block], executor)
+                deadline = None if self.time_limit is None else t0 + self.time_limit
+                results = self._classify_block([(p, self._hints(p, proved, tried)) for p in block], executor, deadline)
                 for out in results:  # in path order: the first box past the gap stops, as one by one
                     if undecided <= self.gap:
                         stop = "gap"
@@ -435,6 +448,8 @@ class RegionSearch:
                     undecided -= Fraction(1, 4 ** depth)
                     if leaf.polytope is not None:
                         proved.append((self._centre(out.path), leaf.polytope))
+                if stop is None and len(results) < len(block):  # the deadline cut the block short
+                    stop = "time limit"
             if stop is not None:
                 leaves += [Leaf(p, "undecided") for p in level[k:] + nxt]
                 self.stopped = None if stop == "gap" else stop
