@@ -38,8 +38,9 @@ from prover.methods.plane.family import FloatGuide, PlaneFamily
 from prover.methods.plane import refute
 from prover.methods.plane.refute import TESTS, Condition, condition_polynomial
 from prover.methods.jsr.products import lyndon_words
+from prover.methods.jsr.matrices import float_matrix
 from prover.methods.plane.polytope import (BoxPolytope, box_polytope, box_polytope_small, control_matrices, fit_small,
-                                           reuse_polytope, small_order)
+                                           mixed_estimate, reuse_polytope, small_order)
 
 __all__ = ["Hints", "Leaf", "Outcome", "RegionSearch", "box_of", "classify_boxes", "search_region"]
 
@@ -269,13 +270,25 @@ class RegionSearch:
 
     # -- one box --------------------------------------------------------------------
 
-    def classify(self, path: str, hints: Hints = Hints()) -> Outcome:
-        """The box of ``path``: refuted, proved or split; a function of ``path`` and ``hints`` only."""
+    def _points(self, path: str) -> list[tuple[float, float]]:
+        """The centre and the four corners of the box (floats)."""
         box = box_of(self.window, path)
         xs, ys = (float(box[0]), float(box[1])), (float(box[2]), float(box[3]))
-        x, y = float((box[0] + box[1]) / 2), float((box[2] + box[3]) / 2)
-        points = [(x, y)] + [(u, v) for u in xs for v in ys]
+        return [(float((box[0] + box[1]) / 2), float((box[2] + box[3]) / 2))] + [(u, v) for u in xs for v in ys]
+
+    def classify_chunk(self, items: list[tuple[str, Hints]]) -> list[Outcome]:
+        """:meth:`classify` of each ``(path, hints)``, the float tests of all their points in one batch."""
+        points = [pt for p, _ in items for pt in self._points(p)]
         vals, rho = self.float_tests(points)
+        return [self.classify(p, h, (vals[5 * k:5 * k + 5], rho[5 * k:5 * k + 5])) for k, (p, h) in enumerate(items)]
+
+    def classify(self, path: str, hints: Hints = Hints(), tests=None) -> Outcome:
+        """The box of ``path``: refuted, proved or split; a function of ``path`` and ``hints`` only (``tests``:
+        :meth:`float_tests` of its :meth:`_points`, if computed already)."""
+        box = box_of(self.window, path)
+        points = self._points(path)
+        x, y = points[0]
+        vals, rho = self.float_tests(points) if tests is None else tests
         low = vals <= 1e-9
         if low.any():
             # a point of the closed box where a product looks refuting: no proof is possible; a refutation
@@ -319,6 +332,8 @@ class RegionSearch:
                 if poly is not None:
                     return poly, None
             return box_polytope_small(self.fam, box, mats, controls, max_vertices=max(self.max_vertices, 40))
+        if mixed_estimate([float_matrix(m) for tup in controls for m in tup]) >= 1 - 1e-9:
+            return None, None  # products of the Bernstein coefficient matrices reach 1: no polytope can close
         return box_polytope(self.fam, box, mats, max_vertices=self.max_vertices), None
 
     def leaf_work(self, leaf: Leaf) -> int:
@@ -366,14 +381,14 @@ class RegionSearch:
         def late() -> bool:
             return deadline is not None and time.monotonic() > deadline
         out: list[Outcome] = []
+        chunks = [items[k:k + CHUNK] for k in range(0, len(items), CHUNK)]
         if executor is None:
-            for p, h in items:
+            for chunk in chunks:
                 if out and late():
                     break
-                out.append(self.classify(p, h))
+                out += self.classify_chunk(chunk)
             return out
         spec = self.plain()
-        chunks = [items[k:k + CHUNK] for k in range(0, len(items), CHUNK)]
         futures = [executor.submit(classify_boxes, spec, plain_items(c)) for c in chunks]
         for k, fut in enumerate(futures):
             if out and late():
@@ -512,11 +527,9 @@ def outcome_from_plain(o) -> Outcome:
 def classify_boxes(spec: dict, items: list) -> list:
     """A worker's task: :meth:`RegionSearch.classify` of each ``(path, near, parent)`` (plain data in and out)."""
     s = search_from_plain(spec)
-    out = []
-    for path, near, parent in items:
-        o = s.classify(path, Hints(tuple(_poly_from_plain(q) for q in near), _verts_from_plain(parent)))
-        out.append((o.path, o.status, o.steps, _plain_poly(o.polytope), o.key, _plain_verts(o.tried)))
-    return out
+    got = s.classify_chunk([(path, Hints(tuple(_poly_from_plain(q) for q in near), _verts_from_plain(parent)))
+                            for path, near, parent in items])
+    return [(o.path, o.status, o.steps, _plain_poly(o.polytope), o.key, _plain_verts(o.tried)) for o in got]
 
 
 def search_region(fam: PlaneFamily, window, gap: Fraction, executor=None, **kw) -> RegionSearch:
