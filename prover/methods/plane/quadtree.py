@@ -295,7 +295,7 @@ class RegionSearch:
             # needs one condition at every corner (f <= 0 on the whole box)
             common = np.nonzero(low.all(axis=0))[0]
             keys = self.keys()
-            for k in sorted(common, key=lambda k: (vals[:, k].max(), k))[:4]:
+            for k in sorted(common, key=lambda k: (vals[0, k], k))[:4]:  # most negative at the centre first
                 if self.refutes(box, keys[k]):
                     return Outcome(path, "refuted", key=keys[k])
             return Outcome(path, "split")
