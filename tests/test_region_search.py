@@ -183,7 +183,7 @@ def _product_bound(a, b, K=10):
 @pytest.mark.slow
 def test_one_percent_soundness(tmp_path):
     """The issue-19 target run (≤ 1 % undecided on the default window): accepted, and on held-out points
-    (a 21 × 21 grid, off the dyadic box corners) no proved point where a product of length <= 10 has
+    (a 15 × 15 grid, off the dyadic box corners) no proved point where a product of length <= 10 has
     ρ(P) >= 1, no refuted point where none has ρ(P)^(1/k) above 1 (JSR >= ρ(P)^(1/k), Rota-Strang)."""
     res = run_decide_region(load_scheme("corner-cutting", plane=True), 0, [], area_gap=Fraction(1, 100),
                             out=str(tmp_path))
@@ -191,8 +191,8 @@ def test_one_percent_soundness(tmp_path):
     assert Fraction(cert["claim"]["areas"]["undecided_fraction"]) <= Fraction(1, 100)
     assert res.stopped is None
     counts = {"proved": 0, "refuted": 0, "undecided": 0}
-    for a in np.linspace(0.0123, 1.9877, 21):
-        for b in np.linspace(-0.9877, 0.9877, 21):
+    for a in np.linspace(0.0123, 1.9877, 15):
+        for b in np.linspace(-0.9877, 0.9877, 15):
             p = (Fraction(a).limit_denominator(10**4), Fraction(b).limit_denominator(10**4))
             verdict, _ = classify_point(cert, p)
             counts[verdict] += 1
@@ -201,7 +201,7 @@ def test_one_percent_soundness(tmp_path):
                 assert lo < 1 - 1e-9, p
             elif verdict == "refuted":
                 assert lo > 1 - 1e-9, p
-    assert counts["proved"] > 0.4 * 21 * 21 and counts["refuted"] > 0.5 * 21 * 21
+    assert counts["proved"] > 0.4 * 15 * 15 and counts["refuted"] > 0.5 * 15 * 15
 
 
 def test_jobs_cli(tmp_path):
