@@ -8,6 +8,14 @@ polytope norm of ``K = absco(V)``, hence ``‖T_e(p)‖_K < 1`` (convexity) and
 ``JSR(T_0(p), …) < 1``: ``ΔD^l S`` is contractive on the whole box (Guglielmi–Protasov 2013;
 DGL88 Theorems 3.4, 4.1).  The float search (:func:`prover.methods.jsr.polytope_search.invariant_polytope`
 on all ``B_{e,k}``) proposes V and the bases; :func:`box_polytope` verifies every sum exactly.
+
+For small orders (:func:`small_order`: at most :data:`SMALL_BASES` N-subsets of the vertices; corner
+cutting's 2 × 2 matrices) :func:`box_polytope_small` proposes without linear programs: the gauge
+``min Σ|c|, Vc = x`` of ``absco(V)`` is the least ``Σ|V_S⁻¹ x|`` over the bases S (a basic optimal
+solution exists), evaluated for all S and many x at once (:class:`SmallGauge`); ``λ`` lies between 1 and
+:func:`mixed_estimate` (products of all the ``B_{e,k}`` together, a lower bound of their JSR), vertices
+inside the others' ``absco`` are dropped, and :func:`fit_small` accepts a basis only when its exact sum is
+< 1.  Floats propose, exact sums decide, as above.
 """
 
 from __future__ import annotations

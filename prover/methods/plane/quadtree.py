@@ -15,11 +15,20 @@ Each leaf is
 * **refuted** by a condition ``f ≤ 0`` of :mod:`prover.methods.plane.refute` (all Bernstein
   coefficients of f on the box ≤ 0);
 * **undecided** otherwise (left when the undecided area is at most ``gap`` times the window's,
-  at the depth limit, or at the time limit).
+  at the depth limit, at ``max_boxes`` boxes classified, or at the time limit).
 
-Boxes are visited breadth first in path order, so the result is deterministic (unless the time
-limit ends it).  Floats (:class:`FloatGuide` at the box centre) only choose which L and which
-conditions to try; every claim is exact.
+Floats only choose what to try (every claim is exact): the products of length ≤ ``max_length`` at the
+centre and the four corners (:meth:`RegionSearch.float_tests`).  Where one looks refuting at a point of
+the closed box no proof can hold there (ρ(P) ≥ 1 at that point); the box is refuted if one condition
+looks refuting at every corner and its Bernstein coefficients are ≤ 0, else split at once.  Otherwise
+L-step rows (L ≤ 4), an invariant polytope (nearby proved boxes' polytopes and the parent's vertices first,
+see :meth:`RegionSearch.polytope`), L = 5…8.
+
+Boxes are visited breadth first in path order, in blocks of :data:`BLOCK`; a box's outcome is a function
+of its path and its :class:`Hints`, which come from the blocks before, so the boxes of a block may run in
+parallel (any ``concurrent.futures.Executor``: ``--jobs``, dask) and the leaves are the same for every
+executor and on every run — unless the time limit ends the search (``max_boxes`` is the deterministic
+budget).
 """
 
 from __future__ import annotations
