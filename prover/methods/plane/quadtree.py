@@ -326,8 +326,9 @@ class RegionSearch:
 
     def polytope(self, path, box, mats, hints: Hints):
         """``(polytope or None, vertices tried)``: a nearby box's polytope with its own bases (no search), the
-        nearby and the parent's vertex sets with new bases, then a new search, if the float JSR estimate of
-        the centre is < 1."""
+        parent's tried vertices with new bases (small orders), then a new search.  (Re-fitting the nearby
+        boxes' vertices with new bases was measured: it succeeded 13 times in 5722 at the gap 1/100 and cost
+        about 10 % of the run, so it is not tried.)"""
         if not self.polytopes or len(path) < 3:
             return None, None
         controls = control_matrices(self.fam, box)
@@ -336,8 +337,8 @@ class RegionSearch:
             if poly is not None:
                 return poly, None
         if self._small:
-            for verts in [p.vertices for p in hints.near] + ([hints.parent] if hints.parent else []):
-                poly = fit_small(verts, controls)
+            if hints.parent:  # the parent's tried vertices with new bases (no search)
+                poly = fit_small(hints.parent, controls)
                 if poly is not None:
                     return poly, None
             return box_polytope_small(self.fam, box, mats, controls, max_vertices=max(self.max_vertices, 40))
