@@ -99,3 +99,15 @@ def bernstein_integers(dense: fmpq_mat, degrees: tuple[int, int], box: Box):
     flat = [int(v) for v in num.entries()]
     n = out.ncols()
     return [flat[r * n:(r + 1) * n] for r in range(out.nrows())], int(den)
+
+
+def bernstein_grid(dense: fmpq_mat, degrees: tuple[int, int], box: Box) -> list[fmpq]:
+    """The tensor Bernstein coefficients on ``box`` of the one row of ``dense`` as ``A_x C A_yᵀ``
+    (``C`` the (dx+1) × (dy+1) coefficient grid): the same numbers as :func:`bernstein_rows`, with two
+    small products instead of the Kronecker matrix (for one polynomial of high degree)."""
+    dx, dy = degrees
+    x0, x1, y0, y1 = box
+    c = fmpq_mat(dx + 1, dy + 1, dense.entries())
+    ax = fmpq_mat(dx + 1, dx + 1, [v for row in transform(x0, x1, dx) for v in row])
+    ay = fmpq_mat(dy + 1, dy + 1, [v for row in transform(y0, y1, dy) for v in row])
+    return (ax * c * ay.transpose()).entries()

@@ -32,14 +32,19 @@ import numpy as np
 from flint import fmpq
 
 from prover.check.limits import MAX_REGION_WORK
-from prover.algebra.bernstein2 import bernstein_float, bernstein_integers, bernstein_rows, dense_rows
+from prover.algebra.bernstein2 import bernstein_float, bernstein_grid, bernstein_integers, dense_rows
 from prover.methods.plane.family import FloatGuide, PlaneFamily
 from prover.methods.plane.refute import TESTS, Condition, condition_polynomial
 from prover.methods.jsr.polytope_search import estimate_jsr
 from prover.methods.jsr.products import lyndon_words
+from prover.methods.plane.ball_polytope import ball_polytope
 from prover.methods.plane.polytope import box_polytope, control_matrices, reuse_polytope
 
 __all__ = ["Leaf", "RegionSearch", "box_of", "search_region"]
+
+BOX_MISSES = 16
+"""After this many consecutive boxes where :func:`box_polytope` did not close, only the centre polytope
+of :mod:`prover.methods.plane.ball_polytope` is tried (a deterministic rule of the search order)."""
 
 
 def exact_rows_bound(dense, degrees, rows, box) -> bool:
@@ -114,7 +119,9 @@ class RegionSearch:
         self._cond_index: dict[tuple[str, str], int] = {}
         self._cond_cache: dict[tuple[str, str], object] = {}
         self._cond_dense: dict[tuple[str, str], tuple] = {}
+        self._cond_float: dict[tuple[str, str], object] = {}
         self._recent: list = []
+        self._box_misses = 0  # consecutive failures of box_polytope (given up after BOX_MISSES)
         self.words = lyndon_words(self.max_length, "0123456789"[:self.fam.arity])
 
     # -- proofs ---------------------------------------------------------------
@@ -172,7 +179,12 @@ class RegionSearch:
         if f.is_zero():
             return True
         degs, dense = self._cond_dense[key]
-        return all(c <= 0 for c in bernstein_rows(dense, degs, box)[0])
+        if key not in self._cond_float:
+            row = np.array([float(v) for v in dense.entries()])
+            self._cond_float[key] = (row / max(1.0, float(np.max(np.abs(row)))))[None, :]
+        if float(np.max(bernstein_float(self._cond_float[key], degs, box))) > 1e-9:  # a float filter
+            return False
+        return all(c <= 0 for c in bernstein_grid(dense, degs, box))
 
     def candidates(self, x: float, y: float, mats) -> list[tuple[str, str]]:
         """Conditions whose float value at the centre is ≤ a small margin, most negative first."""
@@ -203,6 +215,7 @@ class RegionSearch:
                 if key not in self._cond_index:
                     self._cond_index[key] = len(self.conditions)
                     self.conditions.append(Condition(key[0], key[1], self.condition(*key)))
+                    self.work += 4 ** len(key[0]) * self.fam.size ** 3  # the checker's count of a refuted set
                 return Leaf(path, "refuted", condition=self._cond_index[key])
         norms = FloatGuide.norms(mats, self.max_steps)
         small = [L for L, nv in enumerate(norms, start=1) if nv < 1]
@@ -230,7 +243,12 @@ class RegionSearch:
             if poly is not None:
                 self._recent.insert(0, self._recent.pop(k))
                 return poly
-        poly = box_polytope(self.fam, box, mats, max_vertices=self.max_vertices)
+        poly = None
+        if self._box_misses < BOX_MISSES:
+            poly = box_polytope(self.fam, box, mats, max_vertices=self.max_vertices)
+            self._box_misses = 0 if poly is not None else self._box_misses + 1
+        if poly is None:  # from the centre, with a ball inside (large matrices: six-point family)
+            poly = ball_polytope(controls or control_matrices(self.fam, box), mats)
         if poly is not None:
             self._recent = [poly] + self._recent[:3]
         return poly
@@ -272,7 +290,7 @@ class RegionSearch:
                 leaf = self.classify(path)
                 if leaf is not None:
                     self.work += self.leaf_work(leaf)
-                    if self.work > MAX_REGION_WORK * 9 // 10:  # the checker's limit, with room for the products
+                    if self.work > MAX_REGION_WORK * 9 // 10:  # the checker's limit, with room for more refuted sets
                         leaves += [Leaf(p, "undecided") for p in [path] + level[k + 1:] + nxt]
                         self.stopped = "work limit"
                         level, nxt = [], []
