@@ -16,9 +16,12 @@ entry or a file's digest), nothing taken on trust:
   every point of the box: C^l there (DGL88 Theorems 3.4, 4.1);
 * each **refuted set** (word, test, polynomial f) is recomputed from the matrices
   ``(T_e)_ij = g_{mi-j+e}``: ``eigenvalue >= 1``: f = det(I - P); ``eigenvalue <= -1``:
-  f = det(I + P); ``det >= 1``: f = 1 - det P; ``det <= -1``: f = 1 + det P.  Where f <= 0,
-  rho(P) >= 1 (chi_P is monic; rho^n >= |det|), so the JSR is >= 1 and DGL's route to C^l is
-  refuted (JSR.md §2, §8);
+  f = det(I + P); ``det >= 1``: f = 1 - det P; ``det <= -1``: f = 1 + det P; ``pair product >= 1``
+  (a complex pair, any order n): f = det(I - Lambda^2 P) = prod_{i<j} (1 - l_i l_j), recomputed from
+  the characteristic polynomial of P (Faddeev-LeVerrier) by Newton's identities.  Where f <= 0,
+  rho(P) >= 1 (chi_P is monic; rho^n >= |det|; Lambda^2 P is real with monic characteristic polynomial,
+  so f <= 0 gives it a real eigenvalue l_i l_j >= 1 and rho(P)^2 >= 1), so the JSR is >= 1 and DGL's
+  route to C^l is refuted (JSR.md §2, §8);
 * a **proved** leaf with a polytope (rational vertices V, one basis S per Bernstein coefficient k,
   matrix e and vertex j): ``T_e(p)`` is a convex combination of the Bernstein coefficient matrices
   ``B_{e,k}`` of its entries on the box; every ``V_S^-1 B_{e,k} v_j`` has absolute sum < 1, so
@@ -32,7 +35,7 @@ from fractions import Fraction
 from functools import lru_cache
 from math import comb
 
-from flint import fmpq, fmpq_mat
+from flint import fmpq, fmpq_mat, fmpq_mpoly_ctx
 
 from prover.check import limits
 from prover.check.exact import fail, field, integer, only_fields, rational, short, within
@@ -40,7 +43,7 @@ from prover.check.grammar import MPoly
 from prover.check.variety import conditions, read_scheme
 
 FORMAT, VERSION = "prover-region-certificate", 1
-TESTS = ("eigenvalue >= 1", "eigenvalue <= -1", "det >= 1", "det <= -1")
+TESTS = ("eigenvalue >= 1", "eigenvalue <= -1", "det >= 1", "det <= -1", "pair product >= 1")
 _TOP = {"format", "version", "scheme", "claim", "refuted_sets", "boxes", "generator"}
 _CLAIM = {"smoothness", "window", "area_gap", "areas"}
 _AREAS = {"window", "proved", "refuted", "undecided", "proved_fraction", "refuted_fraction", "undecided_fraction"}
@@ -67,6 +70,15 @@ def bernstein(dense, degrees, box):
     num, den = (dense * k).numer_denom()
     flat = [int(v) for v in num.entries()]
     return [flat[r * n:(r + 1) * n] for r in range(dense.nrows())], int(den)
+
+
+def _bernstein_grid(grid, degrees, box):
+    """The tensor Bernstein coefficients on ``box`` of one polynomial given as its (dx+1) x (dy+1) grid of
+    coefficients: ``A_x C A_y^T`` (the numbers of :func:`bernstein`, without the Kronecker matrix)."""
+    dx, dy = degrees
+    ax = fmpq_mat(dx + 1, dx + 1, [v for row in _transform(box[0], box[1], dx) for v in row])
+    ay = fmpq_mat(dy + 1, dy + 1, [v for row in _transform(box[2], box[3], dy) for v in row])
+    return (ax * grid * ay.transpose()).entries()
 
 
 def _dense(polys, degrees):
@@ -148,11 +160,54 @@ def _det(mat, names):
     return minor(0, tuple(range(n)))
 
 
+def _flint(poly, ctx):
+    return ctx.from_dict({m: c for m, c in poly.terms.items()})
+
+
+def _pair_from_product(p, names):
+    """``prod_{i<j} (1 - l_i l_j)`` for the MPoly matrix p (in flint's Q[names], converted back): the
+    characteristic polynomial sum c_k z^k by Faddeev-LeVerrier, the power sums s_m of the eigenvalues
+    by Newton, those of the pair products (s_m^2 - s_2m)/2, their elementary symmetric functions by
+    Newton, and the alternating sum."""
+    ctx = fmpq_mpoly_ctx.get(tuple(names), "lex")
+    n = len(p)
+    a = [[_flint(e, ctx) for e in row] for row in p]
+    zero, one = ctx.from_dict({}), ctx.from_dict({(0,) * len(names): 1})
+    coeff = {n: one}
+    mk = [[one if i == j else zero for j in range(n)] for i in range(n)]
+    for k in range(1, n + 1):
+        am = [[sum((a[i][t] * mk[t][j] for t in range(n)), zero) for j in range(n)] for i in range(n)]
+        coeff[n - k] = -sum((am[i][i] for i in range(n)), zero) / k
+        mk = [[am[i][j] + (coeff[n - k] if i == j else zero) for j in range(n)] for i in range(n)]
+    if n < 2:
+        return MPoly.constant(names, 1)
+    elem = [(-1) ** k * coeff[n - k] for k in range(n + 1)]
+    half = n * (n - 1) // 2
+    power = [zero]
+    for m in range(1, 2 * half + 1):
+        v = sum(((-1) ** (i - 1) * elem[i] * power[m - i] for i in range(1, min(m - 1, n) + 1)), zero)
+        power.append(v + (-1) ** (m - 1) * m * elem[m] if m <= n else v)
+    qs = [zero] + [(power[m] ** 2 - power[2 * m]) / 2 for m in range(1, half + 1)]
+    big = [one]
+    for k in range(1, half + 1):
+        big.append(sum(((-1) ** (i - 1) * big[k - i] * qs[i] for i in range(1, k + 1)), zero) / k)
+    f = sum(((-1) ** k * big[k] for k in range(half + 1)), zero)
+    return MPoly(names, {tuple(int(e) for e in m): c for m, c in f.to_dict().items()})
+
+
+def pair_work(n, word, top):
+    """The checker's work count of a ``pair product >= 1`` set: (pairs)^2 products of polynomials of
+    degree up to n(n-1) |word| top (top: the largest total degree of an entry of the matrices)."""
+    return (n * (n - 1) // 2) ** 2 * (n * (n - 1) * len(word) * top + 1) ** 2
+
+
 def refuting_polynomial(mats, names, word, test):
     p = mats[int(word[0])]
     for c in word[1:]:
         p = _matmul(p, mats[int(c)], names)
     n, one = len(p), MPoly.constant(names, 1)
+    if test == "pair product >= 1":
+        return _pair_from_product(p, names)
     if test in ("eigenvalue >= 1", "eigenvalue <= -1"):
         s = MPoly.constant(names, -1 if test == "eigenvalue >= 1" else 1)
         return _det([[(one if i == j else MPoly(names, {})) + s * p[i][j] for j in range(n)] for i in range(n)], names)
@@ -345,8 +400,11 @@ def check_region(cert, version, kinds=None):
             fail(f"boxes.refuted[{k}]", f"refers to refuted set {c}, not in the list")
         dfx, dfy = _degrees(parsed[c][2])
         work += (dfx + 1) * (dfy + 1)
+    top = max(c.degree() for c in g)
     for word, test, _ in parsed:
         work += 4 ** len(word) * n ** 3  # a crude bound of the products and minors
+        if test == "pair product >= 1":
+            work += pair_work(n, word, top)
     within("boxes", "the Bernstein work of", work, "MAX_REGION_WORK")
 
     mats = _matrices(g, names, m)
@@ -378,14 +436,15 @@ def check_region(cert, version, kinds=None):
         num, q = bernstein(dense, degs, _box(window, path))
         if not _row_bound_below_one(num, q, idx):
             fail(f"boxes.proved[{k}]", f"box {short(path)}: an L = {L} step row has Bernstein bound >= 1 on it")
-    fdense = {}
+    fgrid = {}
     for k, (path, c) in enumerate(refuted):
-        if c not in fdense:
+        if c not in fgrid:
             degs = _degrees(parsed[c][2])
-            fdense[c] = (degs, _dense([parsed[c][2]], degs))
-        degs, dense = fdense[c]
-        num, q = bernstein(dense, degs, _box(window, path))
-        if any(v > 0 for v in num[0]):
+            fgrid[c] = (degs, fmpq_mat(degs[0] + 1, degs[1] + 1, [parsed[c][2].terms.get((i, j), fmpq(0))
+                                                                   for i in range(degs[0] + 1)
+                                                                   for j in range(degs[1] + 1)]))
+        degs, grid = fgrid[c]
+        if any(v > 0 for v in _bernstein_grid(grid, degs, _box(window, path))):
             fail(f"boxes.refuted[{k}]", f"box {short(path)}: the polynomial of refuted set {c} is not <= 0 on it")
 
     w_area = (window[1] - window[0]) * (window[3] - window[2])

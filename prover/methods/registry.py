@@ -218,7 +218,8 @@ BOX: tuple[Entry, ...] = (
           "Guglielmi-Protasov, Found. Comput. Math. 13 (2013); DGL88 Theorems 3.4, 4.1",
           plane_polytope.box_polytope, "prover.check.region:check_region", "region"),
     Entry("box-product", "box-condition", "spectral radius of a product on a box",
-          "rho(P) >= 1 where f <= 0 (f = det(I - P), det(I + P), 1 - det P or 1 + det P) for a product P of "
+          "rho(P) >= 1 where f <= 0 (f = det(I - P), det(I + P), 1 - det P, 1 + det P or, for a complex pair, "
+          "det(I - Lambda^2 P)) for a product P of "
           "{mats_T}; a box is refuted when every Bernstein coefficient of f on it is <= 0",
           "\\rho(P) \\ge 1 \\text{ where } f \\le 0",
           "the joint spectral radius is at least rho(P)^(1/k) (Rota-Strang 1960); DGL88 Theorem 3.4",

@@ -34,7 +34,7 @@ from flint import fmpq
 from prover.check.limits import MAX_REGION_WORK
 from prover.algebra.bernstein2 import bernstein_float, bernstein_grid, bernstein_integers, dense_rows
 from prover.methods.plane.family import FloatGuide, PlaneFamily
-from prover.methods.plane.refute import TESTS, Condition, condition_polynomial
+from prover.methods.plane.refute import MAX_PAIR_DEGREE, TESTS, Condition, condition_polynomial, pair_degree
 from prover.methods.jsr.polytope_search import estimate_jsr
 from prover.methods.jsr.products import lyndon_words
 from prover.methods.plane.ball_polytope import ball_polytope
@@ -187,8 +187,10 @@ class RegionSearch:
         return all(c <= 0 for c in bernstein_grid(dense, degs, box))
 
     def candidates(self, x: float, y: float, mats) -> list[tuple[str, str]]:
-        """Conditions whose float value at the centre is ≤ a small margin, most negative first."""
-        out = []
+        """Conditions whose float value at the centre is ≤ a small margin, most negative first: at most four
+        of the real tests, then at most two ``pair product >= 1`` of words no real test flags (short words:
+        :data:`~prover.methods.plane.refute.MAX_PAIR_DEGREE`)."""
+        out, pairs = [], []
         n = mats[0].shape[0]
         eye = np.eye(n)
         for w in self.words:
@@ -198,11 +200,16 @@ class RegionSearch:
             d = np.linalg.det(p)
             vals = {"eigenvalue >= 1": np.linalg.det(eye - p), "eigenvalue <= -1": np.linalg.det(eye + p),
                     "det >= 1": 1 - d, "det <= -1": 1 + d}
-            for t in TESTS:
-                if vals[t] <= 1e-9:
-                    out.append((vals[t], w, t))
+            flagged = [t for t in TESTS[:4] if vals[t] <= 1e-9]
+            out += [(vals[t], w, t) for t in flagged]
+            if not flagged and pair_degree(self.fam, w) <= MAX_PAIR_DEGREE:  # a complex pair leaving the disc
+                ev = np.linalg.eigvals(p)
+                v = float(np.prod([1 - ev[i] * ev[j] for i in range(n) for j in range(i + 1, n)]).real)
+                if v <= 1e-9:
+                    pairs.append((v, w, "pair product >= 1"))
         out.sort(key=lambda e: (e[0], len(e[1]), e[1], TESTS.index(e[2])))
-        return [(w, t) for _, w, t in out[:4]]
+        pairs.sort(key=lambda e: (e[0], len(e[1]), e[1]))
+        return [(w, t) for _, w, t in out[:4] + pairs[:2]]
 
     # -- the search -------------------------------------------------------------
 
