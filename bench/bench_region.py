@@ -8,6 +8,7 @@ certificate size.
 
     .venv/bin/python bench/bench_region.py                    # prints the table
     .venv/bin/python bench/bench_region.py --gaps 1/10,1/20 --time-limit 300
+    .venv/bin/python bench/bench_region.py --case six-point-family-C1 --gaps 1/10,1/20,1/50
 """
 
 from __future__ import annotations
@@ -39,6 +40,14 @@ def run(args: list[str]) -> tuple[float, float]:
     return after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime, wall
 
 
+CASES = {  # --case NAME: scheme, smoothness, windows (issue 19 Targets)
+    "corner-cutting-C0": ("corner-cutting", "0", []),
+    # around the 4-point line c = 0, b = -w, 0 < w < w* ~ 0.19273 (32w^3 + 4w - 1 = 0): b from -1/4 (past
+    # -w*) to 0 (the other end), c up to +-1/20 (Weissman's line b = -1/16 - 3c crosses it, DD-6 inside)
+    "six-point-family-C1": ("six-point-family", "1", ["b=-1/4,0", "c=-1/20,1/20"]),
+}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--gaps", default="1/10,1/20,1/50,1/100")
@@ -46,7 +55,10 @@ def main() -> None:
     ap.add_argument("--scheme", default="corner-cutting")
     ap.add_argument("--smoothness", default="0")
     ap.add_argument("--window", action="append", default=[])
+    ap.add_argument("--case", choices=sorted(CASES), help="a preset scheme, smoothness and window")
     a = ap.parse_args()
+    if a.case:
+        a.scheme, a.smoothness, a.window = CASES[a.case]
     print("| area gap | proved | polytope | refuted | undecided | undecided fraction | decide CPU s (wall) "
           "| check CPU s (wall) | certificate KB | stopped |")
     print("|---|---|---|---|---|---|---|---|---|---|")

@@ -81,8 +81,9 @@ MAX_REGION_DEPTH = 24          # length of a leaf's path (box side = window side
 MAX_REGION_STEPS = 10          # L of a proved box (m^L rows of the L-step operator)
 MAX_REGION_WORD = 12           # length of a product word of a refuted set
 MAX_REGION_MATRIX = 16         # order of the matrices whose products are expanded (Laplace determinants)
-MAX_REGION_WORK = 2 * 10**8    # sum over boxes of (Bernstein coefficients computed): for a proved box the
-                               # L-step entries x (L dx + 1)(L dy + 1) (a polytope box: bases x (N^3 + 16)), for a
-                               # refuted one (deg_x f + 1)(deg_y f + 1); about 1.5 us a unit (5 min; polytope boxes are
-                               # counted high), raised from 4e7 for six-point-family C1 (8 x 8 polytope boxes); the search
-                               # stops ("work limit") before its boxes would exceed it
+MAX_REGION_WORK = 4 * 10**8    # sum over boxes of (Bernstein coefficients computed): for a proved box the
+                               # L-step entries x (L dx + 1)(L dy + 1) (a polytope box: bases x (2 N^2 + 16) + distinct
+                               # bases x N^3), for a refuted one (deg_x f + 1)(deg_y f + 1), for a complex-pair set
+                               # pairs^2 (degree + 1)^2; about 1.5 us a unit for rows, 0.15 us for polytope boxes
+                               # (six-point-family C1: 1390 polytope boxes of 8 x 8 checked in 30 CPU s); raised
+                               # from 4e7 for that family; the search stops ("work limit") before its boxes would exceed it

@@ -390,7 +390,7 @@ def check_region(cert, version, kinds=None):
     for k, (path, L) in enumerate(proved):
         if isinstance(L, dict):
             polys[k] = _polytope(L, n, m * (dx + 1) * (dy + 1), f"boxes.proved[{k}]")
-            work += len(polys[k][1]) * (n ** 3 + 16)
+            work += len(polys[k][1]) * (2 * n * n + 16) + len(set(polys[k][1])) * n ** 3  # products; inverses
             continue
         if not 1 <= L <= limits.MAX_REGION_STEPS:
             fail(f"boxes.proved[{k}]", f"L = {L} outside 1..MAX_REGION_STEPS = {limits.MAX_REGION_STEPS}")

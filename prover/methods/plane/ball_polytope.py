@@ -35,11 +35,12 @@ SPREAD = 1.0
 (a float rule choosing what to try, decided by the search order alone)."""
 
 
-def ball_polytope(controls, centre_mats, *, max_vertices: int = 60, eta: float = 0.5) -> BoxPolytope | None:
+def ball_polytope(controls, centre_mats, *, max_vertices: int = 60, eta: float = 0.5, est=None) -> BoxPolytope | None:
     """A verified polytope for the box of ``controls`` (:func:`~prover.methods.plane.polytope.control_matrices`)
-    built from the float matrices at its centre, or None (module docstring)."""
+    built from the float matrices at its centre, or None (module docstring); ``est`` is
+    ``estimate_jsr(centre_mats, 6)`` if the caller has it."""
     mats = tuple(np.asarray(m, dtype=float) for m in centre_mats)
-    est = estimate_jsr(mats, 6)
+    est = est if est is not None else estimate_jsr(mats, 6)
     if not est.rho < 1:
         return None
     spread = max(float(np.max(np.abs(float_matrix(b) - m).sum(axis=1))) for tup in controls for b, m in zip(tup, mats))

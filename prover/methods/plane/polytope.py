@@ -15,6 +15,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from flint import fmpq, fmpq_mat
 
 from prover.algebra.bernstein2 import bernstein_rows, dense_rows
@@ -25,7 +27,7 @@ from prover.methods.jsr.polytope_search import (INSIDE_TOL, canonical_start, can
                                                 leading_vectors, round_vertices)
 from prover.methods.plane.family import PlaneFamily
 
-__all__ = ["BoxPolytope", "control_matrices", "box_polytope", "fit_polytope", "reuse_polytope"]
+__all__ = ["BoxPolytope", "ReuseCache", "control_matrices", "box_polytope", "fit_polytope", "reuse_polytope"]
 
 
 @dataclass(frozen=True)
@@ -88,11 +90,30 @@ def fit_polytope(verts, controls, bound) -> BoxPolytope | None:
     return BoxPolytope(verts, bases)
 
 
-def reuse_polytope(poly: BoxPolytope, controls) -> BoxPolytope | None:
+class ReuseCache:
+    """A proved polytope kept for other boxes: the exact inverses of its bases (:class:`BasisCache`) and
+    their float copies with the float vertices, which only skip bases (search side)."""
+
+    def __init__(self, poly: BoxPolytope):
+        self.poly = poly
+        self.exact = BasisCache(poly.vertices)
+        self.vf = [np.array([float(x) for x in v]) for v in poly.vertices]
+        self.finv: dict[tuple[int, ...], np.ndarray] = {}
+
+    def float_sum(self, basis, xf) -> float:
+        inv = self.finv.get(basis)
+        if inv is None:
+            inv = self.finv[basis] = np.linalg.inv(np.array([self.vf[k] for k in basis]).T)
+        return float(np.abs(inv @ xf).sum())
+
+
+def reuse_polytope(poly: BoxPolytope, controls, cache: ReuseCache | None = None) -> BoxPolytope | None:
     """``poly``'s vertices on other control matrices, with only the bases it already uses (no LP):
-    per (k, e, j) the first of them, its own basis for (e, j) first, with exact sum < 1; else None."""
+    per (k, e, j) the first of them, its own basis for (e, j) first, with exact sum < 1; else None.
+    With a :class:`ReuseCache` the inverses are kept, and a basis whose float sum is above 1 + 1e-6
+    is not tried exactly (the exact sums decide)."""
     verts = poly.vertices
-    cache = BasisCache(verts)
+    cache = cache if cache is not None and cache.poly is poly else ReuseCache(poly)
     n_v, m = len(verts), len(controls[0])
     own = {}
     for idx, b in enumerate(poly.bases):
@@ -101,11 +122,15 @@ def reuse_polytope(poly: BoxPolytope, controls) -> BoxPolytope | None:
     bases = []
     for k, tup in enumerate(controls):
         for e, mat in enumerate(tup):
+            mf = float_matrix(mat)
             for j, v in enumerate(verts):
-                x = mat * column(v)
+                x, xf = None, mf @ cache.vf[j]
                 first = own.get(e * n_v + j)
                 for b in ([first] if first else []) + pool:
-                    if exact_sum(cache.inverse(b) * x) < 1:
+                    if cache.float_sum(b, xf) > 1 + 1e-6:
+                        continue
+                    x = mat * column(v) if x is None else x
+                    if exact_sum(cache.exact.inverse(b) * x) < 1:
                         bases.append(b)
                         break
                 else:

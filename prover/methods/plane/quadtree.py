@@ -38,7 +38,7 @@ from prover.methods.plane.refute import MAX_PAIR_DEGREE, TESTS, Condition, condi
 from prover.methods.jsr.polytope_search import estimate_jsr
 from prover.methods.jsr.products import lyndon_words
 from prover.methods.plane.ball_polytope import ball_polytope
-from prover.methods.plane.polytope import box_polytope, control_matrices, reuse_polytope
+from prover.methods.plane.polytope import ReuseCache, box_polytope, control_matrices, reuse_polytope
 
 __all__ = ["Leaf", "RegionSearch", "box_of", "search_region"]
 
@@ -121,6 +121,7 @@ class RegionSearch:
         self._cond_dense: dict[tuple[str, str], tuple] = {}
         self._cond_float: dict[tuple[str, str], object] = {}
         self._recent: list = []
+        self._pair_words: dict[str, bool] = {}
         self._box_misses = 0  # consecutive failures of box_polytope (given up after BOX_MISSES)
         self.words = lyndon_words(self.max_length, "0123456789"[:self.fam.arity])
 
@@ -186,6 +187,11 @@ class RegionSearch:
             return False
         return all(c <= 0 for c in bernstein_grid(dense, degs, box))
 
+    def _pair_ok(self, word: str) -> bool:
+        if word not in self._pair_words:
+            self._pair_words[word] = pair_degree(self.fam, word) <= MAX_PAIR_DEGREE
+        return self._pair_words[word]
+
     def candidates(self, x: float, y: float, mats) -> list[tuple[str, str]]:
         """Conditions whose float value at the centre is ≤ a small margin, most negative first: at most four
         of the real tests, then at most two ``pair product >= 1`` of words no real test flags (short words:
@@ -202,7 +208,7 @@ class RegionSearch:
                     "det >= 1": 1 - d, "det <= -1": 1 + d}
             flagged = [t for t in TESTS[:4] if vals[t] <= 1e-9]
             out += [(vals[t], w, t) for t in flagged]
-            if not flagged and pair_degree(self.fam, w) <= MAX_PAIR_DEGREE:  # a complex pair leaving the disc
+            if not flagged and self._pair_ok(w):  # a complex pair leaving the disc
                 ev = np.linalg.eigvals(p)
                 v = float(np.prod([1 - ev[i] * ev[j] for i in range(n) for j in range(i + 1, n)]).real)
                 if v <= 1e-9:
@@ -223,6 +229,9 @@ class RegionSearch:
                     self._cond_index[key] = len(self.conditions)
                     self.conditions.append(Condition(key[0], key[1], self.condition(*key)))
                     self.work += 4 ** len(key[0]) * self.fam.size ** 3  # the checker's count of a refuted set
+                    if key[1] == "pair product >= 1":  # and of its Newton identities (check/region.py pair_work)
+                        n = self.fam.size
+                        self.work += (n * (n - 1) // 2) ** 2 * (pair_degree(self.fam, key[0]) + 1) ** 2
                 return Leaf(path, "refuted", condition=self._cond_index[key])
         norms = FloatGuide.norms(mats, self.max_steps)
         small = [L for L, nv in enumerate(norms, start=1) if nv < 1]
@@ -241,23 +250,25 @@ class RegionSearch:
         """A polytope of an earlier box (its own bases) or a new one, if the float JSR estimate is < 1."""
         if not self.polytopes or len(path) < 3:
             return None
-        if estimate_jsr(tuple(mats), 6).rho >= 1 - 1e-6:
+        est = estimate_jsr(tuple(mats), 6)
+        if est.rho >= 1 - 1e-6:
             return None
         controls = None
         for k, prev in enumerate(self._recent):  # a polytope that proved a box before, often a neighbour
             controls = controls or control_matrices(self.fam, box)
-            poly = reuse_polytope(prev, controls)
+            poly = reuse_polytope(prev.poly, controls, prev)
             if poly is not None:
                 self._recent.insert(0, self._recent.pop(k))
                 return poly
         poly = None
         if self._box_misses < BOX_MISSES:
             poly = box_polytope(self.fam, box, mats, max_vertices=self.max_vertices)
-            self._box_misses = 0 if poly is not None else self._box_misses + 1
+            self._pair_words: dict[str, bool] = {}
+        self._box_misses = 0 if poly is not None else self._box_misses + 1
         if poly is None:  # from the centre, with a ball inside (large matrices: six-point family)
-            poly = ball_polytope(controls or control_matrices(self.fam, box), mats)
+            poly = ball_polytope(controls or control_matrices(self.fam, box), mats, est=est)
         if poly is not None:
-            self._recent = [poly] + self._recent[:3]
+            self._recent = [ReuseCache(poly)] + self._recent[:3]
         return poly
 
     def leaf_work(self, leaf: Leaf) -> int:
@@ -265,7 +276,7 @@ class RegionSearch:
         n, m = self.fam.size, self.fam.arity
         dx, dy = self.fam.degrees()
         if leaf.status == "proved" and leaf.polytope is not None:
-            return len(leaf.polytope.bases) * (n ** 3 + 16)
+            return len(leaf.polytope.bases) * (2 * n * n + 16) + len(set(leaf.polytope.bases)) * n ** 3
         if leaf.status == "proved":
             L = leaf.steps
             return (1 + n * (m ** L - 1) // (m - 1)) * (L * dx + 1) * (L * dy + 1)
