@@ -90,7 +90,7 @@ def test_window_refuted_by_the_pair_test_and_checked(pair_cert):
     assert verdict == "refuted" and detail["test"] == "pair product >= 1"
 
 
-def test_tampered_pair_sets_rejected(pair_cert, spec, fam):
+def test_tampered_pair_sets_rejected(pair_cert, fam):
     def changed(change):
         bad = copy.deepcopy(pair_cert)
         change(bad)
@@ -113,14 +113,9 @@ def test_tampered_pair_sets_rejected(pair_cert, spec, fam):
     mirrored = changed(lambda bad: bad["refuted_sets"][0].update(word="1"))
     check_certificate(mirrored)
 
-    # a box claimed refuted where it is not: a window reaching c = -1/20, where rho(T_0) < 1 (f > 0)
-    window = (fmpq(-9, 100), fmpq(-7, 100), fmpq(-1, 10), fmpq(-1, 20))
-    search = RegionSearch(fam, window, Fraction(1, 4), max_length=1)
-    search.run()
-    cert = build_region_certificate(spec, 1, window, search, Fraction(1, 4), search.stopped)
-    check_certificate(cert)
-    k = next(i for i, s in enumerate(cert["refuted_sets"]) if s["test"] == "pair product >= 1")
-    cert["boxes"] = {"proved": [], "refuted": [["", k]], "undecided": []}
-    cert["claim"]["areas"].update({"proved": "0", "refuted": cert["claim"]["areas"]["window"], "undecided": "0",
-                                   "proved_fraction": "0", "refuted_fraction": "1", "undecided_fraction": "0"})
-    rejects(cert, f"the polynomial of refuted set {k} is not <= 0 on it")
+    # a box claimed refuted where it is not: the same leaf on a window reaching c = -1/20, where
+    # rho(T_0) < 1 (f > 0 there): the checker's Bernstein coefficients of f on it are not all <= 0
+    def wider(bad):
+        bad["claim"]["window"][1] = ["c", "-1/10", "-1/20"]
+    rejects(changed(wider), "the polynomial of refuted set 0 is not <= 0 on it")
+    assert condition_polynomial(fam, "0", "pair product >= 1")(fmpq(-9, 100), fmpq(-1, 20)) > 0
