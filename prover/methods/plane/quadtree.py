@@ -42,9 +42,11 @@ from prover.methods.plane.polytope import ReuseCache, box_polytope, control_matr
 
 __all__ = ["Leaf", "RegionSearch", "box_of", "search_region"]
 
-BOX_MISSES = 16
-"""After this many consecutive boxes where :func:`box_polytope` did not close, only the centre polytope
-of :mod:`prover.methods.plane.ball_polytope` is tried (a deterministic rule of the search order)."""
+BALL_SIZE = 5
+"""For matrices of this order and above a new polytope is built at the box centre with a ball inside
+(:mod:`prover.methods.plane.ball_polytope`); below it from the box's coefficient matrices
+(:func:`box_polytope`, corner cutting's 2 × 2).  The six-point family's 8 × 8 coefficient-matrix polytopes
+did not close on any box (24 vertices; 400 on a box of side 10⁻³)."""
 
 
 def exact_rows_bound(dense, degrees, rows, box) -> bool:
@@ -122,7 +124,6 @@ class RegionSearch:
         self._cond_float: dict[tuple[str, str], object] = {}
         self._recent: list = []
         self._pair_words: dict[str, bool] = {}
-        self._box_misses = 0  # consecutive failures of box_polytope (given up after BOX_MISSES)
         self.words = lyndon_words(self.max_length, "0123456789"[:self.fam.arity])
 
     # -- proofs ---------------------------------------------------------------
@@ -260,12 +261,9 @@ class RegionSearch:
             if poly is not None:
                 self._recent.insert(0, self._recent.pop(k))
                 return poly
-        poly = None
-        if self._box_misses < BOX_MISSES:
+        if self.fam.size < BALL_SIZE:
             poly = box_polytope(self.fam, box, mats, max_vertices=self.max_vertices)
-            self._pair_words: dict[str, bool] = {}
-        self._box_misses = 0 if poly is not None else self._box_misses + 1
-        if poly is None:  # from the centre, with a ball inside (large matrices: six-point family)
+        else:  # from the centre, with a ball inside (large matrices: six-point family)
             poly = ball_polytope(controls or control_matrices(self.fam, box), mats, est=est)
         if poly is not None:
             self._recent = [ReuseCache(poly)] + self._recent[:3]
