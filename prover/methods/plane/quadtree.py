@@ -42,16 +42,24 @@ import numpy as np
 from flint import fmpq, fmpq_mpoly_ctx
 
 from prover.check.limits import MAX_REGION_WORK
-from prover.algebra.bernstein2 import bernstein_float, bernstein_integers, bernstein_rows, dense_rows
+from prover.algebra.bernstein2 import bernstein_float, bernstein_grid, bernstein_integers, dense_rows
 from prover.methods.plane.family import FloatGuide, PlaneFamily
 from prover.methods.plane import refute
-from prover.methods.plane.refute import TESTS, Condition, condition_polynomial
+from prover.methods.plane.refute import MAX_PAIR_DEGREE, TESTS, Condition, condition_polynomial, pair_degree
+from prover.methods.jsr.polytope_search import estimate_jsr
 from prover.methods.jsr.products import lyndon_words
 from prover.methods.jsr.matrices import float_matrix
-from prover.methods.plane.polytope import (BoxPolytope, box_polytope, box_polytope_small, control_matrices, fit_small,
-                                           mixed_estimate, reuse_polytope, small_order)
+from prover.methods.plane.ball_polytope import ball_polytope
+from prover.methods.plane.polytope import (BoxPolytope, ReuseCache, box_polytope, box_polytope_small, control_matrices,
+                                           fit_small, mixed_estimate, reuse_polytope, small_order)
 
 __all__ = ["Hints", "Leaf", "Outcome", "RegionSearch", "box_of", "classify_boxes", "search_region"]
+
+BALL_SIZE = 5
+"""For matrices of this order and above a new polytope is built at the box centre with a ball inside
+(:mod:`prover.methods.plane.ball_polytope`); below it from the box's coefficient matrices
+(:func:`box_polytope`, corner cutting's 2 × 2).  The six-point family's 8 × 8 coefficient-matrix polytopes
+did not close on any box (24 vertices; 400 on a box of side 10⁻³)."""
 
 
 def exact_rows_bound(dense, degrees, rows, box) -> bool:
@@ -78,10 +86,18 @@ FLOAT_TESTS = {
     "eigenvalue <= -1": lambda P, det, eye: np.linalg.det(eye + P),
     "det >= 1": lambda P, det, eye: 1 - det,
     "det <= -1": lambda P, det, eye: 1 + det,
+    "pair product >= 1": lambda P, det, eye: _pair_products(P),
 }
 """The float value of each test's ``f`` on a stack of products (search only: which conditions to try).  A
 test of :data:`prover.methods.plane.refute.TESTS` not listed here is tried when the refute module offers
 ``float_values(test, P)`` (an array, one value per product; ``f <= 0`` refutes), else never."""
+
+
+def _pair_products(P: np.ndarray) -> np.ndarray:
+    """``Π_{i<j} (1 − λ_iλ_j)`` of each matrix of the stack (the float value of ``det(I − Λ²P)``)."""
+    ev = np.linalg.eigvals(P)
+    i, j = np.triu_indices(P.shape[-1], 1)
+    return np.prod(1 - ev[:, i] * ev[:, j], axis=1).real
 
 
 def _float_test(test: str):
@@ -190,6 +206,9 @@ class RegionSearch:
         self._cond_index: dict[tuple[str, str], int] = {}
         self._cond_cache: dict[tuple[str, str], object] = {}
         self._cond_dense: dict[tuple[str, str], tuple] = {}
+        self._cond_float: dict[tuple[str, str], object] = {}
+        self._pair_words: dict[str, bool] = {}
+        self._reuse: dict[int, ReuseCache] = {}  # id(polytope) -> its cache (speed only: results do not depend on it)
         self.words = lyndon_words(self.max_length, "0123456789"[:self.fam.arity])
         self._small = small_order(self.max_vertices, self.fam.size)
 
@@ -248,7 +267,19 @@ class RegionSearch:
         if f.is_zero():
             return True
         degs, dense = self._cond_dense[key]
-        return all(c <= 0 for c in bernstein_rows(dense, degs, box)[0])
+        if key not in self._cond_float:
+            row = np.array([float(v) for v in dense.entries()])
+            self._cond_float[key] = (row / max(1.0, float(np.max(np.abs(row)))))[None, :]
+        if float(np.max(bernstein_float(self._cond_float[key], degs, box))) > 1e-9:  # a float filter
+            return False
+        return all(c <= 0 for c in bernstein_grid(dense, degs, box))
+
+    def _pair_ok(self, word: str) -> bool:
+        """Whether ``pair product >= 1`` is tried for ``word``: short words (:data:`MAX_PAIR_DEGREE`) of
+        matrices larger than 2 × 2 (for 2 × 2 it is ``det >= 1``)."""
+        if word not in self._pair_words:
+            self._pair_words[word] = self.fam.size > 2 and pair_degree(self.fam, word) <= MAX_PAIR_DEGREE
+        return self._pair_words[word]
 
     def float_tests(self, points) -> tuple[np.ndarray, np.ndarray]:
         """At each point (floats): the value of every (word, test) of :meth:`keys` (``f``; ≤ 0 refutes) and
@@ -268,8 +299,8 @@ class RegionSearch:
         for k, w in enumerate(self.words):
             P = prod(w)
             d = np.linalg.det(P)
-            for j, (_, fn) in enumerate(tests):
-                if fn is not None:
+            for j, (t, fn) in enumerate(tests):
+                if fn is not None and (t != "pair product >= 1" or self._pair_ok(w)):
                     vals[:, len(tests) * k + j] = fn(P, d, eye)
             rho = np.maximum(rho, spectral_radii(P, d) ** (1 / len(w)))
         return vals, rho
@@ -334,7 +365,7 @@ class RegionSearch:
             return None, None
         controls = control_matrices(self.fam, box)
         for prev in hints.near:
-            poly = reuse_polytope(prev, controls)
+            poly = reuse_polytope(prev, controls, self._reuse_cache(prev))
             if poly is not None:
                 return poly, None
         if self._small:
@@ -343,16 +374,31 @@ class RegionSearch:
                 if poly is not None:
                     return poly, None
             return box_polytope_small(self.fam, box, mats, controls, max_vertices=max(self.max_vertices, 40))
+        if self.fam.size >= BALL_SIZE:  # from the centre, with a ball inside (large matrices: six-point family)
+            est = estimate_jsr(tuple(mats), 6)
+            if est.rho >= 1 - 1e-6:
+                return None, None
+            return ball_polytope(controls, mats, est=est), None
         if mixed_estimate([float_matrix(m) for tup in controls for m in tup]) >= 1 - 1e-9:
             return None, None  # products of the Bernstein coefficient matrices reach 1: no polytope can close
         return box_polytope(self.fam, box, mats, max_vertices=self.max_vertices), None
+
+    def _reuse_cache(self, poly) -> ReuseCache:
+        """The :class:`ReuseCache` of a proved polytope (the last 64 kept; a cache only saves work)."""
+        key = id(poly)
+        cache = self._reuse.get(key)
+        if cache is None or cache.poly is not poly:
+            cache = self._reuse[key] = ReuseCache(poly)
+            if len(self._reuse) > 64:
+                del self._reuse[next(iter(self._reuse))]
+        return cache
 
     def leaf_work(self, leaf: Leaf) -> int:
         """The checker's work count of a leaf (prover/check/limits.py MAX_REGION_WORK)."""
         n, m = self.fam.size, self.fam.arity
         dx, dy = self.fam.degrees()
         if leaf.status == "proved" and leaf.polytope is not None:
-            return len(leaf.polytope.bases) * (n ** 3 + 16)
+            return len(leaf.polytope.bases) * (2 * n * n + 16) + len(set(leaf.polytope.bases)) * n ** 3
         if leaf.status == "proved":
             L = leaf.steps
             return (1 + n * (m ** L - 1) // (m - 1)) * (L * dx + 1) * (L * dy + 1)
@@ -368,6 +414,10 @@ class RegionSearch:
             if out.key not in self._cond_index:
                 self._cond_index[out.key] = len(self.conditions)
                 self.conditions.append(Condition(out.key[0], out.key[1], self.condition(*out.key)))
+                self.work += 4 ** len(out.key[0]) * self.fam.size ** 3  # the checker's count of a refuted set
+                if out.key[1] == "pair product >= 1":  # and of its Newton identities (check/region.py pair_work)
+                    n = self.fam.size
+                    self.work += (n * (n - 1) // 2) ** 2 * (pair_degree(self.fam, out.key[0]) + 1) ** 2
             return Leaf(out.path, "refuted", condition=self._cond_index[out.key])
         return Leaf(out.path, "proved", steps=out.steps, polytope=out.polytope)
 
