@@ -181,7 +181,7 @@ def test_check_prints_short_decimals():
     code, out, _ = run_cli(["check", BEYOND / "P1" / "four-point-C1-decide.json"])
     assert code == 0 and out.rstrip().endswith("ACCEPTED")
     assert not re.search(r"\d{25}", out)  # no 80-digit rationals; the exact values are in the JSON
-    assert "(4068/23795, 4274/23403)" in out  # short rationals stay exact (a polytope interval of P1)
+    assert "(6769/39594, 1089/5963)" in out  # short rationals stay exact (a polytope interval of P1)
     assert short_rationals("on (" + "1" * 40 + "/" + "3" * 40 + ", 1/2)") == "on (≈0.3333333333, 1/2)"
 
 
