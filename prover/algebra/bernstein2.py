@@ -7,9 +7,9 @@ For ``p(x, y) = Σ c_{ij} x^i y^j`` of degree ≤ (dx, dy) and the box
 
 and the Bernstein polynomials are nonnegative and sum to 1 on ``[0, 1]²``, so every value of
 ``p`` on B is a convex combination of the ``β_{ik}``: ``min β ≤ p ≤ max β`` on B (Farin,
-*Curves and Surfaces for CAGD*; Garloff 1986 for the tensor form).  In one variable
-(``dy = 0``) it is the interval Bernstein form of
-:meth:`prover.methods.jsr.matrices.MatrixFamily.bernstein`.
+*Curves and Surfaces for CAGD*; Garloff 1986 for the tensor form).  One variable is the
+case ``dy = 0``: :func:`transform` is also the interval Bernstein form of the one-parameter code
+(:meth:`prover.methods.jsr.matrices.MatrixFamily.bernstein`, :func:`prover.methods.jsr.holder.bernstein_coefficients`).
 
 The coefficients are ``β = A_x C A_yᵀ`` with ``A = M S`` (``S`` the Taylor shift to the box,
 ``M`` the power-to-Bernstein change of basis); many polynomials of the same degree are done

@@ -39,10 +39,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from fractions import Fraction
-from math import comb
 
 from flint import arb, ctx, fmpq, fmpq_poly
 
+from prover.algebra.bernstein2 import transform
 from prover.algebra.derive import one_plus_z_multiplicity
 from prover.algebra.scheme import Scheme
 from prover.check.limits import MAX_POLYTOPE_WORK, MAX_RATIONAL_LENGTH
@@ -174,9 +174,9 @@ class HolderPiece:
 
 def bernstein_coefficients(p: fmpq_poly, a: fmpq, b: fmpq, d: int) -> list[fmpq]:
     """``b_0..b_d`` with ``p(a + (b−a)t) = Σ_m C(d,m) t^m (1−t)^{d−m} b_m`` (``deg p ≤ d``)."""
-    q = p(fmpq_poly([a, b - a])) if p.degree() > 0 else p
-    cs = [fmpq(c) for c in q.coeffs()] + [fmpq(0)] * (d + 1)
-    return [sum((cs[i] * fmpq(comb(m, i), comb(d, i)) for i in range(m + 1)), fmpq(0)) for m in range(d + 1)]
+    A = transform(fmpq(a), fmpq(b), d)  # the one-variable case of algebra/bernstein2
+    cs = [fmpq(c) for c in p.coeffs()] + [fmpq(0)] * (d + 1)
+    return [sum((A[m][e] * cs[e] for e in range(d + 1)), fmpq(0)) for m in range(d + 1)]
 
 
 def piece_bound(symbol, l: int, vertices, bases, a: fmpq, b: fmpq, fam=None) -> fmpq:

@@ -39,11 +39,11 @@ search (:mod:`prover.methods.jsr.polytope_search`).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from math import comb
 
 import numpy as np
 from flint import fmpq, fmpq_mat, fmpq_poly
 
+from prover.algebra.bernstein2 import transform
 from prover.algebra.derive import derived_symbol
 from prover.errors import SchemeError
 from prover.algebra.scheme import ZERO, Laurent
@@ -119,15 +119,11 @@ class MatrixFamily:
         ``T_ε(a + (b−a)t) = Σ_m C(d,m) t^m (1−t)^{d−m} B[ε][m]``, exactly.  For
         ``w ∈ [a, b]``, ``T_ε(w)`` is a convex combination of the ``B[ε][m]``
         (for ``d = 1`` they are ``T_ε(a), T_ε(b)``)."""
-        a, b = fmpq(a), fmpq(b)
-        h, d = b - a, self.degree
+        A = transform(fmpq(a), fmpq(b), self.degree)  # the one-variable case of algebra/bernstein2
         out = []
         for per_degree in self.coefficients:
-            # Taylor coefficients in t: P_k = Σ_{e ≥ k} C(e, k) a^{e-k} h^k M_e
-            taylor = [sum((per_degree[e] * (comb(e, k) * a ** (e - k) * h ** k) for e in range(k + 1, d + 1)),
-                          per_degree[k] * h ** k) for k in range(d + 1)]
-            out.append([sum((taylor[k] * fmpq(comb(m, k), comb(d, k)) for k in range(1, m + 1)), taylor[0])
-                        for m in range(d + 1)])
+            out.append([sum((per_degree[e] * A[m][e] for e in range(1, len(per_degree)) if A[m][e] != 0),
+                            per_degree[0] * A[m][0]) for m in range(self.degree + 1)])
         return tuple(out)
 
     def floats(self, value: float) -> tuple[np.ndarray, ...]:
