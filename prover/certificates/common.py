@@ -89,5 +89,21 @@ write_certificate_files = files.write_certificate_files  # all of .json/.md/.tex
 
 
 def dumps(cert: dict) -> str:
-    """Deterministic JSON text (sorted keys, one-space indent, final newline)."""
-    return json.dumps(cert, indent=1, sort_keys=True, ensure_ascii=False) + "\n"
+    """Deterministic JSON text: sorted keys, one-space indent, a list of numbers or strings on one line
+    (a polytope's bases, a vertex, a polynomial's coefficients), final newline."""
+    return _dump(cert, 0) + "\n"
+
+
+def _dump(obj, level: int) -> str:
+    if isinstance(obj, dict):
+        if not obj:
+            return "{}"
+        pad = " " * (level + 1)
+        items = [f"{pad}{json.dumps(k, ensure_ascii=False)}: {_dump(obj[k], level + 1)}" for k in sorted(obj)]
+        return "{\n" + ",\n".join(items) + "\n" + " " * level + "}"
+    if isinstance(obj, (list, tuple)):
+        if all(not isinstance(x, (dict, list, tuple)) for x in obj):
+            return json.dumps(list(obj), ensure_ascii=False)
+        pad = " " * (level + 1)
+        return "[\n" + ",\n".join(pad + _dump(x, level + 1) for x in obj) + "\n" + " " * level + "]"
+    return json.dumps(obj, ensure_ascii=False)
