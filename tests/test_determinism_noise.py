@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from prover.methods.jsr import polytope_search
-from tests.cli_helpers import run_cli
+from tests.test_determinism import certificates
 
 NOISE = 1e-12
 _EIG, _EIGVALS, _DET, _LP_NORM, _LP_SUPPORT = (np.linalg.eig, np.linalg.eigvals, np.linalg.det,
@@ -45,15 +45,6 @@ def perturb(monkeypatch, seed: int):
     monkeypatch.setattr(np.linalg, "det", lambda m: _noise(rng, _DET(m)))  # the region's refuting candidates
     monkeypatch.setattr(polytope_search, "lp_norm", lp_norm)
     monkeypatch.setattr(polytope_search, "lp_support", lambda A, x: _LP_SUPPORT(A, _noise(rng, x)))
-
-
-def certificates(tmp_path, name, args):
-    out = tmp_path / name
-    code, _, err = run_cli([*args, "--out", out])
-    assert code == 0, err
-    files = sorted(p for p in out.iterdir() if p.suffix in (".json", ".md", ".tex"))
-    assert any(p.suffix == ".json" for p in files)
-    return {p.name: p.read_bytes() for p in files}
 
 
 CASES = {
