@@ -109,7 +109,7 @@ def function_bounds(l: int, boxes, m: int) -> tuple[Fraction, Fraction]:
 
 def _usable(boxes, m: int, sample: fmpq) -> list:
     """The longest contiguous run of boxes containing ``sample`` with ``1/m ≤ m1`` and ``m2 < 1``."""
-    ok = [box_mu_range(*bx)[0] >= fmpq(1, m) and box_mu_range(*bx)[1] < 1 for bx in boxes]
+    ok = [lo >= fmpq(1, m) and hi < 1 for lo, hi in (box_mu_range(*bx) for bx in boxes)]
     k = next((i for i, bx in enumerate(boxes) if bx[0] <= sample <= bx[1]), None)
     if k is None or not ok[k]:
         return []

@@ -86,17 +86,17 @@ FLOAT_TESTS = {
     "eigenvalue <= -1": lambda P, det, eye: np.linalg.det(eye + P),
     "det >= 1": lambda P, det, eye: 1 - det,
     "det <= -1": lambda P, det, eye: 1 + det,
-    "pair product >= 1": lambda P, det, eye: _pair_products(P),
 }
-"""The float value of each test's ``f`` on a stack of products (search only: which conditions to try).  A
+"""The float value of each test's ``f`` on a stack of products (search only: which conditions to try);
+``pair product >= 1`` comes from the eigenvalues :meth:`RegionSearch.float_tests` computes anyway.  Another
 test of :data:`prover.methods.plane.refute.TESTS` not listed here is tried when the refute module offers
 ``float_values(test, P)`` (an array, one value per product; ``f <= 0`` refutes), else never."""
 
 
-def _pair_products(P: np.ndarray) -> np.ndarray:
-    """``Π_{i<j} (1 − λ_iλ_j)`` of each matrix of the stack (the float value of ``det(I − Λ²P)``)."""
-    ev = np.linalg.eigvals(P)
-    i, j = np.triu_indices(P.shape[-1], 1)
+def _pair_products(ev: np.ndarray) -> np.ndarray:
+    """``Π_{i<j} (1 − λ_iλ_j)`` from the eigenvalues (rows) of a stack of matrices: the float value of
+    ``det(I − Λ²P)`` (the test ``pair product >= 1``, computed in :meth:`RegionSearch.float_tests`)."""
+    i, j = np.triu_indices(ev.shape[-1], 1)
     return np.prod(1 - ev[:, i] * ev[:, j], axis=1).real
 
 
@@ -109,13 +109,14 @@ def _float_test(test: str):
     return lambda P, det, eye: hook(test, P)
 
 
-def spectral_radii(P: np.ndarray, det: np.ndarray) -> np.ndarray:
-    """``ρ`` of each matrix of the stack ``P`` (floats; 2 × 2 in closed form)."""
+def spectral_radii(P: np.ndarray, det: np.ndarray, ev: np.ndarray | None = None) -> np.ndarray:
+    """``ρ`` of each matrix of the stack ``P`` (floats; 2 × 2 in closed form; ``ev``: the eigenvalues,
+    if computed already)."""
     if P.shape[-1] == 2:
         half = (P[:, 0, 0] + P[:, 1, 1]) / 2
         disc = half * half - det
         return np.where(disc >= 0, np.abs(half) + np.sqrt(np.abs(disc)), np.sqrt(np.abs(det)))
-    return np.abs(np.linalg.eigvals(P)).max(axis=1)
+    return np.abs(np.linalg.eigvals(P) if ev is None else ev).max(axis=1)
 
 
 def box_of(window, path: str):
@@ -299,10 +300,14 @@ class RegionSearch:
         for k, w in enumerate(self.words):
             P = prod(w)
             d = np.linalg.det(P)
+            ev = np.linalg.eigvals(P) if n > 2 else None  # once, for ρ and the pair test
             for j, (t, fn) in enumerate(tests):
-                if fn is not None and (t != "pair product >= 1" or self._pair_ok(w)):
+                if t == "pair product >= 1":
+                    if self._pair_ok(w):
+                        vals[:, len(tests) * k + j] = _pair_products(ev)
+                elif fn is not None:
                     vals[:, len(tests) * k + j] = fn(P, d, eye)
-            rho = np.maximum(rho, spectral_radii(P, d) ** (1 / len(w)))
+            rho = np.maximum(rho, spectral_radii(P, d, ev) ** (1 / len(w)))
         return vals, rho
 
     def keys(self) -> list[tuple[str, str]]:
